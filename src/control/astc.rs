@@ -1,0 +1,189 @@
+//! Adaptive super-twisting sliding-mode control (paper eqs. 20-26), per axis j = 1..6,
+//! sampled at Te with forward Euler:
+//!
+//! ```text
+//! σ = ė + Λ e
+//! u_SM,j = −α_j |σ_j|^½ sign(σ_j) + v_j
+//! v̇_j    = −u_SM,j           if |u_SM,j| > ū_j,   −β_j sign(σ_j) otherwise,   β_j = k_β α_j
+//! α̇_j    = ω_α √(γ/2) sign(|σ_j| − μ_j)
+//! ```
+//!
+//! Two choices the paper leaves open are settings here (see docs/choices.md):
+//! - the lower branch of the α law: [`AlphaLaw::Floor`] (default), α ← max(α_min, α + Te α̇),
+//!   or [`AlphaLaw::Literal`], α̇ = η when α <= α_min (eq. 24b as written), which at
+//!   Te = 1 ms and ω_α = 1e5 overshoots below zero (one step moves α by about 70);
+//! - the boundary layer μ: [`MuLaw::Constant`] (default, μ = 5e-3) or
+//!   [`MuLaw::Proportional`], μ = k_μ α Te (eq. 26, k_μ = 4), which behaves at Te ≈ 1e-5 s but
+//!   at Te = 1 ms lets α collapse to α_min and gives errors of centimetres.
+
+use serde::{Deserialize, Serialize};
+
+/// How μ, the width of the boundary layer of the real sliding mode, is set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MuLaw {
+    /// μ_j = `mu[j]`, constant.
+    Constant,
+    /// μ_j = `mu_factor` · α_j · Te (paper eq. 26).
+    Proportional,
+}
+
+/// The lower branch of the gain adaptation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AlphaLaw {
+    /// α ← max(α_min, α + Te ω_α √(γ/2) sign(|σ| − μ)).
+    Floor,
+    /// Paper eq. 24 as written: α̇ = ω_α √(γ/2) sign(|σ| − μ) if α > α_min, else α̇ = η.
+    Literal,
+}
+
+/// Gains of the adaptive super-twisting controller. Defaults are the working constants at
+/// Te = 1 ms (SPEC sec. 3).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct AstcGains {
+    /// Λ, diagonal of the sliding-surface gain [1/s].
+    pub lambda: [f64; 6],
+    /// ω_α, adaptation rate [N/s per axis unit].
+    pub omega_alpha: f64,
+    /// γ of the adaptation law (paper Table II: 1).
+    pub gamma: f64,
+    /// α_min, floor of the adaptive gain (paper Table II).
+    pub alpha_min: [f64; 6],
+    /// α(0); `None` = α_min.
+    pub alpha_init: Option<[f64; 6]>,
+    /// ū, bound on |u_SM| above which v leaks (anti-windup) [N, N m].
+    pub u_bar: [f64; 6],
+    /// k_β in β = k_β α (paper: 2).
+    pub beta_factor: f64,
+    /// Boundary-layer law.
+    pub mu_law: MuLaw,
+    /// μ for [`MuLaw::Constant`] [σ units: m/s, rad/s].
+    pub mu: [f64; 6],
+    /// k_μ for [`MuLaw::Proportional`] (paper: 4).
+    pub mu_factor: f64,
+    /// Lower-branch law.
+    pub alpha_law: AlphaLaw,
+    /// η, the rate of α below α_min for [`AlphaLaw::Literal`].
+    pub eta: f64,
+}
+
+impl Default for AstcGains {
+    fn default() -> Self {
+        Self {
+            lambda: [10.0; 6],
+            omega_alpha: 1e5,
+            gamma: 1.0,
+            alpha_min: [10.0, 10.0, 10.0, 4.0, 4.0, 4.0],
+            alpha_init: None,
+            u_bar: [3000.0, 3000.0, 3000.0, 1500.0, 1500.0, 1500.0],
+            beta_factor: 2.0,
+            mu_law: MuLaw::Constant,
+            mu: [5e-3; 6],
+            mu_factor: 4.0,
+            alpha_law: AlphaLaw::Floor,
+            eta: 100.0,
+        }
+    }
+}
+
+impl AstcGains {
+    /// Check the gains; returns `(key, message)` for every bad one.
+    pub fn problems(&self) -> Vec<(String, String)> {
+        let mut p = Vec::new();
+        let mut pos6 = |name: &str, v: &[f64; 6], allow_zero: bool| {
+            for (j, x) in v.iter().enumerate() {
+                if !(x.is_finite() && (*x > 0.0 || (allow_zero && *x == 0.0))) {
+                    p.push((
+                        format!("{name}[{}]", j + 1),
+                        format!("must be finite and > 0, got {x}"),
+                    ));
+                }
+            }
+        };
+        pos6("lambda", &self.lambda, false);
+        pos6("alpha_min", &self.alpha_min, false);
+        pos6("u_bar", &self.u_bar, false);
+        pos6("mu", &self.mu, false);
+        if let Some(a) = &self.alpha_init {
+            pos6("alpha_init", a, false);
+        }
+        for (name, v) in [
+            ("omega_alpha", self.omega_alpha),
+            ("gamma", self.gamma),
+            ("beta_factor", self.beta_factor),
+            ("mu_factor", self.mu_factor),
+            ("eta", self.eta),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                p.push((name.to_string(), format!("must be finite and > 0, got {v}")));
+            }
+        }
+        p
+    }
+}
+
+/// sign with sign(0) = 0.
+pub fn sign(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// The internal state of the ASTC: the integral term v and the adaptive gain α.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AstcState {
+    /// v, the integral term [N, N m].
+    pub v: [f64; 6],
+    /// α, the adaptive gain.
+    pub alpha: [f64; 6],
+}
+
+impl AstcState {
+    /// The initial state: v = 0, α = α(0).
+    pub fn initial(g: &AstcGains) -> Self {
+        Self {
+            v: [0.0; 6],
+            alpha: g.alpha_init.unwrap_or(g.alpha_min),
+        }
+    }
+
+    /// u_SM for sliding variable `sigma` and the state after one sample period `te`.
+    pub fn step(&self, g: &AstcGains, sigma: &[f64; 6], te: f64) -> ([f64; 6], AstcState) {
+        let mut u = [0.0; 6];
+        let mut next = *self;
+        let rate = g.omega_alpha * (0.5 * g.gamma).sqrt();
+        for j in 0..6 {
+            let s = sigma[j];
+            let a = self.alpha[j];
+            u[j] = -a * s.abs().sqrt() * sign(s) + self.v[j];
+            let vdot = if u[j].abs() > g.u_bar[j] {
+                -u[j]
+            } else {
+                -g.beta_factor * a * sign(s)
+            };
+            next.v[j] = self.v[j] + te * vdot;
+            let mu = match g.mu_law {
+                MuLaw::Constant => g.mu[j],
+                MuLaw::Proportional => g.mu_factor * a * te,
+            };
+            let adot = rate * sign(s.abs() - mu);
+            next.alpha[j] = match g.alpha_law {
+                AlphaLaw::Floor => (a + te * adot).max(g.alpha_min[j]),
+                AlphaLaw::Literal => {
+                    if a > g.alpha_min[j] {
+                        a + te * adot
+                    } else {
+                        a + te * g.eta
+                    }
+                }
+            };
+        }
+        (u, next)
+    }
+}

@@ -1,0 +1,334 @@
+//! Controllers: the adaptive super-twisting controller with and without feedforward
+//! (ASTC+FF, ASTC) and the adaptive terminal sliding-mode baseline (ATSMC), each followed
+//! by the tension distribution.
+//!
+//! A [`Controller`] is a plain value (parameters plus state), so it can be cloned and
+//! serialized. It runs at the sampling period Te in two calls per sample:
+//! [`Controller::command`] computes the command u_k from the inputs at t_k without changing
+//! the state (it may be called again with other inputs at the same sample), and
+//! [`Controller::advance`] moves the internal states (v, α, θ̂) to t_k + Te using the inputs
+//! of the last `command`. This is the timing the controller FMU exposes.
+
+pub mod astc;
+pub mod atsmc;
+pub mod feedforward;
+
+use nalgebra::Vector6;
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use crate::dynamics::Inertial;
+use crate::kinematics::{check_pitch, wrap_angle, CableState, KinematicsError};
+use crate::reference::RefPoint;
+use crate::robot::Robot;
+use crate::tension::{TensionOutcome, TensionSolver, TensionStatus};
+use astc::{AstcGains, AstcState};
+use atsmc::{AtsmcGains, AtsmcState};
+
+/// The control law.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Law {
+    /// Adaptive super-twisting plus feedforward dynamic inversion (the paper's controller).
+    AstcFf,
+    /// Adaptive super-twisting alone.
+    Astc,
+    /// Adaptive terminal sliding mode (the paper's baseline, ref. [2]).
+    Atsmc,
+}
+
+impl Law {
+    /// All laws, in the order the study reports them.
+    pub const ALL: [Law; 3] = [Law::AstcFf, Law::Astc, Law::Atsmc];
+
+    /// The identifier used in files and on the command line.
+    pub fn id(self) -> &'static str {
+        match self {
+            Law::AstcFf => "astc_ff",
+            Law::Astc => "astc",
+            Law::Atsmc => "atsmc",
+        }
+    }
+
+    /// The name used in figures and tables.
+    pub fn label(self) -> &'static str {
+        match self {
+            Law::AstcFf => "ASTC+FF",
+            Law::Astc => "ASTC",
+            Law::Atsmc => "ATSMC",
+        }
+    }
+
+    /// Parse an identifier (`astc_ff`, `astc`, `atsmc`).
+    pub fn parse(s: &str) -> Option<Law> {
+        Law::ALL.into_iter().find(|l| l.id() == s)
+    }
+}
+
+impl std::fmt::Display for Law {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.id())
+    }
+}
+
+/// The measured state the controller sees.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Measurement {
+    /// Measured pose z1 = [x, y, z, φ, θ, ψ] [m, rad].
+    pub pose: Vector6<f64>,
+    /// Measured rates z2 = [ẋ, ẏ, ż, φ̇, θ̇, ψ̇] [m/s, rad/s].
+    pub rates: Vector6<f64>,
+}
+
+/// Gains of every law (each law uses its own part).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Gains {
+    /// ASTC (+FF) gains.
+    pub astc: AstcGains,
+    /// ATSMC gains.
+    pub atsmc: AtsmcGains,
+}
+
+/// Errors of a control step.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ControlError {
+    /// An input is NaN or infinite.
+    #[error("non-finite input {what}[{index}] = {value}")]
+    NonFinite {
+        /// Which input.
+        what: &'static str,
+        /// 1-based component.
+        index: usize,
+        /// Its value.
+        value: f64,
+    },
+    /// The measured pose is kinematically singular.
+    #[error("measured pose: {0}")]
+    Kinematics(#[from] KinematicsError),
+    /// Bad configuration.
+    #[error("controller configuration: {key}: {message}")]
+    Config {
+        /// The key.
+        key: String,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+/// Everything a control step computes.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Command {
+    /// Tracking error e = z1 − z1d (angles wrapped to (−π, π]).
+    pub error: Vector6<f64>,
+    /// Rate error ė = z2 − z2d.
+    pub error_rate: Vector6<f64>,
+    /// Sliding variable (ASTC: σ = ė + Λ e; ATSMC: s = e + β⁻¹|ė|^γ sign ė).
+    pub sigma: Vector6<f64>,
+    /// Adaptive gain α of the ASTC (zeros for ATSMC).
+    pub alpha: Vector6<f64>,
+    /// Commanded wrench u = u_SM + u_FF [N, N m].
+    pub wrench: Vector6<f64>,
+    /// Feedforward / model-based part [N, N m].
+    pub wrench_ff: Vector6<f64>,
+    /// Sliding-mode part [N, N m].
+    pub wrench_sm: Vector6<f64>,
+    /// Cable tensions [N].
+    pub tension: Vec<f64>,
+    /// Tension-solver outcome.
+    pub tension_status: TensionStatus,
+    /// |W t − u|: how far the tensions miss the wrench.
+    pub wrench_error: f64,
+}
+
+/// A controller: law, nominal model, gains, state.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Controller {
+    law: Law,
+    robot: Robot,
+    nominal: Inertial,
+    te: f64,
+    gains: Gains,
+    astc: AstcState,
+    astc_next: AstcState,
+    atsmc: AtsmcState,
+    atsmc_next: AtsmcState,
+    cables: CableState,
+    solver: TensionSolver,
+    command: Command,
+}
+
+impl Controller {
+    /// A controller of `law` for the nominal model `robot` (geometry, inertial parameters,
+    /// tension limits), sampled at `te` seconds.
+    pub fn new(law: Law, robot: &Robot, gains: &Gains, te: f64) -> Result<Self, ControlError> {
+        if !(te.is_finite() && te > 0.0) {
+            return Err(ControlError::Config {
+                key: "sample_period".into(),
+                message: format!("must be finite and > 0 s, got {te}"),
+            });
+        }
+        let problems = match law {
+            Law::AstcFf | Law::Astc => gains
+                .astc
+                .problems()
+                .into_iter()
+                .map(|(k, m)| (format!("astc.{k}"), m))
+                .collect::<Vec<_>>(),
+            Law::Atsmc => gains
+                .atsmc
+                .problems()
+                .into_iter()
+                .map(|(k, m)| (format!("atsmc.{k}"), m))
+                .collect(),
+        };
+        if let Some((key, message)) = problems.into_iter().next() {
+            return Err(ControlError::Config { key, message });
+        }
+        let nominal = Inertial::of(robot);
+        let astc = AstcState::initial(&gains.astc);
+        let atsmc = AtsmcState::initial(&nominal);
+        let m = robot.cables();
+        Ok(Self {
+            law,
+            robot: robot.clone(),
+            nominal,
+            te,
+            gains: gains.clone(),
+            astc,
+            astc_next: astc,
+            atsmc: atsmc.clone(),
+            atsmc_next: atsmc,
+            cables: CableState::new(robot),
+            solver: TensionSolver::new(robot),
+            command: Command {
+                error: Vector6::zeros(),
+                error_rate: Vector6::zeros(),
+                sigma: Vector6::zeros(),
+                alpha: Vector6::from(astc.alpha),
+                wrench: Vector6::zeros(),
+                wrench_ff: Vector6::zeros(),
+                wrench_sm: Vector6::zeros(),
+                tension: vec![robot.tension_mid(); m],
+                tension_status: TensionStatus::Exact,
+                wrench_error: 0.0,
+            },
+        })
+    }
+
+    /// The law.
+    pub fn law(&self) -> Law {
+        self.law
+    }
+    /// The sampling period Te [s].
+    pub fn sample_period(&self) -> f64 {
+        self.te
+    }
+    /// The nominal robot.
+    pub fn robot(&self) -> &Robot {
+        &self.robot
+    }
+    /// The last command.
+    pub fn last(&self) -> &Command {
+        &self.command
+    }
+    /// ASTC state (v, α) at the current sample.
+    pub fn astc_state(&self) -> &AstcState {
+        &self.astc
+    }
+    /// ATSMC state (θ̂) at the current sample.
+    pub fn atsmc_state(&self) -> &AtsmcState {
+        &self.atsmc
+    }
+
+    /// Compute the command for the measurement and reference at the current sample. The
+    /// internal state is not changed; [`Controller::advance`] applies the update of the
+    /// last successful call.
+    pub fn command(
+        &mut self,
+        meas: &Measurement,
+        reference: &RefPoint,
+    ) -> Result<&Command, ControlError> {
+        for (what, v) in [
+            ("pose_meas", &meas.pose),
+            ("pose_dot_meas", &meas.rates),
+            ("pose_ref", &reference.pose),
+            ("pose_dot_ref", &reference.rates),
+            ("pose_ddot_ref", &reference.accel),
+        ] {
+            if let Some((i, x)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+                return Err(ControlError::NonFinite {
+                    what,
+                    index: i + 1,
+                    value: *x,
+                });
+            }
+        }
+        check_pitch(meas.pose[4])?;
+        let mut e = meas.pose - reference.pose;
+        for k in 3..6 {
+            e[k] = wrap_angle(e[k]);
+        }
+        let edot = meas.rates - reference.rates;
+        let c = &mut self.command;
+        c.error = e;
+        c.error_rate = edot;
+        match self.law {
+            Law::AstcFf | Law::Astc => {
+                let g = &self.gains.astc;
+                let sigma: [f64; 6] = std::array::from_fn(|j| edot[j] + g.lambda[j] * e[j]);
+                let (u_sm, next) = self.astc.step(g, &sigma, self.te);
+                self.astc_next = next;
+                c.sigma = Vector6::from(sigma);
+                c.alpha = Vector6::from(self.astc.alpha);
+                c.wrench_sm = Vector6::from(u_sm);
+                c.wrench_ff = if self.law == Law::AstcFf {
+                    feedforward::feedforward(
+                        &self.nominal,
+                        &meas.pose,
+                        &meas.rates,
+                        &reference.accel,
+                    )
+                } else {
+                    Vector6::zeros()
+                };
+            }
+            Law::Atsmc => {
+                let out = self.atsmc.step(
+                    &self.gains.atsmc,
+                    &self.nominal,
+                    meas,
+                    reference,
+                    &e,
+                    &edot,
+                    self.te,
+                )?;
+                self.atsmc_next = out.next;
+                c.sigma = out.surface;
+                c.alpha = Vector6::zeros();
+                c.wrench_ff = out.wrench_model;
+                c.wrench_sm = out.wrench_robust;
+            }
+        }
+        c.wrench = c.wrench_sm + c.wrench_ff;
+        self.cables.update(&self.robot, &meas.pose)?;
+        let TensionOutcome {
+            status,
+            wrench_error,
+        } = self
+            .solver
+            .solve(&self.cables.structure, &c.wrench, &mut c.tension);
+        c.tension_status = status;
+        c.wrench_error = wrench_error;
+        Ok(&self.command)
+    }
+
+    /// Advance the internal states by one sample period with the inputs of the last
+    /// [`Controller::command`].
+    pub fn advance(&mut self) {
+        match self.law {
+            Law::AstcFf | Law::Astc => self.astc = self.astc_next,
+            Law::Atsmc => self.atsmc = self.atsmc_next.clone(),
+        }
+    }
+}

@@ -1,0 +1,203 @@
+//! Rigid-body dynamics of the platform (paper eqs. 5-9, 14-17), Newton-Euler about the
+//! platform origin O_E:
+//!
+//! ```text
+//! B(x) ẍ + C(x, ẋ) ẋ − g(x) = u + ζ
+//! ```
+//!
+//! with ẍ = [p̈; ω̇], and the regular form ż2 = f + h u in the coordinates
+//! z1 = [p; ν], z2 = [ṗ; ν̇]. All functions are plain functions of an [`Inertial`] parameter
+//! set, so the same code serves the true plant, the nominal model and adapted estimates.
+
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use crate::kinematics::{
+    euler_rate_map, euler_rate_map_dot, euler_rate_map_inv, rotation, skew, KinematicsError,
+};
+use crate::robot::Robot;
+
+/// Inertial parameters of the platform and gravity.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Inertial {
+    /// Mass m [kg].
+    pub mass: f64,
+    /// Centre of mass c_E in the platform frame [m].
+    pub com: Vector3<f64>,
+    /// Inertia about the CoM in the platform frame [kg m^2].
+    pub inertia: Matrix3<f64>,
+    /// Gravity g0 [m/s^2] along −z.
+    pub gravity: f64,
+}
+
+impl Inertial {
+    /// The inertial parameters of a robot description.
+    pub fn of(robot: &Robot) -> Self {
+        Self {
+            mass: robot.mass,
+            com: robot.com,
+            inertia: robot.inertia,
+            gravity: robot.gravity,
+        }
+    }
+}
+
+/// Errors of the dynamics.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+pub enum DynamicsError {
+    /// A kinematic singularity or degenerate input.
+    #[error(transparent)]
+    Kinematics(#[from] KinematicsError),
+    /// The mass matrix is not positive definite (bad inertial parameters).
+    #[error("the mass matrix B is not positive definite (mass {mass} kg)")]
+    MassMatrix {
+        /// The mass used.
+        mass: f64,
+    },
+}
+
+/// The terms of the equation of motion at one state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Terms {
+    /// Mass matrix B (6×6, symmetric positive definite).
+    pub mass_matrix: Matrix6<f64>,
+    /// Velocity terms C(x, ẋ) ẋ.
+    pub velocity: Vector6<f64>,
+    /// Gravity wrench g(x).
+    pub gravity: Vector6<f64>,
+}
+
+/// B, C ẋ and g at orientation `rot` with world angular velocity `omega` (eqs. 6-9).
+pub fn terms(inertial: &Inertial, rot: &Matrix3<f64>, omega: &Vector3<f64>) -> Terms {
+    let m = inertial.mass;
+    let c = rot * inertial.com;
+    let cx = skew(&c);
+    let h = rot * inertial.inertia * rot.transpose() + m * cx * cx.transpose();
+    let mut b = Matrix6::zeros();
+    b.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&(Matrix3::identity() * m));
+    b.fixed_view_mut::<3, 3>(0, 3)
+        .copy_from(&(m * cx.transpose()));
+    b.fixed_view_mut::<3, 3>(3, 0).copy_from(&(m * cx));
+    b.fixed_view_mut::<3, 3>(3, 3).copy_from(&h);
+    let lin = m * omega.cross(&omega.cross(&c));
+    let ang = omega.cross(&(h * omega));
+    let g0 = inertial.gravity;
+    Terms {
+        mass_matrix: b,
+        velocity: Vector6::new(lin.x, lin.y, lin.z, ang.x, ang.y, ang.z),
+        gravity: Vector6::new(0.0, 0.0, -m * g0, -m * c.y * g0, m * c.x * g0, 0.0),
+    }
+}
+
+/// Forward dynamics: ẍ = B⁻¹ (u + g − C ẋ) for the total wrench `wrench` (cables plus
+/// external) at orientation `rot` and angular velocity `omega`.
+pub fn forward(
+    inertial: &Inertial,
+    rot: &Matrix3<f64>,
+    omega: &Vector3<f64>,
+    wrench: &Vector6<f64>,
+) -> Result<Vector6<f64>, DynamicsError> {
+    let t = terms(inertial, rot, omega);
+    let chol = t.mass_matrix.cholesky().ok_or(DynamicsError::MassMatrix {
+        mass: inertial.mass,
+    })?;
+    Ok(chol.solve(&(wrench + t.gravity - t.velocity)))
+}
+
+/// Regular-form acceleration ż2 = [p̈; ν̈] at z1 = `pose`, z2 = `rates` = [ṗ; ν̇] under the
+/// total wrench `wrench`: ν̈ = E⁻¹ (ω̇ − Ė ν̇). Errors near gimbal lock.
+pub fn rates_derivative(
+    inertial: &Inertial,
+    pose: &Vector6<f64>,
+    rates: &Vector6<f64>,
+    wrench: &Vector6<f64>,
+) -> Result<Vector6<f64>, DynamicsError> {
+    let (theta, psi) = (pose[4], pose[5]);
+    let einv = euler_rate_map_inv(theta, psi)?;
+    let e = euler_rate_map(theta, psi);
+    let nu_dot = Vector3::new(rates[3], rates[4], rates[5]);
+    let omega = e * nu_dot;
+    let rot = rotation(pose[3], theta, psi);
+    let xdd = forward(inertial, &rot, &omega, wrench)?;
+    let edot = euler_rate_map_dot(theta, psi, rates[4], rates[5]);
+    let nu_dd = einv * (Vector3::new(xdd[3], xdd[4], xdd[5]) - edot * nu_dot);
+    Ok(Vector6::new(
+        xdd[0], xdd[1], xdd[2], nu_dd.x, nu_dd.y, nu_dd.z,
+    ))
+}
+
+/// Regular form (eqs. 15-16): ż2 = f + h u, returns `(f, h)` at z1 = `pose`, z2 = `rates`.
+pub fn regular_form(
+    inertial: &Inertial,
+    pose: &Vector6<f64>,
+    rates: &Vector6<f64>,
+) -> Result<(Vector6<f64>, Matrix6<f64>), DynamicsError> {
+    let (theta, psi) = (pose[4], pose[5]);
+    let einv = euler_rate_map_inv(theta, psi)?;
+    let e = euler_rate_map(theta, psi);
+    let nu_dot = Vector3::new(rates[3], rates[4], rates[5]);
+    let omega = e * nu_dot;
+    let rot = rotation(pose[3], theta, psi);
+    let t = terms(inertial, &rot, &omega);
+    let binv = t
+        .mass_matrix
+        .try_inverse()
+        .ok_or(DynamicsError::MassMatrix {
+            mass: inertial.mass,
+        })?;
+    let mut a = Matrix6::identity();
+    a.fixed_view_mut::<3, 3>(3, 3).copy_from(&einv);
+    let h = a * binv;
+    // Ȧ ẋ = [0; d(E⁻¹)/dt ω] = [0; −E⁻¹ Ė ν̇]
+    let edot = euler_rate_map_dot(theta, psi, rates[4], rates[5]);
+    let adx = -einv * edot * nu_dot;
+    let f = -h * (t.velocity - t.gravity) + Vector6::new(0.0, 0.0, 0.0, adx.x, adx.y, adx.z);
+    Ok((f, h))
+}
+
+/// Inverse dynamics in regular-form coordinates: the wrench u that gives ż2 = `accel` at
+/// z1 = `pose`, z2 = `rates`: u = B A⁻¹ (ż2 − Ȧ ẋ) + C ẋ − g, where
+/// A⁻¹ (ż2 − Ȧ ẋ) = [p̈; E ν̈ + Ė ν̇] (no inverse of E needed).
+pub fn inverse(
+    inertial: &Inertial,
+    pose: &Vector6<f64>,
+    rates: &Vector6<f64>,
+    accel: &Vector6<f64>,
+) -> Vector6<f64> {
+    let (theta, psi) = (pose[4], pose[5]);
+    let e = euler_rate_map(theta, psi);
+    let nu_dot = Vector3::new(rates[3], rates[4], rates[5]);
+    let omega = e * nu_dot;
+    let rot = rotation(pose[3], theta, psi);
+    let t = terms(inertial, &rot, &omega);
+    let edot = euler_rate_map_dot(theta, psi, rates[4], rates[5]);
+    let wd = e * Vector3::new(accel[3], accel[4], accel[5]) + edot * nu_dot;
+    let xdd = Vector6::new(accel[0], accel[1], accel[2], wd.x, wd.y, wd.z);
+    t.mass_matrix * xdd + t.velocity - t.gravity
+}
+
+/// Kinetic energy ½ ẋᵀ B ẋ [J] at orientation `rot` and twist `[ṗ; ω]`.
+pub fn kinetic_energy(inertial: &Inertial, rot: &Matrix3<f64>, twist: &Vector6<f64>) -> f64 {
+    let omega = Vector3::new(twist[3], twist[4], twist[5]);
+    let t = terms(inertial, rot, &omega);
+    0.5 * twist.dot(&(t.mass_matrix * twist))
+}
+
+/// Linear and angular momentum about the world origin `(P, L)` at position `p`,
+/// orientation `rot`, twist `[ṗ; ω]`.
+pub fn momentum(
+    inertial: &Inertial,
+    p: &Vector3<f64>,
+    rot: &Matrix3<f64>,
+    twist: &Vector6<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
+    let c = rot * inertial.com;
+    let omega = Vector3::new(twist[3], twist[4], twist[5]);
+    let vc = Vector3::new(twist[0], twist[1], twist[2]) + omega.cross(&c);
+    let lin = inertial.mass * vc;
+    let i_world = rot * inertial.inertia * rot.transpose();
+    let ang = (p + c).cross(&lin) + i_world * omega;
+    (lin, ang)
+}

@@ -1,0 +1,271 @@
+//! Kinematics (paper eqs. 1-4, 12): rotation R(ν), the angular-velocity map E(ν), its
+//! inverse and time derivative, loop closure, cable lengths and directions, and the
+//! structure matrix W = −Jᵀ that maps tensions to the platform wrench.
+//!
+//! Poses are `[x, y, z, φ, θ, ψ]` with roll-pitch-yaw angles and
+//! R = Rz(ψ) Ry(θ) Rx(φ). Twists are `[ṗ; ω]` with ω in the world frame.
+
+use nalgebra::{Matrix3, Matrix6xX, Vector3, Vector6};
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use crate::robot::Robot;
+
+/// |cos θ| below which the RPY parametrisation is declared singular (θ within about
+/// 0.006° of ±π/2): E(ν) is then not invertible to working precision.
+pub const GIMBAL_LOCK_COS: f64 = 1e-4;
+
+/// Shortest admissible cable length [m]; below it the cable direction is undefined.
+pub const MIN_CABLE_LENGTH: f64 = 1e-9;
+
+/// Errors of the kinematics.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+pub enum KinematicsError {
+    /// θ too close to ±π/2: the roll-pitch-yaw map E(ν) is singular (Assumption 2).
+    #[error("pitch θ = {theta:.6} rad is within the gimbal-lock band of ±π/2 (|cos θ| < {GIMBAL_LOCK_COS:e}): the roll-pitch-yaw parametrisation is singular")]
+    GimbalLock {
+        /// The offending pitch angle [rad].
+        theta: f64,
+    },
+    /// A cable has (near) zero length, its direction is undefined.
+    #[error("cable {cable} has length {length:e} m: its direction is undefined")]
+    DegenerateCable {
+        /// 1-based cable index.
+        cable: usize,
+        /// Its length [m].
+        length: f64,
+    },
+    /// A pose or twist component is not finite.
+    #[error("non-finite {what}: {value}")]
+    NonFinite {
+        /// Which quantity.
+        what: &'static str,
+        /// The value.
+        value: f64,
+    },
+}
+
+/// Skew-symmetric cross-product matrix `[v×]`.
+pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
+}
+
+/// Rotation matrix R = Rz(ψ) Ry(θ) Rx(φ) of roll-pitch-yaw angles (eq. 1).
+pub fn rotation(phi: f64, theta: f64, psi: f64) -> Matrix3<f64> {
+    let (sf, cf) = phi.sin_cos();
+    let (st, ct) = theta.sin_cos();
+    let (sp, cp) = psi.sin_cos();
+    Matrix3::new(
+        cp * ct,
+        cp * st * sf - sp * cf,
+        cp * st * cf + sp * sf,
+        sp * ct,
+        sp * st * sf + cp * cf,
+        sp * st * cf - cp * sf,
+        -st,
+        ct * sf,
+        ct * cf,
+    )
+}
+
+/// E(ν) with ω = E(ν) ν̇ (eq. 12). Defined everywhere; singular at θ = ±π/2.
+pub fn euler_rate_map(theta: f64, psi: f64) -> Matrix3<f64> {
+    let (st, ct) = theta.sin_cos();
+    let (sp, cp) = psi.sin_cos();
+    Matrix3::new(ct * cp, -sp, 0.0, ct * sp, cp, 0.0, -st, 0.0, 1.0)
+}
+
+/// Check that θ is outside the gimbal-lock band.
+pub fn check_pitch(theta: f64) -> Result<(), KinematicsError> {
+    if !theta.is_finite() {
+        return Err(KinematicsError::NonFinite {
+            what: "pitch angle",
+            value: theta,
+        });
+    }
+    if theta.cos().abs() < GIMBAL_LOCK_COS {
+        return Err(KinematicsError::GimbalLock { theta });
+    }
+    Ok(())
+}
+
+/// E(ν)⁻¹ in closed form, with ν̇ = E⁻¹ ω. Errors near θ = ±π/2.
+pub fn euler_rate_map_inv(theta: f64, psi: f64) -> Result<Matrix3<f64>, KinematicsError> {
+    check_pitch(theta)?;
+    let (st, ct) = theta.sin_cos();
+    let (sp, cp) = psi.sin_cos();
+    let k = 1.0 / ct;
+    Ok(Matrix3::new(
+        cp * k,
+        sp * k,
+        0.0,
+        -sp,
+        cp,
+        0.0,
+        st * cp * k,
+        st * sp * k,
+        1.0,
+    ))
+}
+
+/// Ė(ν, ν̇), the time derivative of E along the motion.
+pub fn euler_rate_map_dot(theta: f64, psi: f64, theta_dot: f64, psi_dot: f64) -> Matrix3<f64> {
+    let (st, ct) = theta.sin_cos();
+    let (sp, cp) = psi.sin_cos();
+    Matrix3::new(
+        -st * cp * theta_dot - ct * sp * psi_dot,
+        -cp * psi_dot,
+        0.0,
+        -st * sp * theta_dot + ct * cp * psi_dot,
+        -sp * psi_dot,
+        0.0,
+        -ct * theta_dot,
+        0.0,
+        0.0,
+    )
+}
+
+/// Wrap an angle to (−π, π].
+pub fn wrap_angle(a: f64) -> f64 {
+    let two_pi = std::f64::consts::TAU;
+    let mut w = a.rem_euclid(two_pi); // [0, 2π)
+    if w > std::f64::consts::PI {
+        w -= two_pi;
+    }
+    w
+}
+
+/// Scratch data of the cable kinematics at one pose: allocated once for a robot (its cable
+/// count), refilled by [`CableState::update`] without allocating.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CableState {
+    /// R(ν).
+    pub rotation: Matrix3<f64>,
+    /// R b_i, the platform anchors in world orientation [m].
+    pub rb: Vec<Vector3<f64>>,
+    /// Unit cable directions n_i (from platform towards the world anchor).
+    pub direction: Vec<Vector3<f64>>,
+    /// Cable lengths ρ_i [m].
+    pub length: Vec<f64>,
+    /// Structure matrix W = −Jᵀ (6 × m): column i = [n_i; (R b_i) × n_i]; the cable wrench
+    /// is u = W t.
+    pub structure: Matrix6xX<f64>,
+}
+
+impl CableState {
+    /// Scratch for `robot` (sized for its cable count).
+    pub fn new(robot: &Robot) -> Self {
+        let m = robot.cables();
+        Self {
+            rotation: Matrix3::identity(),
+            rb: vec![Vector3::zeros(); m],
+            direction: vec![Vector3::zeros(); m],
+            length: vec![0.0; m],
+            structure: Matrix6xX::zeros(m),
+        }
+    }
+
+    /// Number of cables.
+    pub fn cables(&self) -> usize {
+        self.length.len()
+    }
+
+    /// Loop closure (eq. 2) at `pose`: l_i = a_i − p − R b_i = ρ_i n_i, and W.
+    pub fn update(&mut self, robot: &Robot, pose: &Vector6<f64>) -> Result<(), KinematicsError> {
+        for (i, v) in pose.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(KinematicsError::NonFinite {
+                    what: POSE_NAMES[i],
+                    value: *v,
+                });
+            }
+        }
+        let p = Vector3::new(pose[0], pose[1], pose[2]);
+        self.rotation = rotation(pose[3], pose[4], pose[5]);
+        for i in 0..robot.cables() {
+            let rb = self.rotation * robot.platform_anchors[i];
+            let l = robot.world_anchors[i] - p - rb;
+            let rho = l.norm();
+            if rho < MIN_CABLE_LENGTH {
+                return Err(KinematicsError::DegenerateCable {
+                    cable: i + 1,
+                    length: rho,
+                });
+            }
+            let n = l / rho;
+            self.rb[i] = rb;
+            self.direction[i] = n;
+            self.length[i] = rho;
+            let moment = rb.cross(&n);
+            let mut col = self.structure.column_mut(i);
+            col[0] = n.x;
+            col[1] = n.y;
+            col[2] = n.z;
+            col[3] = moment.x;
+            col[4] = moment.y;
+            col[5] = moment.z;
+        }
+        Ok(())
+    }
+
+    /// Cable speeds ρ̇ = J ẋ = −Wᵀ ẋ for the twist `[ṗ; ω]`.
+    pub fn speeds(&self, twist: &Vector6<f64>, out: &mut [f64]) {
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = -self.structure.column(i).dot(twist);
+        }
+    }
+
+    /// Wrench u = W t of the tensions `t` (length m).
+    pub fn wrench(&self, t: &[f64]) -> Vector6<f64> {
+        let mut u = Vector6::zeros();
+        for (i, ti) in t.iter().enumerate() {
+            u += self.structure.column(i) * *ti;
+        }
+        u
+    }
+}
+
+/// Names of the pose components, for messages.
+pub const POSE_NAMES: [&str; 6] = ["x", "y", "z", "roll φ", "pitch θ", "yaw ψ"];
+
+/// Twist `[ṗ; ω]` of the regular-form velocity z2 = `[ṗ; ν̇]` at `pose` (ω = E ν̇).
+pub fn twist_from_rates(pose: &Vector6<f64>, z2: &Vector6<f64>) -> Vector6<f64> {
+    let e = euler_rate_map(pose[4], pose[5]);
+    let w = e * Vector3::new(z2[3], z2[4], z2[5]);
+    Vector6::new(z2[0], z2[1], z2[2], w.x, w.y, w.z)
+}
+
+/// Regular-form velocity z2 = `[ṗ; ν̇]` of a twist `[ṗ; ω]` at `pose`. Errors near gimbal lock.
+pub fn rates_from_twist(
+    pose: &Vector6<f64>,
+    twist: &Vector6<f64>,
+) -> Result<Vector6<f64>, KinematicsError> {
+    let einv = euler_rate_map_inv(pose[4], pose[5])?;
+    let nd = einv * Vector3::new(twist[3], twist[4], twist[5]);
+    Ok(Vector6::new(twist[0], twist[1], twist[2], nd.x, nd.y, nd.z))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wrap_angle_range() {
+        use std::f64::consts::PI;
+        assert_eq!(wrap_angle(PI), PI);
+        assert!((wrap_angle(-PI) - PI).abs() < 1e-15);
+        assert!((wrap_angle(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-12);
+        assert!((wrap_angle(0.1) - 0.1).abs() < 1e-15);
+    }
+
+    #[test]
+    fn inverse_is_inverse() {
+        let e = euler_rate_map(0.3, -1.1);
+        let ei = euler_rate_map_inv(0.3, -1.1).unwrap();
+        assert!((e * ei - Matrix3::identity()).norm() < 1e-12);
+        assert!(matches!(
+            euler_rate_map_inv(std::f64::consts::FRAC_PI_2, 0.0),
+            Err(KinematicsError::GimbalLock { .. })
+        ));
+    }
+}

@@ -1,0 +1,286 @@
+//! The simulated plant: the true robot's rigid-body dynamics in regular-form coordinates
+//! z = (z1, z2) = ([p; ν], [ṗ; ν̇]), integrated with fixed-step RK4 under tensions held over
+//! each step (zero-order hold), plus seeded Gaussian measurement noise.
+//!
+//! The plant FMU wraps exactly this type, so the native loop and an FMI master that
+//! drives the FMUs compute the same numbers.
+
+use nalgebra::Vector6;
+use rand::SeedableRng;
+use rand_distr::{Distribution, StandardNormal};
+use rand_xoshiro::Xoshiro256PlusPlus;
+use serde::{Deserialize, Serialize};
+
+use crate::control::Measurement;
+use crate::dynamics::{rates_derivative, DynamicsError, Inertial};
+use crate::kinematics::{twist_from_rates, CableState};
+use crate::robot::Robot;
+
+/// Seeded Gaussian measurement noise: each sample draws 12 standard normals, in the order
+/// pose[1..6], pose_dot[1..6], whatever the standard deviations (so a zero deviation does not
+/// shift the other channels' sequence).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Noise {
+    rng: Xoshiro256PlusPlus,
+    /// Standard deviation on each pose component [m, rad].
+    pub pose_std: [f64; 6],
+    /// Standard deviation on each rate component [m/s, rad/s].
+    pub rates_std: [f64; 6],
+}
+
+impl Noise {
+    /// Noise with the given seed and standard deviations.
+    pub fn new(seed: u64, pose_std: [f64; 6], rates_std: [f64; 6]) -> Self {
+        Self {
+            rng: Xoshiro256PlusPlus::seed_from_u64(seed),
+            pose_std,
+            rates_std,
+        }
+    }
+
+    /// No noise.
+    pub fn none() -> Self {
+        Self::new(0, [0.0; 6], [0.0; 6])
+    }
+
+    /// Draw one sample: (pose noise, rate noise).
+    pub fn draw(&mut self) -> (Vector6<f64>, Vector6<f64>) {
+        let mut a = Vector6::zeros();
+        let mut b = Vector6::zeros();
+        for j in 0..6 {
+            let n: f64 = StandardNormal.sample(&mut self.rng);
+            a[j] = self.pose_std[j] * n;
+        }
+        for j in 0..6 {
+            let n: f64 = StandardNormal.sample(&mut self.rng);
+            b[j] = self.rates_std[j] * n;
+        }
+        (a, b)
+    }
+}
+
+/// Errors of the plant.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PlantError {
+    /// The dynamics failed (gimbal lock, degenerate cable).
+    #[error("at t = {time:.6} s: {source}")]
+    Dynamics {
+        /// Simulation time of the failing evaluation [s].
+        time: f64,
+        /// The cause.
+        source: DynamicsError,
+    },
+    /// A bad argument.
+    #[error("{0}")]
+    Argument(String),
+}
+
+/// The plant: true robot, state, held inputs, noise and scratch.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Plant {
+    robot: Robot,
+    inertial: Inertial,
+    time: f64,
+    pose: Vector6<f64>,
+    rates: Vector6<f64>,
+    noise: Noise,
+    measured: Measurement,
+    cables: CableState,
+}
+
+/// Integration substeps for a step `h` with at most `max_step` per substep.
+pub fn substeps(h: f64, max_step: f64) -> usize {
+    ((h / max_step) * (1.0 - 1e-12)).ceil().max(1.0) as usize
+}
+
+impl Plant {
+    /// A plant of `robot` at rest state (`pose`, `rates`) at time `t0`; draws the noise of
+    /// the first sample.
+    pub fn new(
+        robot: &Robot,
+        t0: f64,
+        pose: Vector6<f64>,
+        rates: Vector6<f64>,
+        noise: Noise,
+    ) -> Result<Self, PlantError> {
+        let mut p = Self {
+            robot: robot.clone(),
+            inertial: Inertial::of(robot),
+            time: t0,
+            pose,
+            rates,
+            noise,
+            measured: Measurement::default(),
+            cables: CableState::new(robot),
+        };
+        p.cables
+            .update(robot, &pose)
+            .map_err(|e| PlantError::Dynamics {
+                time: t0,
+                source: e.into(),
+            })?;
+        crate::kinematics::check_pitch(pose[4]).map_err(|e| PlantError::Dynamics {
+            time: t0,
+            source: e.into(),
+        })?;
+        p.sample();
+        Ok(p)
+    }
+
+    /// The true robot.
+    pub fn robot(&self) -> &Robot {
+        &self.robot
+    }
+    /// Current time [s].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    /// True pose z1.
+    pub fn pose(&self) -> &Vector6<f64> {
+        &self.pose
+    }
+    /// True rates z2.
+    pub fn rates(&self) -> &Vector6<f64> {
+        &self.rates
+    }
+    /// World angular velocity ω = E(ν) ν̇.
+    pub fn omega(&self) -> nalgebra::Vector3<f64> {
+        let t = twist_from_rates(&self.pose, &self.rates);
+        nalgebra::Vector3::new(t[3], t[4], t[5])
+    }
+    /// The measurement of the current sample (true state plus this sample's noise).
+    pub fn measurement(&self) -> &Measurement {
+        &self.measured
+    }
+    /// Cable kinematics at the current pose.
+    pub fn cables(&self) -> &CableState {
+        &self.cables
+    }
+    /// Cable speeds ρ̇ at the current state.
+    pub fn cable_speeds(&self, out: &mut [f64]) {
+        let twist = twist_from_rates(&self.pose, &self.rates);
+        self.cables.speeds(&twist, out);
+    }
+
+    /// Replace the true inertial parameters (e.g. a payload picked up), keeping the state.
+    pub fn set_inertial(&mut self, inertial: Inertial) {
+        self.inertial = inertial;
+    }
+
+    /// The true inertial parameters in use.
+    pub fn inertial(&self) -> &Inertial {
+        &self.inertial
+    }
+
+    /// Set the state (ME), without drawing noise.
+    pub fn set_state(&mut self, time: f64, pose: Vector6<f64>, rates: Vector6<f64>) {
+        self.time = time;
+        self.pose = pose;
+        self.rates = rates;
+    }
+
+    /// Draw the noise of a new sample at the current state.
+    pub fn sample(&mut self) {
+        let (np, nr) = self.noise.draw();
+        self.measured = Measurement {
+            pose: self.pose + np,
+            rates: self.rates + nr,
+        };
+    }
+
+    /// The derivative (ż1, ż2) = (z2, f(z, t_cables, ζ)) at `pose`, `rates`; uses and
+    /// refreshes the cable scratch.
+    pub fn derivative(
+        &mut self,
+        time: f64,
+        pose: &Vector6<f64>,
+        rates: &Vector6<f64>,
+        tension: &[f64],
+        external: &Vector6<f64>,
+    ) -> Result<Vector6<f64>, PlantError> {
+        let err = |e: DynamicsError| PlantError::Dynamics { time, source: e };
+        self.cables
+            .update(&self.robot, pose)
+            .map_err(|e| err(e.into()))?;
+        let u = self.cables.wrench(tension) + external;
+        rates_derivative(&self.inertial, pose, rates, &u).map_err(err)
+    }
+
+    /// Advance by `h` with RK4 substeps of at most `max_step`, tensions held, the external
+    /// wrench given as a function of time (evaluated at the RK4 stage times). On error the
+    /// state is unchanged. Draws the noise of the new sample on success.
+    pub fn step(
+        &mut self,
+        h: f64,
+        max_step: f64,
+        tension: &[f64],
+        external: &dyn Fn(f64) -> Vector6<f64>,
+    ) -> Result<(), PlantError> {
+        if !(h.is_finite() && h > 0.0 && max_step.is_finite() && max_step > 0.0) {
+            return Err(PlantError::Argument(format!(
+                "step {h} s and max_step {max_step} s must be finite and > 0"
+            )));
+        }
+        if tension.len() != self.robot.cables() {
+            return Err(PlantError::Argument(format!(
+                "{} tensions for {} cables",
+                tension.len(),
+                self.robot.cables()
+            )));
+        }
+        let result = self.integrate(h, max_step, tension, external);
+        let (p, v) = match result {
+            Ok(pv) => pv,
+            Err(e) => {
+                // Restore the cable scratch to the (unchanged) state.
+                let pose = self.pose;
+                let _ = self.cables.update(&self.robot, &pose);
+                return Err(e);
+            }
+        };
+        self.pose = p;
+        self.rates = v;
+        self.time += h;
+        self.sample();
+        Ok(())
+    }
+
+    fn integrate(
+        &mut self,
+        h: f64,
+        max_step: f64,
+        tension: &[f64],
+        external: &dyn Fn(f64) -> Vector6<f64>,
+    ) -> Result<(Vector6<f64>, Vector6<f64>), PlantError> {
+        let n = substeps(h, max_step);
+        let dt = h / n as f64;
+        let t0 = self.time;
+        let (mut p, mut v) = (self.pose, self.rates);
+        for k in 0..n {
+            let t = t0 + k as f64 * dt;
+            let a1 = self.derivative(t, &p, &v, tension, &external(t))?;
+            let (p2, v2) = (p + v * (0.5 * dt), v + a1 * (0.5 * dt));
+            let zm = external(t + 0.5 * dt);
+            let a2 = self.derivative(t + 0.5 * dt, &p2, &v2, tension, &zm)?;
+            let (p3, v3) = (p + v2 * (0.5 * dt), v + a2 * (0.5 * dt));
+            let a3 = self.derivative(t + 0.5 * dt, &p3, &v3, tension, &zm)?;
+            let (p4, v4) = (p + v3 * dt, v + a3 * dt);
+            let a4 = self.derivative(t + dt, &p4, &v4, tension, &external(t + dt))?;
+            p += (v + (v2 + v3) * 2.0 + v4) * (dt / 6.0);
+            v += (a1 + (a2 + a3) * 2.0 + a4) * (dt / 6.0);
+        }
+        if let Some(x) = p.iter().chain(v.iter()).find(|x| !x.is_finite()) {
+            return Err(PlantError::Argument(format!(
+                "the state became non-finite ({x}) at t = {:.6} s",
+                t0 + h
+            )));
+        }
+        self.cables
+            .update(&self.robot, &p)
+            .map_err(|e| PlantError::Dynamics {
+                time: t0 + h,
+                source: e.into(),
+            })?;
+        Ok((p, v))
+    }
+}

@@ -1,0 +1,474 @@
+//! Robot description: the immutable parameters of a cable robot (geometry, inertial
+//! parameters, gravity, tension limits), read from a TOML file and validated.
+//!
+//! A description file looks like `robots/paper.toml`:
+//!
+//! ```toml
+//! name = "paper"
+//! gravity = 9.81                       # m/s^2, acting along -z
+//!
+//! [platform]
+//! mass = 40.0                          # kg
+//! com = [0.0, 0.0, 0.0]                # m, centre of mass in the platform frame
+//! inertia = [40.0, 40.0, 40.0, 0.0, 0.0, 0.0]  # kg m^2 about the CoM: Ixx Iyy Izz Ixy Ixz Iyz
+//!
+//! [tension]
+//! min = 10.0                           # N
+//! max = 10000.0                        # N
+//!
+//! [[cable]]
+//! world_anchor = [5.0, 5.0, 10.0]      # m, world frame
+//! platform_anchor = [-0.5, 0.4, 0.0]   # m, platform frame
+//! ```
+//!
+//! Every problem of a file is reported at once, each naming the file and the key.
+
+use std::fmt;
+use std::path::Path;
+
+use nalgebra::{Matrix3, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// Minimum number of cables: a 6-DoF platform needs at least 6.
+pub const MIN_CABLES: usize = 6;
+
+/// One problem found in a description: the key it concerns and what is wrong.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Problem {
+    /// Dotted key path, e.g. `platform.mass` or `cable[3].world_anchor`.
+    pub key: String,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl fmt::Display for Problem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.key, self.message)
+    }
+}
+
+/// Error of loading or validating a description file.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct DescriptionError {
+    /// File the problems were found in (or a label such as `<parameters>`).
+    pub source: String,
+    /// Every problem found.
+    pub problems: Vec<Problem>,
+}
+
+impl fmt::Display for DescriptionError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.problems.len() == 1 {
+            write!(f, "{}: {}", self.source, self.problems[0])
+        } else {
+            writeln!(f, "{}: {} problems:", self.source, self.problems.len())?;
+            for (i, p) in self.problems.iter().enumerate() {
+                if i > 0 {
+                    writeln!(f)?;
+                }
+                write!(f, "  - {p}")?;
+            }
+            Ok(())
+        }
+    }
+}
+
+impl std::error::Error for DescriptionError {}
+
+impl DescriptionError {
+    /// A single-problem error.
+    pub fn single(source: &str, key: &str, message: impl Into<String>) -> Self {
+        Self {
+            source: source.to_string(),
+            problems: vec![Problem {
+                key: key.to_string(),
+                message: message.into(),
+            }],
+        }
+    }
+}
+
+/// A validated cable robot: immutable parameters, no scratch data.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Robot {
+    /// Name of the robot (free text).
+    pub name: String,
+    /// Cable exit points a_i in the world frame [m].
+    pub world_anchors: Vec<Vector3<f64>>,
+    /// Cable attachment points b_i in the platform frame [m].
+    pub platform_anchors: Vec<Vector3<f64>>,
+    /// Platform mass m [kg].
+    pub mass: f64,
+    /// Centre of mass c_E in the platform frame [m].
+    pub com: Vector3<f64>,
+    /// Inertia about the centre of mass, platform frame [kg m^2] (symmetric positive definite).
+    pub inertia: Matrix3<f64>,
+    /// Gravity g0 [m/s^2], acting along -z of the world frame.
+    pub gravity: f64,
+    /// Lowest admissible cable tension [N].
+    pub tension_min: f64,
+    /// Highest admissible cable tension [N].
+    pub tension_max: f64,
+}
+
+/// The raw, unvalidated numbers of a robot, as a file or a set of FMU parameters gives them.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct RobotParams {
+    /// Name.
+    pub name: String,
+    /// World anchors, one `[x, y, z]` per cable.
+    pub world_anchors: Vec<Vec<f64>>,
+    /// Platform anchors, one `[x, y, z]` per cable.
+    pub platform_anchors: Vec<Vec<f64>>,
+    /// Mass [kg].
+    pub mass: f64,
+    /// Centre of mass `[x, y, z]` in the platform frame [m].
+    pub com: Vec<f64>,
+    /// Inertia about the CoM `[Ixx, Iyy, Izz, Ixy, Ixz, Iyz]` [kg m^2].
+    pub inertia: Vec<f64>,
+    /// Gravity [m/s^2].
+    pub gravity: f64,
+    /// Minimum tension [N].
+    pub tension_min: f64,
+    /// Maximum tension [N].
+    pub tension_max: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileRobot {
+    name: Option<String>,
+    #[allow(dead_code)]
+    description: Option<String>,
+    gravity: Option<f64>,
+    platform: FilePlatform,
+    tension: FileTension,
+    cable: Vec<FileCable>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FilePlatform {
+    mass: f64,
+    com: Option<Vec<f64>>,
+    inertia: Vec<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileTension {
+    min: f64,
+    max: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileCable {
+    world_anchor: Vec<f64>,
+    platform_anchor: Vec<f64>,
+}
+
+/// Standard gravity used when a file does not give one [m/s^2].
+pub const STANDARD_GRAVITY: f64 = 9.81;
+
+impl Robot {
+    /// Number of cables m.
+    pub fn cables(&self) -> usize {
+        self.world_anchors.len()
+    }
+
+    /// Mid-range tension t_m = (t_min + t_max) / 2 [N].
+    pub fn tension_mid(&self) -> f64 {
+        0.5 * (self.tension_min + self.tension_max)
+    }
+
+    /// Inertia as `[Ixx, Iyy, Izz, Ixy, Ixz, Iyz]`.
+    pub fn inertia_vector(&self) -> [f64; 6] {
+        let i = &self.inertia;
+        [
+            i[(0, 0)],
+            i[(1, 1)],
+            i[(2, 2)],
+            i[(0, 1)],
+            i[(0, 2)],
+            i[(1, 2)],
+        ]
+    }
+
+    /// The raw parameters of this robot (inverse of [`Robot::from_params`]).
+    pub fn to_params(&self) -> RobotParams {
+        RobotParams {
+            name: self.name.clone(),
+            world_anchors: self
+                .world_anchors
+                .iter()
+                .map(|a| a.iter().copied().collect())
+                .collect(),
+            platform_anchors: self
+                .platform_anchors
+                .iter()
+                .map(|a| a.iter().copied().collect())
+                .collect(),
+            mass: self.mass,
+            com: self.com.iter().copied().collect(),
+            inertia: self.inertia_vector().to_vec(),
+            gravity: self.gravity,
+            tension_min: self.tension_min,
+            tension_max: self.tension_max,
+        }
+    }
+
+    /// Validate raw parameters; every problem is reported with its key. `source` labels
+    /// the origin (a file path, or `<parameters>`).
+    pub fn from_params(p: &RobotParams, source: &str) -> Result<Robot, DescriptionError> {
+        let mut problems = Vec::new();
+        let mut bad = |key: String, message: String| problems.push(Problem { key, message });
+
+        let finite_vec = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        let m = p.world_anchors.len();
+        if m < MIN_CABLES {
+            bad(
+                "cable".into(),
+                format!(
+                    "a 6-DoF platform needs at least {MIN_CABLES} cables, the description has {m}"
+                ),
+            );
+        }
+        if p.platform_anchors.len() != m {
+            bad(
+                "cable".into(),
+                format!(
+                    "{} world anchors but {} platform anchors",
+                    m,
+                    p.platform_anchors.len()
+                ),
+            );
+        }
+        for (kind, list) in [
+            ("world_anchor", &p.world_anchors),
+            ("platform_anchor", &p.platform_anchors),
+        ] {
+            for (i, a) in list.iter().enumerate() {
+                let key = format!("cable[{}].{kind}", i + 1);
+                if a.len() != 3 {
+                    bad(key, format!("needs 3 numbers [x, y, z], got {}", a.len()));
+                } else if !finite_vec(a) {
+                    bad(key, format!("must be finite, got {a:?}"));
+                }
+            }
+            for i in 0..list.len() {
+                for j in (i + 1)..list.len() {
+                    let (a, b) = (&list[i], &list[j]);
+                    if a.len() == 3
+                        && b.len() == 3
+                        && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9)
+                    {
+                        bad(
+                            format!("cable[{}].{kind}", j + 1),
+                            format!("coincides with cable[{}].{kind} at {a:?}", i + 1),
+                        );
+                    }
+                }
+            }
+        }
+        if !(p.mass.is_finite() && p.mass > 0.0) {
+            bad(
+                "platform.mass".into(),
+                format!("must be > 0 kg, got {}", p.mass),
+            );
+        }
+        if p.com.len() != 3 {
+            bad(
+                "platform.com".into(),
+                format!("needs 3 numbers [x, y, z], got {}", p.com.len()),
+            );
+        } else if !finite_vec(&p.com) {
+            bad(
+                "platform.com".into(),
+                format!("must be finite, got {:?}", p.com),
+            );
+        }
+        let mut inertia = Matrix3::zeros();
+        if p.inertia.len() != 6 {
+            bad(
+                "platform.inertia".into(),
+                format!(
+                    "needs 6 numbers [Ixx, Iyy, Izz, Ixy, Ixz, Iyz], got {}",
+                    p.inertia.len()
+                ),
+            );
+        } else if !finite_vec(&p.inertia) {
+            bad(
+                "platform.inertia".into(),
+                format!("must be finite, got {:?}", p.inertia),
+            );
+        } else {
+            let v = &p.inertia;
+            inertia = Matrix3::new(v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2]);
+            let eig = inertia.symmetric_eigenvalues();
+            let min_eig = eig.min();
+            if min_eig <= 0.0 {
+                bad(
+                    "platform.inertia".into(),
+                    format!(
+                        "must be symmetric positive definite; smallest eigenvalue is {min_eig:.6e}"
+                    ),
+                );
+            } else {
+                // Triangle inequality of principal moments (physical realisability).
+                let (a, b, c) = (eig[0], eig[1], eig[2]);
+                let tol = 1e-9 * (a + b + c);
+                if a + b < c - tol || a + c < b - tol || b + c < a - tol {
+                    bad(
+                        "platform.inertia".into(),
+                        format!(
+                            "principal moments {a:.6}, {b:.6}, {c:.6} violate the triangle inequality: no rigid body has this inertia"
+                        ),
+                    );
+                }
+            }
+        }
+        if !(p.gravity.is_finite() && p.gravity >= 0.0) {
+            bad(
+                "gravity".into(),
+                format!("must be finite and >= 0 m/s^2, got {}", p.gravity),
+            );
+        }
+        if !(p.tension_min.is_finite() && p.tension_min >= 0.0) {
+            bad(
+                "tension.min".into(),
+                format!("must be finite and >= 0 N, got {}", p.tension_min),
+            );
+        }
+        if !p.tension_max.is_finite() {
+            bad(
+                "tension.max".into(),
+                format!("must be finite, got {}", p.tension_max),
+            );
+        } else if p.tension_min.is_finite() && p.tension_min >= p.tension_max {
+            bad(
+                "tension.max".into(),
+                format!(
+                    "must be > tension.min ({} N), got {} N",
+                    p.tension_min, p.tension_max
+                ),
+            );
+        }
+        if !problems.is_empty() {
+            return Err(DescriptionError {
+                source: source.to_string(),
+                problems,
+            });
+        }
+        let v3 = |a: &[f64]| Vector3::new(a[0], a[1], a[2]);
+        Ok(Robot {
+            name: p.name.clone(),
+            world_anchors: p.world_anchors.iter().map(|a| v3(a)).collect(),
+            platform_anchors: p.platform_anchors.iter().map(|a| v3(a)).collect(),
+            mass: p.mass,
+            com: v3(&p.com),
+            inertia,
+            gravity: p.gravity,
+            tension_min: p.tension_min,
+            tension_max: p.tension_max,
+        })
+    }
+
+    /// Parse a description from TOML text; `source` names it in errors.
+    pub fn from_toml_str(text: &str, source: &str) -> Result<Robot, DescriptionError> {
+        let file: FileRobot = toml::from_str(text).map_err(|e| toml_error(source, &e))?;
+        Self::from_file_struct(file, source)
+    }
+
+    fn from_file_struct(file: FileRobot, source: &str) -> Result<Robot, DescriptionError> {
+        let params = RobotParams {
+            name: file.name.unwrap_or_else(|| "robot".into()),
+            world_anchors: file.cable.iter().map(|c| c.world_anchor.clone()).collect(),
+            platform_anchors: file
+                .cable
+                .iter()
+                .map(|c| c.platform_anchor.clone())
+                .collect(),
+            mass: file.platform.mass,
+            com: file.platform.com.unwrap_or_else(|| vec![0.0; 3]),
+            inertia: file.platform.inertia,
+            gravity: file.gravity.unwrap_or(STANDARD_GRAVITY),
+            tension_min: file.tension.min,
+            tension_max: file.tension.max,
+        };
+        Self::from_params(&params, source)
+    }
+
+    /// Load and validate a description file.
+    pub fn load(path: &Path) -> Result<Robot, DescriptionError> {
+        let source = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            DescriptionError::single(&source, "<file>", format!("cannot read: {e}"))
+        })?;
+        Self::from_toml_str(&text, &source)
+    }
+
+    /// The paper robot (SPEC sec. 1, Table I) with the given inertial parameters:
+    /// mass `m` and inertia `diag(i, i, i)` about a CoM at the origin of the platform frame.
+    pub fn paper(mass: f64, inertia: f64) -> Robot {
+        let a = [
+            [5.0, 5.0, 10.0],
+            [5.0, 5.0, 1.0],
+            [5.0, -5.0, 10.0],
+            [5.0, -5.0, 1.0],
+            [-5.0, 5.0, 10.0],
+            [-5.0, 5.0, 1.0],
+            [-5.0, -5.0, 10.0],
+            [-5.0, -5.0, 1.0],
+        ];
+        let b = [
+            [-0.5, 0.4, 0.0],
+            [0.0, 0.5, -0.4],
+            [-0.5, -0.4, 0.0],
+            [0.0, -0.5, -0.4],
+            [0.0, 0.5, 0.4],
+            [0.5, 0.4, 0.0],
+            [0.0, -0.5, 0.4],
+            [0.5, -0.4, 0.0],
+        ];
+        Robot {
+            name: "paper".into(),
+            world_anchors: a.iter().map(|v| Vector3::from(*v)).collect(),
+            platform_anchors: b.iter().map(|v| Vector3::from(*v)).collect(),
+            mass,
+            com: Vector3::zeros(),
+            inertia: Matrix3::from_diagonal_element(inertia),
+            gravity: STANDARD_GRAVITY,
+            tension_min: 10.0,
+            tension_max: 10_000.0,
+        }
+    }
+}
+
+/// Turn a toml parse error into a [`DescriptionError`] that names the key where possible.
+pub(crate) fn toml_error(source: &str, e: &toml::de::Error) -> DescriptionError {
+    let key = match e.span() {
+        Some(span) => format!("<toml at byte {}>", span.start),
+        None => "<toml>".into(),
+    };
+    // The toml message already says "unknown field `x`" / "missing field `y`" / type errors;
+    // its Display adds line and column, which we keep.
+    DescriptionError::single(
+        source,
+        &key,
+        e.to_string().trim_end().replace('\n', "\n    "),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paper_robot_validates() {
+        let r = Robot::paper(40.0, 40.0);
+        let r2 = Robot::from_params(&r.to_params(), "x").unwrap();
+        assert_eq!(r, r2);
+        assert_eq!(r.cables(), 8);
+    }
+}

@@ -1,0 +1,389 @@
+//! Scenario files: every number of a closed-loop study (robots, reference, disturbance,
+//! noise, timing, controller gains, laws), in TOML. `scenarios/paper.toml` is the paper's.
+//!
+//! Robot files are named by path relative to the scenario file. Unknown keys are errors,
+//! and every error names the file and the key.
+
+use std::path::{Path, PathBuf};
+
+use nalgebra::Vector6;
+use serde::{Deserialize, Serialize};
+
+use crate::control::{Gains, Law};
+use crate::reference::{Axis, Disturbance, Pulse, Trajectory};
+use crate::robot::{DescriptionError, Problem, Robot};
+
+/// How the plant sees the external wrench between control samples.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DisturbanceSampling {
+    /// ζ evaluated at every RK4 stage time (the continuous profile).
+    Stage,
+    /// ζ sampled at each control instant and held over the period, as an FMI master that
+    /// connects the reference FMU's `wrench_ext` to the plant delivers it.
+    Sample,
+}
+
+/// Measurement-noise settings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NoiseSpec {
+    /// Seed of the generator.
+    pub seed: u64,
+    /// Standard deviation of each pose component [m, rad].
+    pub pose_std: [f64; 6],
+    /// Standard deviation of each rate component [m/s, rad/s].
+    pub pose_dot_std: [f64; 6],
+}
+
+/// A payload change of the true plant during the run (pick-and-place).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PayloadSpec {
+    /// Time the payload is attached [s].
+    pub time: f64,
+    /// Payload mass [kg], a point mass added at `position`.
+    pub mass: f64,
+    /// Payload position in the platform frame [m].
+    #[serde(default)]
+    pub position: [f64; 3],
+    /// Payload inertia about its own CoM `[Ixx, Iyy, Izz, Ixy, Ixz, Iyz]` [kg m²].
+    #[serde(default)]
+    pub inertia: [f64; 6],
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileScenario {
+    name: Option<String>,
+    description: Option<String>,
+    duration: f64,
+    sample_period: f64,
+    plant_step: Option<f64>,
+    disturbance_sampling: Option<DisturbanceSampling>,
+    laws: Option<Vec<String>>,
+    robot: FileRobots,
+    reference: FileReference,
+    #[serde(default)]
+    disturbance: Vec<Pulse>,
+    disturbance_scale: Option<f64>,
+    noise: Option<NoiseSpec>,
+    initial: Option<FileInitial>,
+    payload: Option<PayloadSpec>,
+    #[serde(default)]
+    controller: Gains,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileRobots {
+    plant: String,
+    nominal: String,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileReference {
+    scale: Option<f64>,
+    x: Option<Axis>,
+    y: Option<Axis>,
+    z: Option<Axis>,
+    roll: Option<Axis>,
+    pitch: Option<Axis>,
+    yaw: Option<Axis>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileInitial {
+    pose: Option<[f64; 6]>,
+    pose_dot: Option<[f64; 6]>,
+}
+
+/// A validated scenario.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Scenario {
+    /// Name.
+    pub name: String,
+    /// Description.
+    pub description: String,
+    /// File it was read from (if any).
+    pub source: Option<PathBuf>,
+    /// Duration T [s].
+    pub duration: f64,
+    /// Controller sampling period Te [s].
+    pub sample_period: f64,
+    /// Largest RK4 substep of the plant [s].
+    pub plant_step: f64,
+    /// How the plant sees ζ between samples.
+    pub disturbance_sampling: DisturbanceSampling,
+    /// Laws the study compares.
+    pub laws: Vec<Law>,
+    /// The true robot (plant).
+    pub plant: Robot,
+    /// The controller's nominal model.
+    pub nominal: Robot,
+    /// Reference trajectory.
+    pub reference: Trajectory,
+    /// External wrench.
+    pub disturbance: Disturbance,
+    /// Measurement noise (None = noise-free).
+    pub noise: Option<NoiseSpec>,
+    /// Initial pose (None = on the reference).
+    pub initial_pose: Option<Vector6<f64>>,
+    /// Initial rates (None = on the reference).
+    pub initial_rates: Option<Vector6<f64>>,
+    /// Payload change during the run.
+    pub payload: Option<PayloadSpec>,
+    /// Controller gains.
+    pub gains: Gains,
+}
+
+/// Default plant substep [s].
+pub const DEFAULT_PLANT_STEP: f64 = 1e-4;
+
+impl Scenario {
+    /// Load and validate a scenario file (robot files relative to it).
+    pub fn load(path: &Path) -> Result<Scenario, DescriptionError> {
+        let source = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            DescriptionError::single(&source, "<file>", format!("cannot read: {e}"))
+        })?;
+        let dir = path.parent().unwrap_or(Path::new("."));
+        let mut s = Self::from_toml_str(&text, &source, dir)?;
+        s.source = Some(path.to_path_buf());
+        Ok(s)
+    }
+
+    /// Parse scenario text; robot paths are resolved against `dir`.
+    pub fn from_toml_str(
+        text: &str,
+        source: &str,
+        dir: &Path,
+    ) -> Result<Scenario, DescriptionError> {
+        let f: FileScenario =
+            toml::from_str(text).map_err(|e| crate::robot::toml_error(source, &e))?;
+        let mut problems = Vec::new();
+        let mut bad = |key: &str, message: String| {
+            problems.push(Problem {
+                key: key.to_string(),
+                message,
+            })
+        };
+        let positive = |v: f64| v.is_finite() && v > 0.0;
+        if !positive(f.duration) {
+            bad(
+                "duration",
+                format!("must be finite and > 0 s, got {}", f.duration),
+            );
+        }
+        if !positive(f.sample_period) {
+            bad(
+                "sample_period",
+                format!("must be finite and > 0 s, got {}", f.sample_period),
+            );
+        }
+        let plant_step = f.plant_step.unwrap_or(DEFAULT_PLANT_STEP);
+        if !positive(plant_step) {
+            bad(
+                "plant_step",
+                format!("must be finite and > 0 s, got {plant_step}"),
+            );
+        }
+        let mut laws = Vec::new();
+        for (i, l) in f
+            .laws
+            .unwrap_or_else(|| Law::ALL.iter().map(|l| l.id().to_string()).collect())
+            .iter()
+            .enumerate()
+        {
+            match Law::parse(l) {
+                Some(law) => laws.push(law),
+                None => bad(
+                    &format!("laws[{}]", i + 1),
+                    format!("unknown law {l:?}; known: astc_ff, astc, atsmc"),
+                ),
+            }
+        }
+        let mut load_robot = |key: &str, rel: &str| -> Option<Robot> {
+            let p = dir.join(rel);
+            match Robot::load(&p) {
+                Ok(r) => Some(r),
+                Err(e) => {
+                    problems.push(Problem {
+                        key: key.to_string(),
+                        message: format!("robot file {}: {}", p.display(), e),
+                    });
+                    None
+                }
+            }
+        };
+        let plant = load_robot("robot.plant", &f.robot.plant);
+        let nominal = load_robot("robot.nominal", &f.robot.nominal);
+        let mut bad = |key: &str, message: String| {
+            problems.push(Problem {
+                key: key.to_string(),
+                message,
+            })
+        };
+        if let (Some(p), Some(n)) = (&plant, &nominal) {
+            if p.world_anchors != n.world_anchors || p.platform_anchors != n.platform_anchors {
+                bad(
+                    "robot.nominal",
+                    "the nominal model must have the plant's geometry (the kinematics are known exactly; only the dynamic parameters are uncertain)".into(),
+                );
+            }
+        }
+        let r = f.reference;
+        let axes = [r.x, r.y, r.z, r.roll, r.pitch, r.yaw];
+        let names = ["x", "y", "z", "roll", "pitch", "yaw"];
+        for (a, n) in axes.iter().zip(names) {
+            if let Some(a) = a {
+                if !a.offset.is_finite() {
+                    bad(
+                        &format!("reference.{n}.offset"),
+                        format!("must be finite, got {}", a.offset),
+                    );
+                }
+                for (k, t) in a.terms.iter().enumerate() {
+                    if !positive(t.period) {
+                        bad(
+                            &format!("reference.{n}.terms[{}].period", k + 1),
+                            format!("must be finite and > 0 s, got {}", t.period),
+                        );
+                    }
+                    if !t.amplitude.is_finite() || !t.phase.is_finite() {
+                        bad(
+                            &format!("reference.{n}.terms[{}]", k + 1),
+                            "amplitude and phase must be finite".into(),
+                        );
+                    }
+                }
+            }
+        }
+        let scale = r.scale.unwrap_or(1.0);
+        if !scale.is_finite() {
+            bad("reference.scale", format!("must be finite, got {scale}"));
+        }
+        for (i, p) in f.disturbance.iter().enumerate() {
+            let key = format!("disturbance[{}]", i + 1);
+            if !(p.start.is_finite() && p.end.is_finite() && p.end >= p.start) {
+                bad(
+                    &key,
+                    format!("needs finite start <= end, got {} .. {}", p.start, p.end),
+                );
+            }
+            if !(p.edge.is_finite() && p.edge >= 0.0) {
+                bad(
+                    &format!("{key}.edge"),
+                    format!("must be finite and >= 0 s, got {}", p.edge),
+                );
+            }
+            if p.wrench.iter().any(|w| !w.is_finite()) {
+                bad(&format!("{key}.wrench"), "must be finite".into());
+            }
+        }
+        let dscale = f.disturbance_scale.unwrap_or(1.0);
+        if !dscale.is_finite() {
+            bad("disturbance_scale", format!("must be finite, got {dscale}"));
+        }
+        if let Some(n) = &f.noise {
+            for (k, v) in n.pose_std.iter().chain(n.pose_dot_std.iter()).enumerate() {
+                if !(v.is_finite() && *v >= 0.0) {
+                    let key = if k < 6 {
+                        format!("noise.pose_std[{}]", k + 1)
+                    } else {
+                        format!("noise.pose_dot_std[{}]", k - 5)
+                    };
+                    bad(&key, format!("must be finite and >= 0, got {v}"));
+                }
+            }
+        }
+        if let Some(p) = &f.payload {
+            if !(p.mass.is_finite() && p.mass >= 0.0 && p.time.is_finite()) {
+                bad("payload", "needs finite time and mass >= 0".into());
+            }
+        }
+        for (k, m) in f.controller.astc.problems() {
+            bad(&format!("controller.astc.{k}"), m);
+        }
+        for (k, m) in f.controller.atsmc.problems() {
+            bad(&format!("controller.atsmc.{k}"), m);
+        }
+        let init = f.initial.unwrap_or(FileInitial {
+            pose: None,
+            pose_dot: None,
+        });
+        for (k, v) in [
+            ("initial.pose", &init.pose),
+            ("initial.pose_dot", &init.pose_dot),
+        ] {
+            if let Some(v) = v {
+                if v.iter().any(|x| !x.is_finite()) {
+                    bad(k, "must be finite".into());
+                }
+            }
+        }
+        if !problems.is_empty() {
+            return Err(DescriptionError {
+                source: source.to_string(),
+                problems,
+            });
+        }
+        let axes = axes.map(|a| a.unwrap_or_default());
+        Ok(Scenario {
+            name: f.name.unwrap_or_else(|| "scenario".into()),
+            description: f.description.unwrap_or_default(),
+            source: None,
+            duration: f.duration,
+            sample_period: f.sample_period,
+            plant_step,
+            disturbance_sampling: f.disturbance_sampling.unwrap_or(DisturbanceSampling::Stage),
+            laws,
+            plant: plant.expect("checked"),
+            nominal: nominal.expect("checked"),
+            reference: Trajectory { axes, scale },
+            disturbance: Disturbance {
+                pulses: f.disturbance,
+                scale: dscale,
+            },
+            noise: f.noise,
+            initial_pose: init.pose.map(Vector6::from),
+            initial_rates: init.pose_dot.map(Vector6::from),
+            payload: f.payload,
+            gains: f.controller,
+        })
+    }
+
+    /// Number of control samples in the run: round(T / Te).
+    pub fn samples(&self) -> usize {
+        (self.duration / self.sample_period).round() as usize
+    }
+
+    /// The built-in paper scenario (the same numbers as `scenarios/paper.toml`).
+    pub fn paper() -> Scenario {
+        Scenario {
+            name: "paper".into(),
+            description: "Schenk et al. 2015, Sec. IV".into(),
+            source: None,
+            duration: 10.0,
+            sample_period: 1e-3,
+            plant_step: DEFAULT_PLANT_STEP,
+            disturbance_sampling: DisturbanceSampling::Stage,
+            laws: Law::ALL.to_vec(),
+            plant: Robot::paper(40.0, 40.0),
+            nominal: Robot::paper(50.0, 50.0),
+            reference: Trajectory::paper(),
+            disturbance: Disturbance::paper(),
+            noise: Some(NoiseSpec {
+                seed: 1,
+                pose_std: [1e-4; 6],
+                pose_dot_std: [1e-3; 6],
+            }),
+            initial_pose: None,
+            initial_rates: None,
+            payload: None,
+            gains: Gains::default(),
+        }
+    }
+}

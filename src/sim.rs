@@ -1,0 +1,291 @@
+//! The native closed loop: reference → controller (with tension distribution) → plant, at
+//! the sampling period Te, the plant integrated between samples under held tensions.
+//!
+//! Per sample k (t_k = k Te): read the reference at t_k and the plant's measurement of
+//! sample k, compute the command, record, advance the controller's states, integrate the
+//! plant over [t_k, t_k + Te]. The FMUs reproduce exactly this sequence (SPEC sec. 5).
+
+use nalgebra::Vector6;
+use serde::Serialize;
+use thiserror::Error;
+
+use crate::control::{Command, ControlError, Controller, Law, Measurement};
+use crate::dynamics::{inverse, Inertial};
+use crate::kinematics::{wrap_angle, CableState};
+use crate::plant::{Noise, Plant, PlantError};
+use crate::reference::RefPoint;
+use crate::scenario::{DisturbanceSampling, PayloadSpec, Scenario};
+use crate::tension::{TensionSolver, TensionStatus};
+
+/// Errors of a closed-loop run.
+#[derive(Debug, Error)]
+pub enum SimError {
+    /// The controller failed.
+    #[error("controller at t = {time:.4} s: {source}")]
+    Control {
+        /// Time [s].
+        time: f64,
+        /// Cause.
+        source: ControlError,
+    },
+    /// The plant failed.
+    #[error("plant: {0}")]
+    Plant(#[from] PlantError),
+    /// The reference leaves the wrench-feasible workspace.
+    #[error("{0}")]
+    Workspace(WorkspaceViolation),
+}
+
+/// Where a reference leaves the wrench-feasible workspace.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct WorkspaceViolation {
+    /// First time found [s].
+    pub time: f64,
+    /// Reference pose there.
+    pub pose: [f64; 6],
+    /// Wrench the true model needs there [N, N m].
+    pub wrench: [f64; 6],
+    /// How far the nearest feasible tensions miss it.
+    pub wrench_error: f64,
+    /// Number of checked instants that are infeasible.
+    pub infeasible_instants: usize,
+    /// Number of checked instants.
+    pub checked_instants: usize,
+}
+
+impl std::fmt::Display for WorkspaceViolation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let p = &self.pose;
+        write!(
+            f,
+            "the reference leaves the wrench-feasible workspace: at t = {:.3} s (pose x={:.3} y={:.3} z={:.3} m, φ={:.3} θ={:.3} ψ={:.3} rad) no tensions within the limits give the wrench the motion needs (nearest feasible misses it by {:.1}); {} of {} checked instants are infeasible",
+            self.time, p[0], p[1], p[2], p[3], p[4], p[5], self.wrench_error, self.infeasible_instants, self.checked_instants
+        )
+    }
+}
+
+/// Interval of the workspace check along the reference [s].
+pub const WORKSPACE_CHECK_INTERVAL: f64 = 0.01;
+
+/// Check that the exact inverse dynamics of the true model along the reference,
+/// disturbance included, has tensions within the limits (every 10 ms).
+pub fn check_workspace(s: &Scenario) -> Result<(), WorkspaceViolation> {
+    let robot = &s.plant;
+    let inertial = Inertial::of(robot);
+    let mut cables = CableState::new(robot);
+    let mut solver = TensionSolver::new(robot);
+    let mut t_out = vec![0.0; robot.cables()];
+    let n = (s.duration / WORKSPACE_CHECK_INTERVAL).ceil() as usize;
+    let mut first: Option<WorkspaceViolation> = None;
+    let mut count = 0;
+    for k in 0..=n {
+        let t = (k as f64 * WORKSPACE_CHECK_INTERVAL).min(s.duration);
+        let r = s.reference.eval(t);
+        let u = inverse(&inertial, &r.pose, &r.rates, &r.accel) - s.disturbance.eval(t);
+        let feasible = match cables.update(robot, &r.pose) {
+            Ok(()) => {
+                let o = solver.solve(&cables.structure, &u, &mut t_out);
+                (o.status != TensionStatus::Infeasible, o.wrench_error)
+            }
+            Err(_) => (false, f64::INFINITY),
+        };
+        if !feasible.0 {
+            count += 1;
+            if first.is_none() {
+                first = Some(WorkspaceViolation {
+                    time: t,
+                    pose: r.pose.into(),
+                    wrench: u.into(),
+                    wrench_error: feasible.1,
+                    infeasible_instants: 0,
+                    checked_instants: n + 1,
+                });
+            }
+        }
+    }
+    match first {
+        Some(mut v) => {
+            v.infeasible_instants = count;
+            Err(v)
+        }
+        None => Ok(()),
+    }
+}
+
+/// The recorded signals of a run, one entry per control sample (k = 0..=N).
+#[derive(Debug, Clone, Default)]
+pub struct Trace {
+    /// Law.
+    pub law: Option<Law>,
+    /// Sampling period [s].
+    pub sample_period: f64,
+    /// Number of cables.
+    pub cables: usize,
+    /// t_k [s].
+    pub time: Vec<f64>,
+    /// Reference at t_k.
+    pub reference: Vec<RefPoint>,
+    /// True pose z1.
+    pub pose: Vec<Vector6<f64>>,
+    /// True rates z2.
+    pub rates: Vec<Vector6<f64>>,
+    /// Measurement of sample k.
+    pub measured: Vec<Measurement>,
+    /// External wrench ζ(t_k).
+    pub disturbance: Vec<Vector6<f64>>,
+    /// True tracking error z1 − z1d (angles wrapped).
+    pub error: Vec<Vector6<f64>>,
+    /// True rate error z2 − z2d.
+    pub error_rate: Vec<Vector6<f64>>,
+    /// Sliding variable of the controller (from measurements).
+    pub sigma: Vec<Vector6<f64>>,
+    /// Adaptive gain α.
+    pub alpha: Vec<Vector6<f64>>,
+    /// Commanded wrench.
+    pub wrench: Vec<Vector6<f64>>,
+    /// Feedforward / model part.
+    pub wrench_ff: Vec<Vector6<f64>>,
+    /// Sliding-mode / robust part.
+    pub wrench_sm: Vec<Vector6<f64>>,
+    /// Tensions, `cables` per sample, flat.
+    pub tension: Vec<f64>,
+    /// Tension-solver status per sample.
+    pub status: Vec<TensionStatus>,
+}
+
+impl Trace {
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.time.len()
+    }
+    /// Whether empty.
+    pub fn is_empty(&self) -> bool {
+        self.time.is_empty()
+    }
+    /// Tensions of sample k.
+    pub fn tensions(&self, k: usize) -> &[f64] {
+        &self.tension[k * self.cables..(k + 1) * self.cables]
+    }
+
+    fn push(&mut self, t: f64, r: &RefPoint, plant: &Plant, zeta: Vector6<f64>, c: &Command) {
+        self.time.push(t);
+        self.reference.push(*r);
+        self.pose.push(*plant.pose());
+        self.rates.push(*plant.rates());
+        self.measured.push(*plant.measurement());
+        self.disturbance.push(zeta);
+        let mut e = plant.pose() - r.pose;
+        for k in 3..6 {
+            e[k] = wrap_angle(e[k]);
+        }
+        self.error.push(e);
+        self.error_rate.push(plant.rates() - r.rates);
+        self.sigma.push(c.sigma);
+        self.alpha.push(c.alpha);
+        self.wrench.push(c.wrench);
+        self.wrench_ff.push(c.wrench_ff);
+        self.wrench_sm.push(c.wrench_sm);
+        self.tension.extend_from_slice(&c.tension);
+        self.status.push(c.tension_status);
+    }
+}
+
+/// Options of a run.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct RunOptions {
+    /// Override the scenario's disturbance sampling.
+    pub disturbance_sampling: Option<DisturbanceSampling>,
+    /// Skip the workspace check.
+    pub allow_infeasible: bool,
+}
+
+/// Inertial parameters of the plant with a payload attached (point mass plus own inertia).
+pub fn with_payload(base: &Inertial, p: &PayloadSpec) -> Inertial {
+    use nalgebra::{Matrix3, Vector3};
+    let m0 = base.mass;
+    let mp = p.mass;
+    let m = m0 + mp;
+    let r = Vector3::from(p.position);
+    let c = (base.com * m0 + r * mp) / m;
+    let shift =
+        |mass: f64, d: Vector3<f64>| mass * (Matrix3::identity() * d.dot(&d) - d * d.transpose());
+    let i = p.inertia;
+    let ip = Matrix3::new(i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2]);
+    let inertia = base.inertia + shift(m0, base.com - c) + ip + shift(mp, r - c);
+    Inertial {
+        mass: m,
+        com: c,
+        inertia,
+        gravity: base.gravity,
+    }
+}
+
+/// Run the scenario's closed loop with `law`; `progress(k, n)` is called every 100 samples.
+pub fn simulate(
+    s: &Scenario,
+    law: Law,
+    options: RunOptions,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Trace, SimError> {
+    if !options.allow_infeasible {
+        check_workspace(s).map_err(SimError::Workspace)?;
+    }
+    let te = s.sample_period;
+    let n = s.samples();
+    let r0 = s.reference.eval(0.0);
+    let pose0 = s.initial_pose.unwrap_or(r0.pose);
+    let rates0 = s.initial_rates.unwrap_or(r0.rates);
+    let noise = match &s.noise {
+        Some(n) => Noise::new(n.seed, n.pose_std, n.pose_dot_std),
+        None => Noise::none(),
+    };
+    let mut plant = Plant::new(&s.plant, 0.0, pose0, rates0, noise)?;
+    let mut ctrl =
+        Controller::new(law, &s.nominal, &s.gains, te).map_err(|e| SimError::Control {
+            time: 0.0,
+            source: e,
+        })?;
+    let sampling = options
+        .disturbance_sampling
+        .unwrap_or(s.disturbance_sampling);
+    let mut trace = Trace {
+        law: Some(law),
+        sample_period: te,
+        cables: s.plant.cables(),
+        ..Default::default()
+    };
+    let mut payload_done = false;
+    for k in 0..=n {
+        let t = k as f64 * te;
+        if let Some(p) = &s.payload {
+            if !payload_done && t >= p.time {
+                let inertial = with_payload(plant.inertial(), p);
+                plant.set_inertial(inertial);
+                payload_done = true;
+            }
+        }
+        let r = s.reference.eval(t);
+        let meas = *plant.measurement();
+        let zeta = s.disturbance.eval(t);
+        let cmd = ctrl
+            .command(&meas, &r)
+            .map_err(|e| SimError::Control { time: t, source: e })?;
+        trace.push(t, &r, &plant, zeta, cmd);
+        if k == n {
+            break;
+        }
+        ctrl.advance();
+        let tension = &ctrl.last().tension;
+        match sampling {
+            DisturbanceSampling::Stage => {
+                plant.step(te, s.plant_step, tension, &|tt| s.disturbance.eval(tt))?
+            }
+            DisturbanceSampling::Sample => plant.step(te, s.plant_step, tension, &|_| zeta)?,
+        }
+        if k % 100 == 0 {
+            progress(k, n);
+        }
+    }
+    progress(n, n);
+    Ok(trace)
+}
