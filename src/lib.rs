@@ -14,12 +14,15 @@
 
 #![warn(missing_docs)]
 
+pub mod claims;
 pub mod control;
 pub mod dynamics;
 pub mod kinematics;
 pub mod metrics;
 pub mod plant;
+pub mod plot;
 pub mod reference;
+pub mod report;
 pub mod robot;
 pub mod scenario;
 pub mod sim;

@@ -1,21 +1,315 @@
+//! `cdpr`: the command line of the cable-robot library.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+use clap::{Parser, Subcommand, ValueEnum};
+use indicatif::{ProgressBar, ProgressStyle};
+
+use cdpr::claims;
 use cdpr::control::Law;
 use cdpr::metrics::Metrics;
-use cdpr::scenario::Scenario;
-use cdpr::sim::{simulate, RunOptions};
-fn main() {
-    let s = Scenario::load(std::path::Path::new("scenarios/paper.toml")).unwrap_or_else(|e| {
-        eprintln!("{e}");
-        std::process::exit(2)
-    });
-    for law in [Law::AstcFf, Law::Astc, Law::Atsmc] {
-        let t0 = std::time::Instant::now();
-        match simulate(&s, law, RunOptions::default(), &mut |_, _| {}) {
-            Ok(tr) => println!(
-                "{law}: {:.2}s {:?}",
-                t0.elapsed().as_secs_f64(),
-                Metrics::of(&tr)
-            ),
-            Err(e) => println!("{law}: error {e}"),
+use cdpr::report;
+use cdpr::robot::Robot;
+use cdpr::scenario::{DisturbanceSampling, Scenario};
+use cdpr::sim::{check_workspace, simulate, RunOptions, Trace};
+
+#[derive(Parser)]
+#[command(
+    name = "cdpr",
+    version,
+    about = "Robust control of cable-driven parallel robots: simulate ASTC+FF, ASTC and ATSMC, reproduce the paper study, pack the FMUs",
+    long_about = "Robust control of cable-driven parallel robots (Schenk, Bülthoff, Masone, ICSTCC 2015).\n\nEvery number of a study lives in a scenario file (scenarios/*.toml) that names robot description files (robots/*.toml). All units are SI."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum LawArg {
+    /// Adaptive super-twisting + feedforward dynamic inversion (the paper's controller).
+    AstcFf,
+    /// Adaptive super-twisting alone.
+    Astc,
+    /// Adaptive terminal sliding mode (the paper's baseline).
+    Atsmc,
+}
+
+impl From<LawArg> for Law {
+    fn from(l: LawArg) -> Law {
+        match l {
+            LawArg::AstcFf => Law::AstcFf,
+            LawArg::Astc => Law::Astc,
+            LawArg::Atsmc => Law::Atsmc,
+        }
+    }
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum SamplingArg {
+    /// ζ(t) at every RK4 stage (the continuous profile).
+    Stage,
+    /// ζ sampled at the control instants and held (what an FMI master delivers).
+    Sample,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run one closed loop; writes timeseries.csv and metrics.json.
+    Simulate {
+        /// Scenario file (TOML).
+        #[arg(long, default_value = "scenarios/paper.toml")]
+        scenario: PathBuf,
+        /// Control law.
+        #[arg(long, value_enum, default_value = "astc-ff")]
+        law: LawArg,
+        /// Output folder (created).
+        #[arg(long, default_value = "out/simulate")]
+        out: PathBuf,
+        /// Override how the plant sees the external wrench between samples.
+        #[arg(long, value_enum)]
+        disturbance_sampling: Option<SamplingArg>,
+        /// Run even if the reference leaves the wrench-feasible workspace.
+        #[arg(long)]
+        allow_infeasible: bool,
+    },
+    /// Reproduce the paper study: every law of the scenario; writes summary.json,
+    /// summary.md, per-law timeseries and metrics, and the figures (PNG).
+    Paper {
+        /// Scenario file (TOML).
+        #[arg(long, default_value = "scenarios/paper.toml")]
+        scenario: PathBuf,
+        /// Output folder (created).
+        #[arg(long, default_value = "out/paper")]
+        out: PathBuf,
+        /// Skip the figures.
+        #[arg(long)]
+        no_figures: bool,
+        /// Skip the per-law timeseries.csv files.
+        #[arg(long)]
+        no_timeseries: bool,
+    },
+    /// Validate a robot or scenario file and, for a scenario, check that its reference
+    /// stays in the wrench-feasible workspace.
+    Check {
+        /// Robot (robots/*.toml) or scenario (scenarios/*.toml) file.
+        file: PathBuf,
+    },
+    /// Build the FMU shared libraries (release) and pack fmu/*.fmu and the SSP.
+    Pack {
+        /// Output folder.
+        #[arg(long, default_value = "fmu")]
+        out: PathBuf,
+    },
+}
+
+/// A progress bar that appears only once a run has taken longer than a second.
+struct Progress {
+    start: Instant,
+    bar: Option<ProgressBar>,
+    label: String,
+}
+
+impl Progress {
+    fn new(label: &str) -> Self {
+        Self {
+            start: Instant::now(),
+            bar: None,
+            label: label.to_string(),
+        }
+    }
+    fn update(&mut self, k: usize, n: usize) {
+        if self.bar.is_none() && self.start.elapsed().as_secs_f64() > 1.0 && k < n {
+            let bar = ProgressBar::new(n as u64);
+            bar.set_style(
+                ProgressStyle::with_template("{msg:>10} [{bar:40}] {pos}/{len} samples, eta {eta}")
+                    .expect("template")
+                    .progress_chars("=> "),
+            );
+            bar.set_message(self.label.clone());
+            self.bar = Some(bar);
+        }
+        if let Some(b) = &self.bar {
+            b.set_position(k as u64);
+        }
+    }
+    fn finish(self) {
+        if let Some(b) = self.bar {
+            b.finish_and_clear();
+        }
+    }
+}
+
+fn run(s: &Scenario, law: Law, options: RunOptions) -> Result<(Trace, f64), String> {
+    let mut p = Progress::new(law.id());
+    let t0 = Instant::now();
+    let r = simulate(s, law, options, &mut |k, n| p.update(k, n));
+    p.finish();
+    let trace = r.map_err(|e| format!("{}: {law}: {e}", s.name))?;
+    Ok((trace, t0.elapsed().as_secs_f64()))
+}
+
+fn mkdir(dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: cannot create: {e}", dir.display()))
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match execute(cli.command) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn execute(cmd: Command) -> Result<(), String> {
+    match cmd {
+        Command::Simulate {
+            scenario,
+            law,
+            out,
+            disturbance_sampling,
+            allow_infeasible,
+        } => {
+            let s = Scenario::load(&scenario).map_err(|e| e.to_string())?;
+            let law: Law = law.into();
+            let options = RunOptions {
+                disturbance_sampling: disturbance_sampling.map(|d| match d {
+                    SamplingArg::Stage => DisturbanceSampling::Stage,
+                    SamplingArg::Sample => DisturbanceSampling::Sample,
+                }),
+                allow_infeasible,
+            };
+            let (trace, wall) = run(&s, law, options)?;
+            let m = Metrics::of(&trace);
+            mkdir(&out)?;
+            report::write_timeseries(&trace, &out.join("timeseries.csv"))
+                .map_err(|e| e.to_string())?;
+            report::write_json(
+                &report::RunReport {
+                    scenario: &s.name,
+                    law: law.id(),
+                    samples: trace.len(),
+                    sample_period: s.sample_period,
+                    metrics: m,
+                },
+                &out.join("metrics.json"),
+            )
+            .map_err(|e| e.to_string())?;
+            let mut table = BTreeMap::new();
+            table.insert(law, m);
+            println!("{}", report::metrics_table(&table));
+            println!(
+                "{} samples simulated in {wall:.3} s ({:.2} µs per control step incl. plant); wrote {}/timeseries.csv and metrics.json",
+                trace.len(),
+                wall * 1e6 / trace.len() as f64,
+                out.display()
+            );
+            Ok(())
+        }
+        Command::Paper {
+            scenario,
+            out,
+            no_figures,
+            no_timeseries,
+        } => {
+            let s = Scenario::load(&scenario).map_err(|e| e.to_string())?;
+            mkdir(&out)?;
+            let mut metrics = BTreeMap::new();
+            let mut traces = BTreeMap::new();
+            for &law in &s.laws {
+                let (trace, wall) = run(&s, law, RunOptions::default())?;
+                let m = Metrics::of(&trace);
+                eprintln!("{:>8}: {} samples in {wall:.2} s", law.label(), trace.len());
+                let dir = out.join(law.id());
+                mkdir(&dir)?;
+                if !no_timeseries {
+                    report::write_timeseries(&trace, &dir.join("timeseries.csv"))
+                        .map_err(|e| e.to_string())?;
+                }
+                report::write_json(
+                    &report::RunReport {
+                        scenario: &s.name,
+                        law: law.id(),
+                        samples: trace.len(),
+                        sample_period: s.sample_period,
+                        metrics: m,
+                    },
+                    &dir.join("metrics.json"),
+                )
+                .map_err(|e| e.to_string())?;
+                metrics.insert(law, m);
+                traces.insert(law, trace);
+            }
+            let claims = claims::decide(&s, &metrics, &traces);
+            let summary = report::Summary {
+                scenario: s.name.clone(),
+                laws: metrics
+                    .iter()
+                    .map(|(l, m)| (l.id().to_string(), *m))
+                    .collect(),
+                claims: claims.clone(),
+            };
+            report::write_json(&summary, &out.join("summary.json")).map_err(|e| e.to_string())?;
+            let md = report::summary_markdown(&s, &metrics, &claims);
+            std::fs::write(out.join("summary.md"), &md)
+                .map_err(|e| format!("{}: {e}", out.join("summary.md").display()))?;
+            if !no_figures {
+                let files = report::paper_figures(&s, &traces, &out).map_err(|e| e.to_string())?;
+                eprintln!("figures: {}", files.join(", "));
+            }
+            println!("{md}");
+            println!("wrote {}/summary.json, summary.md", out.display());
+            Ok(())
+        }
+        Command::Check { file } => {
+            let text = std::fs::read_to_string(&file)
+                .map_err(|e| format!("{}: cannot read: {e}", file.display()))?;
+            let is_robot = text
+                .lines()
+                .any(|l| l.trim_start().starts_with("[[cable]]"));
+            if is_robot {
+                let r = Robot::load(&file).map_err(|e| e.to_string())?;
+                println!(
+                    "{}: robot {:?}, {} cables, mass {} kg, tensions [{}, {}] N: ok",
+                    file.display(),
+                    r.name,
+                    r.cables(),
+                    r.mass,
+                    r.tension_min,
+                    r.tension_max
+                );
+            } else {
+                let s = Scenario::load(&file).map_err(|e| e.to_string())?;
+                check_workspace(&s).map_err(|v| format!("{}: {v}", file.display()))?;
+                println!(
+                    "{}: scenario {:?}, {} s at Te = {} s, laws {:?}: ok, the reference stays in the wrench-feasible workspace",
+                    file.display(),
+                    s.name,
+                    s.duration,
+                    s.sample_period,
+                    s.laws.iter().map(|l| l.id()).collect::<Vec<_>>()
+                );
+            }
+            Ok(())
+        }
+        Command::Pack { out } => {
+            let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+            let status = std::process::Command::new("bash")
+                .arg(root.join("scripts/pack"))
+                .arg(&out)
+                .status()
+                .map_err(|e| format!("cannot run scripts/pack: {e}"))?;
+            if status.success() {
+                Ok(())
+            } else {
+                Err(format!("scripts/pack failed ({status})"))
+            }
         }
     }
 }

@@ -26,7 +26,7 @@ use astc::{AstcGains, AstcState};
 use atsmc::{AtsmcGains, AtsmcState};
 
 /// The control law.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Law {
     /// Adaptive super-twisting plus feedforward dynamic inversion (the paper's controller).

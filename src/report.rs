@@ -1,0 +1,439 @@
+//! Outputs of runs and studies: `timeseries.csv`, `metrics.json`, `summary.json`,
+//! `summary.md` and the paper's figures.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::io::Write;
+use std::path::Path;
+
+use serde::Serialize;
+
+use crate::claims::{sigma_dot, Claim};
+use crate::control::Law;
+use crate::metrics::Metrics;
+use crate::plot::{figure, Panel, PlotError, Series};
+use crate::scenario::Scenario;
+use crate::sim::Trace;
+
+/// Errors of writing outputs.
+#[derive(Debug, thiserror::Error)]
+pub enum ReportError {
+    /// File system error.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// A figure failed.
+    #[error(transparent)]
+    Plot(#[from] PlotError),
+}
+
+fn io(path: &Path) -> impl FnOnce(std::io::Error) -> ReportError + '_ {
+    move |source| ReportError::Io {
+        path: path.display().to_string(),
+        source,
+    }
+}
+
+const AX: [&str; 6] = ["x", "y", "z", "phi", "theta", "psi"];
+
+/// Write the trace as CSV: one row per control sample.
+pub fn write_timeseries(trace: &Trace, path: &Path) -> Result<(), ReportError> {
+    let f = std::fs::File::create(path).map_err(io(path))?;
+    let mut w = std::io::BufWriter::new(f);
+    let mut header = vec!["time".to_string()];
+    for group in [
+        "ref",
+        "ref_dot",
+        "ref_ddot",
+        "pose",
+        "pose_dot",
+        "pose_meas",
+        "pose_dot_meas",
+        "e",
+        "edot",
+        "sigma",
+        "alpha",
+        "wrench",
+        "wrench_ff",
+        "wrench_sm",
+        "wrench_ext",
+    ] {
+        for a in AX {
+            header.push(format!("{group}_{a}"));
+        }
+    }
+    for i in 1..=trace.cables {
+        header.push(format!("tension_{i}"));
+    }
+    header.push("tension_status".into());
+    writeln!(w, "{}", header.join(",")).map_err(io(path))?;
+    let mut line = String::with_capacity(4096);
+    for k in 0..trace.len() {
+        line.clear();
+        let _ = write!(line, "{}", trace.time[k]);
+        let r = &trace.reference[k];
+        for v in [
+            &r.pose,
+            &r.rates,
+            &r.accel,
+            &trace.pose[k],
+            &trace.rates[k],
+            &trace.measured[k].pose,
+            &trace.measured[k].rates,
+            &trace.error[k],
+            &trace.error_rate[k],
+            &trace.sigma[k],
+            &trace.alpha[k],
+            &trace.wrench[k],
+            &trace.wrench_ff[k],
+            &trace.wrench_sm[k],
+            &trace.disturbance[k],
+        ] {
+            for x in v.iter() {
+                let _ = write!(line, ",{x}");
+            }
+        }
+        for x in trace.tensions(k) {
+            let _ = write!(line, ",{x}");
+        }
+        let _ = write!(line, ",{}", trace.status[k].code());
+        writeln!(w, "{line}").map_err(io(path))?;
+    }
+    w.flush().map_err(io(path))
+}
+
+/// Write any serializable value as pretty JSON.
+pub fn write_json<T: Serialize>(value: &T, path: &Path) -> Result<(), ReportError> {
+    let text = serde_json::to_string_pretty(value).expect("serializable");
+    std::fs::write(path, text + "\n").map_err(io(path))
+}
+
+/// `metrics.json` of a single run.
+#[derive(Debug, Serialize)]
+pub struct RunReport<'a> {
+    /// Scenario name.
+    pub scenario: &'a str,
+    /// Law id.
+    pub law: &'a str,
+    /// Control samples.
+    pub samples: usize,
+    /// Sampling period [s].
+    pub sample_period: f64,
+    /// The metrics.
+    pub metrics: Metrics,
+}
+
+/// `summary.json` of the paper study.
+#[derive(Debug, Serialize)]
+pub struct Summary {
+    /// Scenario name.
+    pub scenario: String,
+    /// Metrics per law id.
+    pub laws: BTreeMap<String, Metrics>,
+    /// The five claims.
+    pub claims: Vec<Claim>,
+}
+
+/// The metrics table in markdown.
+pub fn metrics_table(metrics: &BTreeMap<Law, Metrics>) -> String {
+    let mut s = String::new();
+    s.push_str("| metric | unit |");
+    for l in metrics.keys() {
+        let _ = write!(s, " {} |", l.label());
+    }
+    s.push_str("\n|---|---|");
+    for _ in metrics {
+        s.push_str("---:|");
+    }
+    s.push('\n');
+    type Get = fn(&Metrics) -> String;
+    let rows: [(&str, &str, Get); 11] = [
+        ("RMS \\|e_pos\\|", "mm", |m| {
+            format!("{:.3}", m.rms_e_pos * 1e3)
+        }),
+        ("max \\|e_pos\\|", "mm", |m| {
+            format!("{:.3}", m.max_e_pos * 1e3)
+        }),
+        ("RMS \\|e_rot\\|", "mrad", |m| {
+            format!("{:.3}", m.rms_e_rot * 1e3)
+        }),
+        ("max \\|e_rot\\|", "mrad", |m| {
+            format!("{:.3}", m.max_e_rot * 1e3)
+        }),
+        ("RMS \\|ė_pos\\|", "mm/s", |m| {
+            format!("{:.2}", m.rms_edot_pos * 1e3)
+        }),
+        ("RMS \\|ė_rot\\|", "mrad/s", |m| {
+            format!("{:.2}", m.rms_edot_rot * 1e3)
+        }),
+        ("tension chattering", "N/s", |m| {
+            format!("{:.0}", m.chattering)
+        }),
+        ("min tension", "N", |m| format!("{:.1}", m.tension_min)),
+        ("max tension", "N", |m| format!("{:.1}", m.tension_max)),
+        ("solver fallbacks", "steps", |m| {
+            m.solver_fallbacks.to_string()
+        }),
+        ("infeasible steps", "steps", |m| {
+            m.infeasible_steps.to_string()
+        }),
+    ];
+    for (name, unit, get) in rows {
+        let _ = write!(s, "| {name} | {unit} |");
+        for m in metrics.values() {
+            let _ = write!(s, " {} |", get(m));
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// `summary.md` of the paper study.
+pub fn summary_markdown(
+    scenario: &Scenario,
+    metrics: &BTreeMap<Law, Metrics>,
+    claims: &[Claim],
+) -> String {
+    let mut s = format!(
+        "# Study `{}`\n\n{}\n\nDuration {} s, Te = {} s, plant RK4 substep {} s, {} cables.\n\n## Metrics\n\n",
+        scenario.name,
+        scenario.description,
+        scenario.duration,
+        scenario.sample_period,
+        scenario.plant_step,
+        scenario.plant.cables()
+    );
+    s.push_str(&metrics_table(metrics));
+    s.push_str("\n## The paper's claims\n\n| # | claim | holds | evidence |\n|---|---|---|---|\n");
+    for c in claims {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} |",
+            c.id,
+            c.statement,
+            if c.holds { "yes" } else { "**no**" },
+            c.evidence.replace('|', "\\|")
+        );
+    }
+    s
+}
+
+fn series6(
+    trace: &Trace,
+    get: &dyn Fn(usize) -> nalgebra::Vector6<f64>,
+    names: &[&str; 6],
+) -> Vec<Series> {
+    (0..6)
+        .map(|j| Series {
+            label: names[j].to_string(),
+            x: trace.time.clone(),
+            y: (0..trace.len()).map(|k| get(k)[j]).collect(),
+        })
+        .collect()
+}
+
+fn tension_series(trace: &Trace, t0: f64, t1: f64) -> Vec<Series> {
+    let idx: Vec<usize> = (0..trace.len())
+        .filter(|&k| trace.time[k] >= t0 && trace.time[k] <= t1)
+        .collect();
+    (0..trace.cables)
+        .map(|i| Series {
+            label: format!("t{}", i + 1),
+            x: idx.iter().map(|&k| trace.time[k]).collect(),
+            y: idx.iter().map(|&k| trace.tensions(k)[i]).collect(),
+        })
+        .collect()
+}
+
+const NAMES: [&str; 6] = ["x", "y", "z", "φ", "θ", "ψ"];
+
+/// Window of the tension zoom figure [s]: the onset of the second disturbance pulse.
+pub const ZOOM_WINDOW: (f64, f64) = (3.3, 3.9);
+
+/// Draw the paper's figures (Figs. 2-6 and a tension zoom) into `dir`; returns the files.
+pub fn paper_figures(
+    scenario: &Scenario,
+    traces: &BTreeMap<Law, Trace>,
+    dir: &Path,
+) -> Result<Vec<String>, ReportError> {
+    let mut files = Vec::new();
+    let Some(any) = traces.values().next() else {
+        return Ok(files);
+    };
+    let t = "time [s]";
+    // Fig. 2: reference
+    let f = dir.join("fig2_reference.png");
+    figure(
+        &f,
+        &format!("Fig. 2 — desired trajectory z1,d ({})", scenario.name),
+        &[Panel {
+            title: "z1,d".into(),
+            x_label: t.into(),
+            y_label: "[m, rad]".into(),
+            series: series6(any, &|k| any.reference[k].pose, &NAMES),
+            legend: true,
+            ..Default::default()
+        }],
+        1,
+        1000,
+        500,
+    )?;
+    files.push(f.display().to_string());
+    // Fig. 3: disturbance
+    let f = dir.join("fig3_disturbance.png");
+    figure(
+        &f,
+        "Fig. 3 — external disturbance ζ",
+        &[Panel {
+            title: "ζ (force world frame, torque about O_E)".into(),
+            x_label: t.into(),
+            y_label: "[N, N m]".into(),
+            series: series6(any, &|k| any.disturbance[k], &NAMES),
+            legend: true,
+            ..Default::default()
+        }],
+        1,
+        1000,
+        500,
+    )?;
+    files.push(f.display().to_string());
+    // Fig. 4: σ and σ̇ of ASTC+FF
+    if let Some(tr) = traces.get(&Law::AstcFf) {
+        let sd = sigma_dot(tr);
+        let f = dir.join("fig4_sigma.png");
+        figure(
+            &f,
+            "Fig. 4 — sliding variable with ASTC+FF",
+            &[
+                Panel {
+                    title: "(a) σ".into(),
+                    x_label: t.into(),
+                    y_label: "σ [m/s, rad/s]".into(),
+                    series: series6(tr, &|k| tr.sigma[k], &NAMES),
+                    legend: true,
+                    ..Default::default()
+                },
+                Panel {
+                    title: "(b) σ̇ (differences over Te)".into(),
+                    x_label: t.into(),
+                    y_label: "σ̇ [m/s², rad/s²]".into(),
+                    series: series6(tr, &|k| sd[k], &NAMES),
+                    legend: true,
+                    ..Default::default()
+                },
+            ],
+            1,
+            1000,
+            800,
+        )?;
+        files.push(f.display().to_string());
+    }
+    // Fig. 5: e, ė, tensions per law, side by side
+    let mut panels = Vec::new();
+    let (mut e_lo, mut e_hi, mut v_lo, mut v_hi) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for tr in traces.values() {
+        for k in 0..tr.len() {
+            e_lo = e_lo.min(tr.error[k].min());
+            e_hi = e_hi.max(tr.error[k].max());
+            v_lo = v_lo.min(tr.error_rate[k].min());
+            v_hi = v_hi.max(tr.error_rate[k].max());
+        }
+    }
+    for (row, (what, unit)) in [("e", "[m, rad]"), ("ė", "[m/s, rad/s]"), ("t", "[N]")]
+        .into_iter()
+        .enumerate()
+    {
+        for (law, tr) in traces {
+            let (series, y_range) = match row {
+                0 => (series6(tr, &|k| tr.error[k], &NAMES), Some((e_lo, e_hi))),
+                1 => (
+                    series6(tr, &|k| tr.error_rate[k], &NAMES),
+                    Some((v_lo, v_hi)),
+                ),
+                _ => (
+                    tension_series(tr, f64::NEG_INFINITY, f64::INFINITY),
+                    Some((
+                        scenario.nominal.tension_min.min(0.0),
+                        9000.0f64.min(scenario.nominal.tension_max),
+                    )),
+                ),
+            };
+            panels.push(Panel {
+                title: format!("{what} — {}", law.label()),
+                x_label: t.into(),
+                y_label: format!("{what} {unit}"),
+                series,
+                y_range,
+                legend: row < 2,
+            });
+        }
+    }
+    let f = dir.join("fig5_comparison.png");
+    figure(
+        &f,
+        "Fig. 5 — tracking errors and cable tensions per controller (same axes)",
+        &panels,
+        traces.len(),
+        520 * traces.len() as u32,
+        1100,
+    )?;
+    files.push(f.display().to_string());
+    // Tension zoom
+    let panels: Vec<Panel> = traces
+        .iter()
+        .map(|(law, tr)| Panel {
+            title: format!(
+                "tensions {:.1}-{:.1} s — {}",
+                ZOOM_WINDOW.0,
+                ZOOM_WINDOW.1,
+                law.label()
+            ),
+            x_label: t.into(),
+            y_label: "t [N]".into(),
+            series: tension_series(tr, ZOOM_WINDOW.0, ZOOM_WINDOW.1),
+            legend: false,
+            ..Default::default()
+        })
+        .collect();
+    let f = dir.join("fig5_tension_zoom.png");
+    figure(
+        &f,
+        "Tension zoom on the onset of pulse 2 (chattering)",
+        &panels,
+        traces.len(),
+        520 * traces.len() as u32,
+        450,
+    )?;
+    files.push(f.display().to_string());
+    // Fig. 6: α
+    let panels: Vec<Panel> = [Law::AstcFf, Law::Astc]
+        .iter()
+        .filter_map(|l| traces.get(l).map(|tr| (l, tr)))
+        .map(|(law, tr)| Panel {
+            title: format!("α — {}", law.label()),
+            x_label: t.into(),
+            y_label: "α".into(),
+            series: series6(tr, &|k| tr.alpha[k], &NAMES),
+            legend: true,
+            ..Default::default()
+        })
+        .collect();
+    if !panels.is_empty() {
+        let f = dir.join("fig6_alpha.png");
+        let n = panels.len();
+        figure(
+            &f,
+            "Fig. 6 — adaptive gain α",
+            &panels,
+            1,
+            1000,
+            450 * n as u32,
+        )?;
+        files.push(f.display().to_string());
+    }
+    Ok(files)
+}
