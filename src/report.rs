@@ -437,3 +437,194 @@ pub fn paper_figures(
     }
     Ok(files)
 }
+
+/// `study.md`: one row per (group, value), per law the main metrics; for a Monte Carlo
+/// study, also the mean ± standard deviation of every metric.
+pub fn study_markdown(study: &crate::study::Study, result: &crate::study::StudyResult) -> String {
+    use crate::study::StudyKind;
+    let mut s = format!(
+        "# Study `{}`\n\n{}\n\nBase scenario `{}`: {} s at Te = {} s.\n\n",
+        study.name,
+        study.description,
+        study.scenario.name,
+        study.scenario.duration,
+        study.scenario.sample_period
+    );
+    let value_name = match &study.kind {
+        StudyKind::MonteCarlo { .. } => "seed",
+        StudyKind::Mismatch { .. } => "true mass [kg]",
+        StudyKind::Payload { .. } => "payload",
+        StudyKind::Sampling { .. } => "Te [s]",
+    };
+    if !result.spread.is_empty() {
+        s.push_str("## Mean ± standard deviation over the seeds [min, max]\n\n| metric |");
+        for law in result.spread.keys() {
+            let _ = write!(s, " {law} |");
+        }
+        s.push_str("\n|---|");
+        for _ in result.spread.keys() {
+            s.push_str("---:|");
+        }
+        s.push('\n');
+        if let Some(first) = result.spread.values().next() {
+            for metric in first.keys() {
+                let _ = write!(s, "| {metric} |");
+                for per in result.spread.values() {
+                    let v = per[metric];
+                    let _ = write!(
+                        s,
+                        " {:.4e} ± {:.2e} [{:.4e}, {:.4e}] |",
+                        v.mean, v.std, v.min, v.max
+                    );
+                }
+                s.push('\n');
+            }
+        }
+        s.push('\n');
+    }
+    s.push_str("## Every run\n\n");
+    let _ = writeln!(
+        s,
+        "| law | group | {value_name} | RMS \\|e_pos\\| [mm] | max \\|e_pos\\| [mm] | RMS \\|e_rot\\| [mrad] | RMS \\|ė_pos\\| [mm/s] | chattering [N/s] | tensions [N] | fallbacks | infeasible | wall [s] |"
+    );
+    s.push_str("|---|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|\n");
+    for r in &result.rows {
+        let value = match &study.kind {
+            StudyKind::Payload { .. } => if r.value > 0.5 { "on" } else { "off" }.to_string(),
+            StudyKind::Sampling { .. } => format!("{:e}", r.value),
+            _ => format!("{}", r.value),
+        };
+        match (&r.metrics, &r.error) {
+            (Some(m), _) => {
+                let _ = writeln!(
+                    s,
+                    "| {} | {} | {value} | {:.3} | {:.3} | {:.3} | {:.2} | {:.0} | [{:.0}, {:.0}] | {} | {} | {:.2} |",
+                    r.law, r.group, m.rms_e_pos * 1e3, m.max_e_pos * 1e3, m.rms_e_rot * 1e3,
+                    m.rms_edot_pos * 1e3, m.chattering, m.tension_min, m.tension_max,
+                    m.solver_fallbacks, m.infeasible_steps, r.wall_time
+                );
+            }
+            (None, e) => {
+                let _ = writeln!(
+                    s,
+                    "| {} | {} | {value} | failed: {} | | | | | | | | {:.2} |",
+                    r.law,
+                    r.group,
+                    e.as_deref().unwrap_or("?").replace('|', "\\|"),
+                    r.wall_time
+                );
+            }
+        }
+    }
+    s
+}
+
+/// Figures of a study: metrics against the varied value (one line per law and group), or
+/// for the payload study the error over time with and without the payload.
+pub fn study_figures(
+    study: &crate::study::Study,
+    result: &crate::study::StudyResult,
+    traces: &[(crate::study::Case, Trace)],
+    dir: &Path,
+) -> Result<Vec<String>, ReportError> {
+    use crate::study::StudyKind;
+    let mut files = Vec::new();
+    if let StudyKind::Payload { payload } = &study.kind {
+        let mut panels = Vec::new();
+        for (what, f) in [
+            (
+                "|e_pos| [m]",
+                (|tr: &Trace, k: usize| tr.error[k].fixed_rows::<3>(0).norm())
+                    as fn(&Trace, usize) -> f64,
+            ),
+            ("|e_rot| [rad]", |tr: &Trace, k: usize| {
+                tr.error[k].fixed_rows::<3>(3).norm()
+            }),
+        ] {
+            let series = traces
+                .iter()
+                .map(|(c, tr)| Series {
+                    label: format!("{} {}", c.law.label(), c.group),
+                    x: tr.time.clone(),
+                    y: (0..tr.len()).map(|k| f(tr, k)).collect(),
+                })
+                .collect();
+            panels.push(Panel {
+                title: format!(
+                    "{what}, payload {} kg at t = {} s",
+                    payload.mass, payload.time
+                ),
+                x_label: "time [s]".into(),
+                y_label: what.into(),
+                series,
+                legend: true,
+                ..Default::default()
+            });
+        }
+        let f = dir.join("payload_errors.png");
+        figure(&f, &format!("Study {}", study.name), &panels, 1, 1100, 900)?;
+        files.push(f.display().to_string());
+        return Ok(files);
+    }
+    let log_x = matches!(study.kind, StudyKind::Sampling { .. });
+    let x_label = match &study.kind {
+        StudyKind::MonteCarlo { .. } => "noise seed",
+        StudyKind::Mismatch { .. } => "true mass [kg] (nominal 50 kg)",
+        StudyKind::Sampling { .. } => "log10(Te / 1 s)",
+        StudyKind::Payload { .. } => "",
+    };
+    let mut keys: Vec<(String, String)> = result
+        .rows
+        .iter()
+        .map(|r| (r.law.clone(), r.group.clone()))
+        .collect();
+    keys.dedup();
+    type Get = fn(&Metrics) -> f64;
+    let metrics: [(&str, Get); 4] = [
+        ("RMS |e_pos| [m]", |m| m.rms_e_pos),
+        ("RMS |e_rot| [rad]", |m| m.rms_e_rot),
+        ("RMS |ė_pos| [m/s]", |m| m.rms_edot_pos),
+        ("chattering [N/s]", |m| m.chattering),
+    ];
+    let panels: Vec<Panel> = metrics
+        .iter()
+        .map(|(name, get)| Panel {
+            title: name.to_string(),
+            x_label: x_label.into(),
+            y_label: name.to_string(),
+            series: keys
+                .iter()
+                .map(|(law, group)| {
+                    let pts: Vec<(f64, f64)> = result
+                        .rows
+                        .iter()
+                        .filter(|r| &r.law == law && &r.group == group)
+                        .filter_map(|r| {
+                            r.metrics
+                                .as_ref()
+                                .map(|m| (if log_x { r.value.log10() } else { r.value }, get(m)))
+                        })
+                        .collect();
+                    Series {
+                        label: format!("{law} {group}").trim().to_string(),
+                        x: pts.iter().map(|p| p.0).collect(),
+                        y: pts.iter().map(|p| p.1).collect(),
+                    }
+                })
+                .collect(),
+            legend: true,
+            ..Default::default()
+        })
+        .collect();
+    let f = dir.join(format!("{}.png", study.name));
+    figure(
+        &f,
+        &format!("Study {} — {}", study.name, study.description),
+        &panels,
+        2,
+        1400,
+        1000,
+    )?;
+    files.push(f.display().to_string());
+    Ok(files)
+}
