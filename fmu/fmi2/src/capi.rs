@@ -1,0 +1,1086 @@
+//! The C API: generic functions behind the `fmi2…` symbols that [`crate::export_fmu!`]
+//! emits.
+//!
+//! Each function here converts the C arguments of one fmi2 function (pointers, `fmi2Boolean`,
+//! raw enum values) into Rust values, checks every pointer, and forwards to the matching
+//! method of [`Instance`]. Every call runs inside [`std::panic::catch_unwind`]: a panic in the
+//! model is logged as `"panic in fmi2DoStep: <message>"`, the instance enters the Fatal state
+//! and fmi2Fatal is returned; no panic ever unwinds into the importer.
+//!
+//! Pointer rules: a NULL `fmi2Component`, or one that does not carry this model's instance
+//! header, gives fmi2Error without logging (there is no logger to use); NULL or misaligned
+//! array/out pointers give fmi2Error with a log naming the argument; a NULL array is fine when
+//! its length is 0. Enum-typed arguments (`fmi2Type`, `fmi2StatusKind`) are taken as `i32` and
+//! range-checked, so an out-of-range value is an error and never undefined behaviour.
+//!
+//! # Safety
+//! All `unsafe fn`s here share one contract, the one of the FMI 2.0 standard: every non-NULL
+//! pointer argument points to valid memory of the documented size (arrays of `nvr`/`nx`/...
+//! elements, NUL-terminated strings), `c` is NULL or a component returned by
+//! [`instantiate`] for the same model type and not yet freed, and no two calls on the same
+//! component run concurrently.
+
+use std::any::Any;
+use std::ffi::{c_char, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr;
+use std::sync::{Arc, OnceLock};
+
+use fmi_rs::fmi2::types::{
+    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate,
+    fmi2False, fmi2Integer, fmi2Real, fmi2Status, fmi2String, fmi2True, fmi2ValueReference,
+};
+
+use crate::fmustate::Snapshot;
+use crate::instance::{Instance, ModelData};
+use crate::logging::{Logger, RawCallbacks, Sink};
+use crate::model::{InstanceContext, Interface, Model};
+use crate::state::Function;
+use crate::uri::resource_dir_from_uri;
+
+/// Per-model-type statics of an exported FMU: the cached [`ModelData`] and the C strings of
+/// the introspection functions. The export macro creates one `static` of this type.
+pub struct Statics {
+    data: OnceLock<Arc<ModelData>>,
+    xml: OnceLock<CString>,
+    html: OnceLock<CString>,
+    identifier: OnceLock<CString>,
+    problems: OnceLock<CString>,
+}
+
+impl Statics {
+    /// Empty (everything is built on first use).
+    #[allow(clippy::new_without_default)]
+    pub const fn new() -> Self {
+        Statics {
+            data: OnceLock::new(),
+            xml: OnceLock::new(),
+            html: OnceLock::new(),
+            identifier: OnceLock::new(),
+            problems: OnceLock::new(),
+        }
+    }
+
+    /// The model data of `M` (built from `M::info()` on first use).
+    pub fn data<M: Model>(&self) -> &Arc<ModelData> {
+        self.data
+            .get_or_init(|| Arc::new(ModelData::new(M::info())))
+    }
+}
+
+fn panic_message(payload: &(dyn Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_owned()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "non-string panic payload".to_owned()
+    }
+}
+
+/// Drop a panic payload without letting a panicking `Drop` escape.
+fn drop_payload(payload: Box<dyn Any + Send>) {
+    let _ = catch_unwind(AssertUnwindSafe(move || drop(payload)));
+}
+
+/// Run `body` on the instance behind `c` with the panic guard.
+///
+/// # Safety
+/// See the module documentation.
+unsafe fn with<M: Model>(
+    c: fmi2Component,
+    f: Function,
+    body: impl FnOnce(&mut Instance<M>) -> fmi2Status,
+) -> fmi2Status {
+    let ptr = c.cast::<Instance<M>>();
+    // SAFETY: `c` is NULL or a component of this model (contract); for such a pointer the
+    // header is readable.
+    if !unsafe { Instance::<M>::is_valid_ptr(ptr) } {
+        return fmi2Status::Error;
+    }
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `ptr` is a live instance created by `instantiate` (checked header); the FMI
+        // standard forbids concurrent calls on one component, so this is the only reference.
+        let inst = unsafe { &mut *ptr };
+        body(inst)
+    }));
+    match result {
+        Ok(status) => status,
+        Err(payload) => {
+            let msg = panic_message(&*payload);
+            drop_payload(payload);
+            // SAFETY: the reference created inside the closure ended when it unwound; `ptr` is
+            // still the live, exclusively used instance.
+            let inst = unsafe { &mut *ptr };
+            catch_unwind(AssertUnwindSafe(|| inst.on_panic(f, &msg))).unwrap_or(fmi2Status::Fatal)
+        }
+    }
+}
+
+/// `n` elements at `p` as a slice (empty when `n == 0`, whatever `p` is).
+///
+/// # Safety
+/// When `n > 0` and `p` is non-NULL and aligned, it points to `n` initialized `T`s that stay
+/// valid and unaliased by writes for `'a`.
+unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(format!("argument {what} is NULL but its length is {n}"));
+    }
+    if !p.is_aligned() {
+        return Err(format!("argument {what} is misaligned"));
+    }
+    // SAFETY: non-NULL, aligned and, by the caller's contract, `n` valid elements.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// `n` writable elements at `p` (empty when `n == 0`).
+///
+/// # Safety
+/// When `n > 0` and `p` is non-NULL and aligned, it points to `n` writable `T`s (any bit
+/// pattern valid for `T`) not otherwise referenced for `'a`.
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(format!("argument {what} is NULL but its length is {n}"));
+    }
+    if !p.is_aligned() {
+        return Err(format!("argument {what} is misaligned"));
+    }
+    // SAFETY: non-NULL, aligned and, by the caller's contract, `n` writable elements.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// A single out-parameter.
+///
+/// # Safety
+/// `p` is NULL or points to a writable, aligned `T` not otherwise referenced for `'a`.
+unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, String> {
+    if p.is_null() {
+        return Err(format!("argument {what} is NULL"));
+    }
+    if !p.is_aligned() {
+        return Err(format!("argument {what} is misaligned"));
+    }
+    // SAFETY: non-NULL and aligned; valid and exclusive by the caller's contract.
+    Ok(unsafe { &mut *p })
+}
+
+/// A C string argument (`None` for NULL; invalid UTF-8 replaced).
+///
+/// # Safety
+/// `p` is NULL or a NUL-terminated string valid for the call.
+unsafe fn string(p: *const c_char) -> Option<String> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: non-NULL and NUL-terminated by the caller's contract.
+        Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+    }
+}
+
+macro_rules! try_arg {
+    ($inst:expr, $f:expr, $e:expr) => {
+        match $e {
+            Ok(v) => v,
+            Err(msg) => return $inst.reject($f, &msg),
+        }
+    };
+}
+
+// ------------------------------------------------------------------ common functions
+
+/// fmi2GetTypesPlatform: `"default"`.
+pub fn get_types_platform() -> fmi2String {
+    c"default".as_ptr()
+}
+
+/// fmi2GetVersion: `"2.0"`.
+pub fn get_version() -> fmi2String {
+    c"2.0".as_ptr()
+}
+
+/// fmi2Instantiate. Returns NULL (after logging the reason through the given logger when
+/// there is one) for: NULL `functions` or logger, NULL/empty instance name, `fmu_type` not 0/1
+/// or not provided by the model, a GUID different from `info().guid`, an inconsistent model
+/// table, a failing `Model::instantiate`, or a panic. An unusable resource location is only a
+/// warning (the instance gets `resource_dir = None`).
+///
+/// # Safety
+/// See the module documentation; `functions` points to a `fmi2CallbackFunctions`.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate<M: Model>(
+    statics: &'static Statics,
+    instance_name: fmi2String,
+    fmu_type: i32,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let raw = functions.cast::<RawCallbacks>();
+    if raw.is_null() || !raw.is_aligned() {
+        return ptr::null_mut();
+    }
+    // SAFETY: non-NULL and aligned; by contract it points to an fmi2CallbackFunctions, whose
+    // layout RawCallbacks mirrors with nullable function pointers (size and alignment are
+    // asserted equal at compile time), so a NULL logger is read as `None`, not as UB.
+    let (logger_fn, env) = unsafe { ((*raw).logger, (*raw).component_environment) };
+    let Some(logger_fn) = logger_fn else {
+        return ptr::null_mut();
+    };
+    let sink = || Sink::C {
+        logger: logger_fn,
+        env,
+    };
+    // SAFETY: NULL or NUL-terminated strings by contract.
+    let (name, guid, location) = unsafe {
+        (
+            string(instance_name),
+            string(guid),
+            string(resource_location),
+        )
+    };
+    let log_name = name.clone().unwrap_or_else(|| "?".into());
+
+    let data = match catch_unwind(AssertUnwindSafe(|| statics.data::<M>().clone())) {
+        Ok(d) => d,
+        Err(payload) => {
+            let msg = format!("panic in fmi2Instantiate: {}", panic_message(&*payload));
+            drop_payload(payload);
+            Logger::new(sink(), &log_name, &[], true).log_status(fmi2Status::Fatal, &msg);
+            return ptr::null_mut();
+        }
+    };
+    let logger = Logger::new(
+        sink(),
+        &log_name,
+        &data.info.log_categories,
+        logging_on != fmi2False,
+    );
+
+    let result = catch_unwind(AssertUnwindSafe(move || {
+        let fail = |logger: &Logger, msg: String| {
+            logger.log_status(fmi2Status::Error, &format!("fmi2Instantiate: {msg}"));
+            ptr::null_mut()
+        };
+        let name = match name {
+            Some(n) if !n.is_empty() => n,
+            _ => return fail(&logger, "instanceName is NULL or empty".into()),
+        };
+        let interface = match fmu_type {
+            0 => Interface::ModelExchange,
+            1 => Interface::CoSimulation,
+            t => {
+                return fail(
+                    &logger,
+                    format!("invalid fmuType {t} (0 = fmi2ModelExchange, 1 = fmi2CoSimulation)"),
+                )
+            }
+        };
+        match &guid {
+            None => return fail(&logger, "fmuGUID is NULL".into()),
+            Some(g) if *g != data.info.guid => {
+                let msg = format!("wrong GUID '{g}', this FMU's GUID is '{}'", data.info.guid);
+                return fail(&logger, msg);
+            }
+            Some(_) => {}
+        }
+        let resource_dir = match location.as_deref().map(resource_dir_from_uri) {
+            None => None,
+            Some(Ok(dir)) => dir,
+            Some(Err(e)) => {
+                logger.log_status(
+                    fmi2Status::Warning,
+                    &format!("fmi2Instantiate: fmuResourceLocation ignored: {e}"),
+                );
+                None
+            }
+        };
+        let ctx = InstanceContext {
+            instance_name: name,
+            interface,
+            resource_dir,
+        };
+        match Instance::<M>::new(data, ctx, logger) {
+            Ok(inst) => Box::into_raw(Box::new(inst)).cast(),
+            Err(_logger) => ptr::null_mut(),
+        }
+    }));
+    match result {
+        Ok(c) => c,
+        Err(payload) => {
+            let msg = format!("panic in fmi2Instantiate: {}", panic_message(&*payload));
+            drop_payload(payload);
+            Logger::new(sink(), &log_name, &[], true).log_status(fmi2Status::Fatal, &msg);
+            ptr::null_mut()
+        }
+    }
+}
+
+/// fmi2FreeInstance (NULL is ignored; allowed in every state).
+///
+/// # Safety
+/// See the module documentation; `c` must not be used afterwards.
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    let ptr = c.cast::<Instance<M>>();
+    // SAFETY: NULL or a component of this model (contract).
+    if !unsafe { Instance::<M>::is_valid_ptr(ptr) } {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `ptr` came from Box::into_raw in `instantiate` and is freed exactly once
+        // (the master must not use `c` after this call; the header is cleared).
+        let mut inst = unsafe { Box::from_raw(ptr) };
+        inst.logger()
+            .log_lazy(fmi2Status::Ok, crate::logging::LOG_ALL, || {
+                "fmi2FreeInstance()".into()
+            });
+        inst.invalidate();
+        drop(inst);
+    }));
+}
+
+/// fmi2SetDebugLogging.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        let f = Function::SetDebugLogging;
+        // SAFETY: `categories` holds `n` string pointers by contract.
+        let ptrs = try_arg!(inst, f, unsafe { slice(categories, n, "categories") });
+        let mut names = Vec::with_capacity(n);
+        for (i, p) in ptrs.iter().enumerate() {
+            // SAFETY: each entry is NULL or a NUL-terminated string by contract.
+            match unsafe { string(*p) } {
+                Some(s) => names.push(s),
+                None => return inst.reject(f, &format!("categories[{i}] is NULL")),
+            }
+        }
+        inst.set_debug_logging(logging_on != fmi2False, &names)
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::SetDebugLogging, body) }
+}
+
+/// fmi2SetupExperiment.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    let tol = (tolerance_defined != fmi2False).then_some(tolerance);
+    let stop = (stop_time_defined != fmi2False).then_some(stop_time);
+    let body = |inst: &mut Instance<M>| inst.setup_experiment(tol, start_time, stop);
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::SetupExperiment, body) }
+}
+
+macro_rules! simple {
+    ($(#[$doc:meta])* $name:ident, $f:ident, $method:ident) => {
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// See the module documentation.
+        pub unsafe fn $name<M: Model>(c: fmi2Component) -> fmi2Status {
+            // SAFETY: contract of this function.
+            unsafe { with::<M>(c, Function::$f, |inst| inst.$method()) }
+        }
+    };
+}
+
+simple!(/// fmi2EnterInitializationMode.
+    enter_initialization_mode, EnterInitializationMode, enter_initialization_mode);
+simple!(/// fmi2ExitInitializationMode.
+    exit_initialization_mode, ExitInitializationMode, exit_initialization_mode);
+simple!(/// fmi2Terminate.
+    terminate, Terminate, terminate);
+simple!(/// fmi2Reset.
+    reset, Reset, reset);
+simple!(/// fmi2EnterEventMode.
+    enter_event_mode, EnterEventMode, enter_event_mode);
+simple!(/// fmi2EnterContinuousTimeMode.
+    enter_continuous_time_mode, EnterContinuousTimeMode, enter_continuous_time_mode);
+simple!(/// fmi2CancelStep.
+    cancel_step, CancelStep, cancel_step);
+
+// ------------------------------------------------------------------ get / set
+
+/// fmi2GetReal.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        let f = Function::GetReal;
+        // SAFETY: `vr` and `value` hold `nvr` elements by contract.
+        let vrs = try_arg!(inst, f, unsafe { slice(vr, nvr, "vr") });
+        // SAFETY: as above.
+        let values = try_arg!(inst, f, unsafe { slice_mut(value, nvr, "value") });
+        inst.get_real(vrs, values)
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::GetReal, body) }
+}
+
+/// fmi2GetInteger.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        let f = Function::GetInteger;
+        // SAFETY: `vr` and `value` hold `nvr` elements by contract.
+        let vrs = try_arg!(inst, f, unsafe { slice(vr, nvr, "vr") });
+        // SAFETY: as above.
+        let values = try_arg!(inst, f, unsafe { slice_mut(value, nvr, "value") });
+        inst.get_integer(vrs, values)
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::GetInteger, body) }
+}
+
+/// fmi2GetBoolean.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        let f = Function::GetBoolean;
+        // SAFETY: `vr` and `value` hold `nvr` elements by contract.
+        let vrs = try_arg!(inst, f, unsafe { slice(vr, nvr, "vr") });
+        // SAFETY: as above.
+        let values = try_arg!(inst, f, unsafe { slice_mut(value, nvr, "value") });
+        let mut b = vec![false; nvr];
+        let status = inst.get_boolean(vrs, &mut b);
+        if status <= fmi2Status::Warning {
+            for (o, v) in values.iter_mut().zip(b) {
+                *o = if v { fmi2True } else { fmi2False };
+            }
+        }
+        status
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::GetBoolean, body) }
+}
+
+/// fmi2GetString (the strings stay valid until the next fmi2GetString on this instance).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        let f = Function::GetString;
+        // SAFETY: `vr` and `value` hold `nvr` elements by contract.
+        let vrs = try_arg!(inst, f, unsafe { slice(vr, nvr, "vr") });
+        // SAFETY: as above.
+        let values = try_arg!(inst, f, unsafe { slice_mut(value, nvr, "value") });
+        inst.get_string(vrs, values)
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::GetString, body) }
+}
+
+/// fmi2SetReal.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        let f = Function::SetReal;
+        // SAFETY: `vr` and `value` hold `nvr` elements by contract.
+        let vrs = try_arg!(inst, f, unsafe { slice(vr, nvr, "vr") });
+        // SAFETY: as above.
+        let values = try_arg!(inst, f, unsafe { slice(value, nvr, "value") });
+        inst.set_real(vrs, values)
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::SetReal, body) }
+}
+
+/// fmi2SetInteger.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        let f = Function::SetInteger;
+        // SAFETY: `vr` and `value` hold `nvr` elements by contract.
+        let vrs = try_arg!(inst, f, unsafe { slice(vr, nvr, "vr") });
+        // SAFETY: as above.
+        let values = try_arg!(inst, f, unsafe { slice(value, nvr, "value") });
+        inst.set_integer(vrs, values)
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::SetInteger, body) }
+}
+
+/// fmi2SetBoolean (any non-zero value is true).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        let f = Function::SetBoolean;
+        // SAFETY: `vr` and `value` hold `nvr` elements by contract.
+        let vrs = try_arg!(inst, f, unsafe { slice(vr, nvr, "vr") });
+        // SAFETY: as above.
+        let values = try_arg!(inst, f, unsafe { slice(value, nvr, "value") });
+        let b: Vec<bool> = values.iter().map(|v| *v != fmi2False).collect();
+        inst.set_boolean(vrs, &b)
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::SetBoolean, body) }
+}
+
+/// fmi2SetString (a NULL or non-UTF-8 string is rejected).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        let f = Function::SetString;
+        // SAFETY: `vr` and `value` hold `nvr` elements by contract.
+        let vrs = try_arg!(inst, f, unsafe { slice(vr, nvr, "vr") });
+        // SAFETY: as above.
+        let ptrs = try_arg!(inst, f, unsafe { slice(value, nvr, "value") });
+        let strs: Vec<Option<&str>> = ptrs
+            .iter()
+            .map(|p| {
+                // SAFETY: each entry is NULL or a NUL-terminated string by contract, valid
+                // for the duration of this call.
+                (!p.is_null())
+                    .then(|| unsafe { CStr::from_ptr(*p) }.to_str().ok())
+                    .flatten()
+            })
+            .collect();
+        inst.set_string(vrs, &strs)
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::SetString, body) }
+}
+
+/// fmi2GetDirectionalDerivative: not provided (fmi2Error with a log).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_directional_derivative<M: Model>(c: fmi2Component) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| inst.get_directional_derivative();
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::GetDirectionalDerivative, body) }
+}
+
+// ------------------------------------------------------------------ FMU state
+
+/// The snapshot an `fmi2FMUstate` points to, if it is one of this model's.
+///
+/// # Safety
+/// `state` is NULL or a value returned by fmi2GetFMUstate/fmi2DeSerializeFMUstate of this
+/// model, not yet freed.
+unsafe fn snapshot<'a, M: Model>(state: fmi2FMUstate) -> Result<&'a mut Snapshot<M>, String> {
+    let p = state.cast::<Snapshot<M>>();
+    // SAFETY: NULL or a live snapshot by contract, whose header is readable.
+    if unsafe { Snapshot::<M>::is_valid_ptr(p) } {
+        // SAFETY: a live snapshot created by this layer; the master does not use it
+        // concurrently.
+        Ok(unsafe { &mut *p })
+    } else {
+        Err("FMUstate is NULL or not an FMU state of this model".into())
+    }
+}
+
+/// fmi2GetFMUstate (`*state` non-NULL: that state is overwritten and reused).
+///
+/// # Safety
+/// See the module documentation; `state` points to an `fmi2FMUstate`.
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        let f = Function::GetFMUstate;
+        // SAFETY: by contract `state` is NULL or points to an fmi2FMUstate.
+        let slot = try_arg!(inst, f, unsafe { out(state, "FMUstate") });
+        let existing = if slot.is_null() {
+            None
+        } else {
+            // SAFETY: a non-NULL *FMUstate must be a state of this model (contract).
+            Some(try_arg!(inst, f, unsafe { snapshot::<M>(*slot) }))
+        };
+        let mut created = None;
+        let status = inst.get_fmu_state(existing, &mut created);
+        if let Some(b) = created {
+            *slot = Box::into_raw(b).cast();
+        }
+        status
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::GetFMUstate, body) }
+}
+
+/// fmi2SetFMUstate.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        // SAFETY: a state of this model or NULL (contract).
+        let snap = try_arg!(inst, Function::SetFMUstate, unsafe { snapshot::<M>(state) });
+        inst.set_fmu_state(snap)
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::SetFMUstate, body) }
+}
+
+/// fmi2FreeFMUstate (frees `*state` and sets it to NULL; a NULL `*state` is a no-op).
+///
+/// # Safety
+/// See the module documentation; `state` points to an `fmi2FMUstate`.
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        let f = Function::FreeFMUstate;
+        // SAFETY: by contract `state` is NULL or points to an fmi2FMUstate.
+        let slot = try_arg!(inst, f, unsafe { out(state, "FMUstate") });
+        if slot.is_null() {
+            return inst.free_fmu_state();
+        }
+        // SAFETY: a non-NULL *FMUstate must be a state of this model (contract).
+        let snap: *mut Snapshot<M> = try_arg!(inst, f, unsafe { snapshot::<M>(*slot) });
+        let status = inst.free_fmu_state();
+        if status == fmi2Status::Ok {
+            *slot = ptr::null_mut();
+            // SAFETY: the snapshot was created by Box::into_raw in get/deserialize and
+            // is freed exactly once: the master's pointer was just set to NULL.
+            drop(unsafe { Box::from_raw(snap) });
+        }
+        status
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::FreeFMUstate, body) }
+}
+
+/// fmi2SerializedFMUstateSize.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        let f = Function::SerializedFMUstateSize;
+        // SAFETY: a state of this model or NULL (contract).
+        let snap = try_arg!(inst, f, unsafe { snapshot::<M>(state) });
+        // SAFETY: NULL or a writable size_t (contract).
+        let size = try_arg!(inst, f, unsafe { out(size, "size") });
+        inst.serialized_fmu_state_size(snap, size)
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::SerializedFMUstateSize, body) }
+}
+
+/// fmi2SerializeFMUstate.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        let f = Function::SerializeFMUstate;
+        // SAFETY: a state of this model or NULL (contract).
+        let snap = try_arg!(inst, f, unsafe { snapshot::<M>(state) });
+        // SAFETY: `bytes` holds `size` writable bytes (contract).
+        let buf = try_arg!(inst, f, unsafe {
+            slice_mut(bytes, size, "serializedState")
+        });
+        inst.serialize_fmu_state(snap, buf)
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::SerializeFMUstate, body) }
+}
+
+/// fmi2DeSerializeFMUstate (`*state` non-NULL: that state is overwritten and reused).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        let f = Function::DeSerializeFMUstate;
+        // SAFETY: `bytes` holds `size` bytes (contract).
+        let buf = try_arg!(inst, f, unsafe { slice(bytes, size, "serializedState") });
+        // SAFETY: by contract `state` is NULL or points to an fmi2FMUstate.
+        let slot = try_arg!(inst, f, unsafe { out(state, "FMUstate") });
+        let existing = if slot.is_null() {
+            None
+        } else {
+            // SAFETY: a non-NULL *FMUstate must be a state of this model (contract).
+            Some(try_arg!(inst, f, unsafe { snapshot::<M>(*slot) }))
+        };
+        let mut created = None;
+        let status = inst.deserialize_fmu_state(buf, existing, &mut created);
+        if let Some(b) = created {
+            *slot = Box::into_raw(b).cast();
+        }
+        status
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::DeSerializeFMUstate, body) }
+}
+
+// ------------------------------------------------------------------ Model Exchange
+
+/// fmi2NewDiscreteStates.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn new_discrete_states<M: Model>(
+    c: fmi2Component,
+    info: *mut fmi2EventInfo,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        // SAFETY: NULL or a writable fmi2EventInfo (contract).
+        let info = try_arg!(
+            inst,
+            Function::NewDiscreteStates,
+            unsafe { out(info, "fmi2eventInfo") }
+        );
+        inst.new_discrete_states(info)
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::NewDiscreteStates, body) }
+}
+
+/// fmi2CompletedIntegratorStep.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn completed_integrator_step<M: Model>(
+    c: fmi2Component,
+    _no_set_prior: fmi2Boolean,
+    enter_event_mode: *mut fmi2Boolean,
+    terminate_simulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        let f = Function::CompletedIntegratorStep;
+        // SAFETY: NULL or writable fmi2Booleans (contract).
+        let e = try_arg!(inst, f, unsafe { out(enter_event_mode, "enterEventMode") });
+        // SAFETY: as above.
+        let t = try_arg!(inst, f, unsafe {
+            out(terminate_simulation, "terminateSimulation")
+        });
+        let (mut eb, mut tb) = (false, false);
+        let status = inst.completed_integrator_step(&mut eb, &mut tb);
+        if status <= fmi2Status::Warning {
+            *e = if eb { fmi2True } else { fmi2False };
+            *t = if tb { fmi2True } else { fmi2False };
+        }
+        status
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::CompletedIntegratorStep, body) }
+}
+
+/// fmi2SetTime.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_time<M: Model>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    // SAFETY: contract of this function.
+    unsafe { with::<M>(c, Function::SetTime, |inst| inst.set_time(time)) }
+}
+
+/// fmi2SetContinuousStates.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_continuous_states<M: Model>(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        // SAFETY: `x` holds `nx` elements (contract).
+        let x = try_arg!(inst, Function::SetContinuousStates, unsafe {
+            slice(x, nx, "x")
+        });
+        inst.set_continuous_states(x)
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::SetContinuousStates, body) }
+}
+
+macro_rules! get_vector {
+    ($(#[$doc:meta])* $name:ident, $f:ident, $method:ident, $arg:literal) => {
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// See the module documentation.
+        pub unsafe fn $name<M: Model>(c: fmi2Component, x: *mut fmi2Real, n: usize) -> fmi2Status {
+            let body = |inst: &mut Instance<M>| {
+                // SAFETY: `x` holds `n` writable elements (contract).
+                let x = try_arg!(inst, Function::$f, unsafe { slice_mut(x, n, $arg) });
+                inst.$method(x)
+            };
+            // SAFETY: `c` is NULL or a live component of this model (contract).
+            unsafe { with::<M>(c, Function::$f, body) }
+        }
+    };
+}
+
+get_vector!(/// fmi2GetDerivatives.
+    get_derivatives, GetDerivatives, get_derivatives, "derivatives");
+get_vector!(/// fmi2GetEventIndicators.
+    get_event_indicators, GetEventIndicators, get_event_indicators, "eventIndicators");
+get_vector!(/// fmi2GetContinuousStates.
+    get_continuous_states, GetContinuousStates, get_continuous_states, "x");
+get_vector!(/// fmi2GetNominalsOfContinuousStates.
+    get_nominals_of_continuous_states, GetNominalsOfContinuousStates, get_nominals, "x_nominal");
+
+// ------------------------------------------------------------------ Co-Simulation
+
+/// fmi2SetRealInputDerivatives: not provided (fmi2Error with a log).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_real_input_derivatives<M: Model>(c: fmi2Component) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| inst.set_real_input_derivatives();
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::SetRealInputDerivatives, body) }
+}
+
+/// fmi2GetRealOutputDerivatives: not provided (fmi2Error with a log).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_real_output_derivatives<M: Model>(c: fmi2Component) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| inst.get_real_output_derivatives();
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::GetRealOutputDerivatives, body) }
+}
+
+/// fmi2DoStep.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn do_step<M: Model>(
+    c: fmi2Component,
+    t: fmi2Real,
+    h: fmi2Real,
+    no_set_prior: fmi2Boolean,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| inst.do_step(t, h, no_set_prior != fmi2False);
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::DoStep, body) }
+}
+
+/// fmi2GetStatus.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_status<M: Model>(
+    c: fmi2Component,
+    kind: i32,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        // SAFETY: NULL or a writable fmi2Status (contract).
+        let v = try_arg!(inst, Function::GetStatus, unsafe {
+            out(value.cast::<i32>(), "value")
+        });
+        let mut s = fmi2Status::Ok;
+        let status = inst.get_status(kind, &mut s);
+        if status <= fmi2Status::Warning {
+            *v = s as i32;
+        }
+        status
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::GetStatus, body) }
+}
+
+/// fmi2GetRealStatus.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_real_status<M: Model>(
+    c: fmi2Component,
+    kind: i32,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        // SAFETY: NULL or a writable fmi2Real (contract).
+        let v = try_arg!(inst, Function::GetRealStatus, unsafe {
+            out(value, "value")
+        });
+        inst.get_real_status(kind, v)
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::GetRealStatus, body) }
+}
+
+/// fmi2GetIntegerStatus.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_integer_status<M: Model>(
+    c: fmi2Component,
+    kind: i32,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        // SAFETY: NULL or a writable fmi2Integer (contract).
+        let v = try_arg!(inst, Function::GetIntegerStatus, unsafe {
+            out(value, "value")
+        });
+        inst.get_integer_status(kind, v)
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::GetIntegerStatus, body) }
+}
+
+/// fmi2GetBooleanStatus.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_boolean_status<M: Model>(
+    c: fmi2Component,
+    kind: i32,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        // SAFETY: NULL or a writable fmi2Boolean (contract).
+        let v = try_arg!(inst, Function::GetBooleanStatus, unsafe {
+            out(value, "value")
+        });
+        let mut b = false;
+        let status = inst.get_boolean_status(kind, &mut b);
+        if status <= fmi2Status::Warning {
+            *v = if b { fmi2True } else { fmi2False };
+        }
+        status
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::GetBooleanStatus, body) }
+}
+
+/// fmi2GetStringStatus.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_string_status<M: Model>(
+    c: fmi2Component,
+    kind: i32,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    let body = |inst: &mut Instance<M>| {
+        // SAFETY: NULL or a writable fmi2String (contract).
+        try_arg!(inst, Function::GetStringStatus, unsafe {
+            out(value, "value")
+        });
+        inst.get_string_status(kind)
+    };
+    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+    unsafe { with::<M>(c, Function::GetStringStatus, body) }
+}
+
+// ------------------------------------------------------------------ introspection
+
+fn cached(cell: &'static OnceLock<CString>, make: impl FnOnce() -> String) -> *const c_char {
+    catch_unwind(AssertUnwindSafe(|| {
+        cell.get_or_init(|| CString::new(make().replace('\0', " ")).unwrap_or_default())
+            .as_ptr()
+    }))
+    .unwrap_or(ptr::null())
+}
+
+/// `cdpr_fmi2_model_description`: the modelDescription.xml of `M` (NULL after a panic).
+pub fn introspect_model_description<M: Model>(statics: &'static Statics) -> *const c_char {
+    cached(&statics.xml, || {
+        crate::xml::model_description(&statics.data::<M>().info)
+    })
+}
+
+/// `cdpr_fmi2_documentation`: documentation/index.html of `M`.
+pub fn introspect_documentation<M: Model>(statics: &'static Statics) -> *const c_char {
+    cached(&statics.html, || {
+        crate::docs::html(&statics.data::<M>().info)
+    })
+}
+
+/// `cdpr_fmi2_model_identifier`: the modelIdentifier of `M`.
+pub fn introspect_model_identifier<M: Model>(statics: &'static Statics) -> *const c_char {
+    cached(&statics.identifier, || {
+        statics.data::<M>().info.model_identifier.clone()
+    })
+}
+
+/// `cdpr_fmi2_problems`: the problems of `M`'s table, one per line (empty = consistent).
+pub fn introspect_problems<M: Model>(statics: &'static Statics) -> *const c_char {
+    cached(&statics.problems, || {
+        statics.data::<M>().problems.join("\n")
+    })
+}

@@ -1,0 +1,986 @@
+//! One FMU instance and the logic of every fmi2 function, in safe Rust.
+//!
+//! [`Instance`] holds the model, its [`InstanceContext`], the state machine, the time, the
+//! logger and the buffers the C API needs. Each `pub fn` here implements one fmi2 function
+//! on Rust slices; [`crate::capi`] only converts the C arguments, checks pointers and guards
+//! against panics. Every method:
+//!
+//! 1. checks the call against the state machine ([`Function::check`]);
+//! 2. traces the call under `logAll` (when enabled);
+//! 3. checks the arguments (value references, set rules, finiteness, sizes) **before**
+//!    changing anything: a rejected call returns fmi2Error, logs why, and has no effect
+//!    (the state is not changed, so the master may correct the call);
+//! 4. calls the model; a [`ModelError`] is logged under `logStatusDiscard` /
+//!    `logStatusError` / `logStatusFatal` and its status returned; Error and Fatal move the
+//!    instance into the Error / Fatal state.
+
+use std::any::TypeId;
+use std::collections::HashMap;
+use std::ffi::{c_char, CString};
+use std::sync::Arc;
+
+use fmi_rs::fmi2::types::{fmi2EventInfo, fmi2False, fmi2Status};
+
+use crate::check::check;
+use crate::fmustate::{self, LayerState, Snapshot};
+use crate::helpers::TypeClass;
+use crate::logging::{Logger, ModelLog, LOG_ALL, LOG_EVENTS};
+use crate::model::{
+    Causality, ErrorStatus, InstanceContext, Interface, Model, ModelError, ModelInfo, ModelResult,
+    ValueRef, Variable,
+};
+use crate::state::{settable, Function, State};
+
+/// Relative tolerance of the check `currentCommunicationPoint == time` in fmi2DoStep:
+/// `|t - time| <= DO_STEP_TIME_TOLERANCE * max(1, |time|)`.
+pub const DO_STEP_TIME_TOLERANCE: f64 = 1e-9;
+
+/// The static description of a model type and the lookup tables derived from it; built once
+/// per model type (the export macro keeps it in a `OnceLock`) and shared by all instances.
+#[derive(Debug)]
+pub struct ModelData {
+    /// The model's description.
+    pub info: ModelInfo,
+    /// The problems [`check`] found (instantiation is refused when not empty).
+    pub problems: Vec<String>,
+    lookup: HashMap<(TypeClass, ValueRef), usize>,
+}
+
+impl ModelData {
+    /// Build the lookup tables of `info` and check it.
+    pub fn new(info: ModelInfo) -> Self {
+        let problems = check(&info);
+        let mut lookup = HashMap::new();
+        for (i, v) in info.variables.iter().enumerate() {
+            lookup.entry((v.class(), v.vr)).or_insert(i);
+        }
+        ModelData {
+            info,
+            problems,
+            lookup,
+        }
+    }
+
+    /// The variable with value reference `vr` in `class`.
+    pub fn variable(&self, class: TypeClass, vr: ValueRef) -> Option<&Variable> {
+        self.lookup
+            .get(&(class, vr))
+            .map(|i| &self.info.variables[*i])
+    }
+
+    /// Why `vr` is not a variable of `class` (for the log).
+    fn unknown_vr(&self, class: TypeClass, vr: ValueRef) -> String {
+        let other = [
+            TypeClass::Real,
+            TypeClass::Integer,
+            TypeClass::Boolean,
+            TypeClass::String,
+        ]
+        .into_iter()
+        .filter(|c| *c != class)
+        .find_map(|c| self.variable(c, vr));
+        match other {
+            Some(v) => format!(
+                "value reference {vr} is the {} variable '{}', not a{} {}",
+                v.class().name(),
+                v.name,
+                if class == TypeClass::Integer { "n" } else { "" },
+                class.name()
+            ),
+            None => format!(
+                "unknown value reference {vr} (no {} variable has it)",
+                class.name()
+            ),
+        }
+    }
+}
+
+/// A failed call: status and message (without the function-name prefix).
+struct Fail {
+    status: fmi2Status,
+    message: String,
+}
+
+impl Fail {
+    fn error(message: impl Into<String>) -> Self {
+        Fail {
+            status: fmi2Status::Error,
+            message: message.into(),
+        }
+    }
+    fn discard(message: impl Into<String>) -> Self {
+        Fail {
+            status: fmi2Status::Discard,
+            message: message.into(),
+        }
+    }
+}
+
+type Step<T> = Result<T, Fail>;
+
+const INSTANCE_MAGIC: u64 = 0x4344_5052_494e_5354; // "CDPRINST"
+
+/// One FMU instance (what an `fmi2Component` points to).
+#[repr(C)]
+pub struct Instance<M: Model> {
+    magic: u64,
+    type_id: TypeId,
+    data: Arc<ModelData>,
+    ctx: InstanceContext,
+    model: M,
+    layer: LayerState,
+    logger: Logger,
+    /// The strings returned by the last fmi2GetString (valid until the next call).
+    strings: Vec<CString>,
+}
+
+impl<M: Model> Instance<M> {
+    /// Create an instance: `M::instantiate(&ctx)` with the logger. Fails (after logging why)
+    /// when the model table has problems, the model does not support the interface, or the
+    /// model's instantiate fails.
+    pub fn new(data: Arc<ModelData>, ctx: InstanceContext, logger: Logger) -> Result<Self, Logger> {
+        let fail = |logger: Logger, msg: String| {
+            logger.log_status(fmi2Status::Error, &format!("fmi2Instantiate: {msg}"));
+            Err(logger)
+        };
+        if !data.problems.is_empty() {
+            let msg = format!(
+                "the model description of '{}' is inconsistent: {}",
+                data.info.model_name,
+                data.problems.join("; ")
+            );
+            return fail(logger, msg);
+        }
+        let supported = match ctx.interface {
+            Interface::ModelExchange => data.info.model_exchange,
+            Interface::CoSimulation => data.info.co_simulation,
+        };
+        if !supported {
+            let msg = format!(
+                "the model '{}' does not provide {}",
+                data.info.model_name,
+                crate::state::interface_name(ctx.interface)
+            );
+            return fail(logger, msg);
+        }
+        match M::instantiate(&ctx) {
+            Ok(model) => {
+                let co_simulation = ctx.interface == Interface::CoSimulation;
+                let inst = Instance {
+                    magic: INSTANCE_MAGIC,
+                    type_id: TypeId::of::<M>(),
+                    data,
+                    ctx,
+                    model,
+                    layer: LayerState::initial(co_simulation),
+                    logger,
+                    strings: Vec::new(),
+                };
+                inst.logger.log_lazy(fmi2Status::Ok, LOG_EVENTS, || {
+                    format!(
+                        "fmi2Instantiate: instance '{}' of '{}' created for {}{}",
+                        inst.ctx.instance_name,
+                        inst.data.info.model_name,
+                        crate::state::interface_name(inst.ctx.interface),
+                        match &inst.ctx.resource_dir {
+                            Some(d) => format!(", resources in {}", d.display()),
+                            None => String::new(),
+                        }
+                    )
+                });
+                Ok(inst)
+            }
+            Err(e) => fail(logger, e.message),
+        }
+    }
+
+    /// Does `ptr` look like a live `Instance<M>` (magic and model type)?
+    ///
+    /// # Safety
+    /// `ptr` must be null or point to at least `size_of::<u64>() + size_of::<TypeId>()`
+    /// readable bytes.
+    pub unsafe fn is_valid_ptr(ptr: *const Self) -> bool {
+        if ptr.is_null() || !ptr.is_aligned() {
+            return false;
+        }
+        // SAFETY: the caller guarantees the two leading repr(C) fields are readable; they are
+        // read by raw pointer without creating a reference to the whole instance.
+        unsafe {
+            std::ptr::addr_of!((*ptr).magic).read() == INSTANCE_MAGIC
+                && std::ptr::addr_of!((*ptr).type_id).read() == TypeId::of::<M>()
+        }
+    }
+
+    /// Mark as freed (defence against use after fmi2FreeInstance).
+    pub(crate) fn invalidate(&mut self) {
+        self.magic = 0;
+    }
+
+    /// The state-machine state.
+    pub fn state(&self) -> State {
+        self.layer.state
+    }
+    /// The current time.
+    pub fn time(&self) -> f64 {
+        self.layer.time
+    }
+    /// The model.
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+    /// The instance context.
+    pub fn context(&self) -> &InstanceContext {
+        &self.ctx
+    }
+    /// The logger.
+    pub fn logger(&self) -> &Logger {
+        &self.logger
+    }
+
+    // ----------------------------------------------------------------- scaffolding
+
+    /// Run `body` as the fmi2 function `f`: state check, then the body; failures logged with
+    /// the function name.
+    fn call(
+        &mut self,
+        f: Function,
+        body: impl FnOnce(&mut Self) -> Step<fmi2Status>,
+    ) -> fmi2Status {
+        if let Err(msg) = f.check(self.layer.state, self.ctx.interface) {
+            self.logger.log_status(fmi2Status::Error, &msg);
+            return fmi2Status::Error;
+        }
+        match body(self) {
+            Ok(status) => status,
+            Err(fail) => {
+                self.logger
+                    .log_status(fail.status, &format!("{}: {}", f.name(), fail.message));
+                fail.status
+            }
+        }
+    }
+
+    fn trace(&self, message: impl FnOnce() -> String) {
+        self.logger.log_lazy(fmi2Status::Ok, LOG_ALL, message);
+    }
+
+    fn event(&self, message: impl FnOnce() -> String) {
+        self.logger.log_lazy(fmi2Status::Ok, LOG_EVENTS, message);
+    }
+
+    /// Convert a model result; Error / Fatal move the instance to the Error / Fatal state.
+    fn model_result<T>(&mut self, r: ModelResult<T>) -> Step<T> {
+        r.map_err(|ModelError { status, message }| {
+            let status = match status {
+                ErrorStatus::Discard => fmi2Status::Discard,
+                ErrorStatus::Error => {
+                    self.layer.state = State::Error;
+                    fmi2Status::Error
+                }
+                ErrorStatus::Fatal => {
+                    self.layer.state = State::Fatal;
+                    fmi2Status::Fatal
+                }
+            };
+            Fail { status, message }
+        })
+    }
+
+    /// Look up every value reference in `class` (error naming the first bad one).
+    fn lookup(&self, class: TypeClass, vrs: &[ValueRef]) -> Step<Vec<usize>> {
+        vrs.iter()
+            .map(|vr| {
+                self.data
+                    .lookup
+                    .get(&(class, *vr))
+                    .copied()
+                    .ok_or_else(|| Fail::error(self.data.unknown_vr(class, *vr)))
+            })
+            .collect()
+    }
+
+    /// Look up and check the set rules for every value reference.
+    fn lookup_settable(&self, class: TypeClass, vrs: &[ValueRef]) -> Step<Vec<usize>> {
+        let idx = self.lookup(class, vrs)?;
+        for i in &idx {
+            settable(&self.data.info.variables[*i], self.layer.state).map_err(Fail::error)?;
+        }
+        Ok(idx)
+    }
+
+    /// Called by the C layer after a panic was caught in `f`: log, enter Fatal.
+    pub fn on_panic(&mut self, f: Function, message: &str) -> fmi2Status {
+        self.layer.state = State::Fatal;
+        self.logger.log_status(
+            fmi2Status::Fatal,
+            &format!("panic in {}: {message}", f.name()),
+        );
+        fmi2Status::Fatal
+    }
+
+    /// Reject a call of `f` for a reason found by the C layer (NULL pointer, ...):
+    /// log under logStatusError and return fmi2Error; nothing changes.
+    pub fn reject(&self, f: Function, message: &str) -> fmi2Status {
+        self.logger
+            .log_status(fmi2Status::Error, &format!("{}: {message}", f.name()));
+        fmi2Status::Error
+    }
+
+    // ----------------------------------------------------------------- common functions
+
+    /// fmi2SetDebugLogging.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> fmi2Status {
+        self.call(Function::SetDebugLogging, |s| {
+            s.logger
+                .set_debug_logging(on, categories)
+                .map_err(Fail::error)?;
+            s.trace(|| format!("fmi2SetDebugLogging(loggingOn={on}, categories={categories:?})"));
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> fmi2Status {
+        self.call(Function::SetupExperiment, |s| {
+            s.trace(|| {
+                format!("fmi2SetupExperiment(tolerance={tolerance:?}, startTime={start}, stopTime={stop:?})")
+            });
+            if !start.is_finite() {
+                return Err(Fail::error(format!("startTime {start} is not finite")));
+            }
+            if let Some(stop) = stop {
+                if !(stop.is_finite() && stop >= start) {
+                    return Err(Fail::error(format!(
+                        "stopTime {stop} must be finite and >= startTime {start}"
+                    )));
+                }
+            }
+            s.layer.start_time = start;
+            s.layer.stop_time = stop;
+            s.layer.time = start;
+            s.layer.last_successful_time = start;
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2EnterInitializationMode.
+    pub fn enter_initialization_mode(&mut self) -> fmi2Status {
+        self.call(Function::EnterInitializationMode, |s| {
+            s.trace(|| "fmi2EnterInitializationMode()".into());
+            let start = s.layer.start_time;
+            let r = s
+                .model
+                .enter_initialization(start, &mut ModelLog { logger: &s.logger });
+            s.model_result(r)?;
+            s.layer.state = State::InitializationMode;
+            s.layer.time = start;
+            s.event(|| format!("entered initialization mode at t = {start}"));
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2ExitInitializationMode.
+    pub fn exit_initialization_mode(&mut self) -> fmi2Status {
+        self.call(Function::ExitInitializationMode, |s| {
+            s.trace(|| "fmi2ExitInitializationMode()".into());
+            let r = s
+                .model
+                .exit_initialization(&mut ModelLog { logger: &s.logger });
+            s.model_result(r)?;
+            s.layer.state = match s.ctx.interface {
+                Interface::ModelExchange => State::EventMode,
+                Interface::CoSimulation => State::StepComplete,
+            };
+            s.layer.last_successful_time = s.layer.time;
+            s.event(|| format!("initialization done, now in state {}", s.layer.state));
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2Terminate.
+    pub fn terminate(&mut self) -> fmi2Status {
+        self.call(Function::Terminate, |s| {
+            s.trace(|| "fmi2Terminate()".into());
+            s.layer.state = State::Terminated;
+            s.event(|| format!("terminated at t = {}", s.layer.time));
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2Reset: the model is instantiated again from the stored context (start values),
+    /// the state is Instantiated, the logging settings are kept.
+    pub fn reset(&mut self) -> fmi2Status {
+        self.call(Function::Reset, |s| {
+            s.trace(|| "fmi2Reset()".into());
+            let r = M::instantiate(&s.ctx);
+            s.model = s.model_result(r)?;
+            s.layer = LayerState::initial(s.layer.co_simulation);
+            s.strings.clear();
+            s.event(|| "reset to the start values, state Instantiated".into());
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    // ----------------------------------------------------------------- get / set
+
+    /// fmi2GetReal (the independent variable is answered by the layer: the current time).
+    pub fn get_real(&mut self, vrs: &[ValueRef], values: &mut [f64]) -> fmi2Status {
+        self.call(Function::GetReal, |s| {
+            let idx = s.lookup(TypeClass::Real, vrs)?;
+            let data = s.data.clone();
+            for ((vr, i), out) in vrs.iter().zip(&idx).zip(values.iter_mut()) {
+                *out = if data.info.variables[*i].causality == Causality::Independent {
+                    s.layer.time
+                } else {
+                    let r = s.model.get_real(*vr);
+                    s.model_result(r)?
+                };
+            }
+            s.trace(|| format!("fmi2GetReal(vr={vrs:?}) -> {values:?}"));
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2GetInteger (Integer and enumeration variables).
+    pub fn get_integer(&mut self, vrs: &[ValueRef], values: &mut [i32]) -> fmi2Status {
+        self.call(Function::GetInteger, |s| {
+            s.lookup(TypeClass::Integer, vrs)?;
+            for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+                let r = s.model.get_integer(*vr);
+                *out = s.model_result(r)?;
+            }
+            s.trace(|| format!("fmi2GetInteger(vr={vrs:?}) -> {values:?}"));
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2GetBoolean.
+    pub fn get_boolean(&mut self, vrs: &[ValueRef], values: &mut [bool]) -> fmi2Status {
+        self.call(Function::GetBoolean, |s| {
+            s.lookup(TypeClass::Boolean, vrs)?;
+            for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+                let r = s.model.get_boolean(*vr);
+                *out = s.model_result(r)?;
+            }
+            s.trace(|| format!("fmi2GetBoolean(vr={vrs:?}) -> {values:?}"));
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2GetString: the returned pointers stay valid until the next fmi2GetString, fmi2Reset
+    /// or fmi2FreeInstance of this instance.
+    pub fn get_string(&mut self, vrs: &[ValueRef], values: &mut [*const c_char]) -> fmi2Status {
+        self.call(Function::GetString, |s| {
+            s.lookup(TypeClass::String, vrs)?;
+            let mut strings = Vec::with_capacity(vrs.len());
+            for vr in vrs {
+                let r = s.model.get_string(*vr);
+                let v = s.model_result(r)?;
+                strings.push(CString::new(v.replace('\0', "\\0")).unwrap_or_default());
+            }
+            s.trace(|| format!("fmi2GetString(vr={vrs:?}) -> {strings:?}"));
+            s.strings = strings;
+            for (out, c) in values.iter_mut().zip(&s.strings) {
+                *out = c.as_ptr();
+            }
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2SetReal: all value references, set rules and finiteness are checked before any
+    /// value is applied, so a rejected array changes nothing.
+    pub fn set_real(&mut self, vrs: &[ValueRef], values: &[f64]) -> fmi2Status {
+        self.call(Function::SetReal, |s| {
+            s.trace(|| format!("fmi2SetReal(vr={vrs:?}, value={values:?})"));
+            let idx = s.lookup_settable(TypeClass::Real, vrs)?;
+            for (i, v) in idx.iter().zip(values) {
+                if !v.is_finite() {
+                    let var = &s.data.info.variables[*i];
+                    return Err(Fail::error(format!(
+                        "value {v} for variable '{}' (vr {}) is not finite; nothing was set",
+                        var.name, var.vr
+                    )));
+                }
+            }
+            for (vr, v) in vrs.iter().zip(values) {
+                let r = s.model.set_real(*vr, *v);
+                s.model_result(r)?;
+            }
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2SetInteger (Integer and enumeration variables; an enumeration value must be one
+    /// of its items).
+    pub fn set_integer(&mut self, vrs: &[ValueRef], values: &[i32]) -> fmi2Status {
+        self.call(Function::SetInteger, |s| {
+            s.trace(|| format!("fmi2SetInteger(vr={vrs:?}, value={values:?})"));
+            let idx = s.lookup_settable(TypeClass::Integer, vrs)?;
+            for (i, v) in idx.iter().zip(values) {
+                let var = &s.data.info.variables[*i];
+                if let crate::model::VarType::Enumeration { type_name } = &var.ty {
+                    let items = s.data.info.enumerations.iter().find(|e| &e.name == type_name);
+                    if let Some(e) = items {
+                        if !e.items.iter().any(|(_, val, _)| val == v) {
+                            return Err(Fail::error(format!(
+                                "value {v} for variable '{}' (vr {}) is no item of enumeration '{type_name}'; nothing was set",
+                                var.name, var.vr
+                            )));
+                        }
+                    }
+                }
+            }
+            for (vr, v) in vrs.iter().zip(values) {
+                let r = s.model.set_integer(*vr, *v);
+                s.model_result(r)?;
+            }
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2SetBoolean.
+    pub fn set_boolean(&mut self, vrs: &[ValueRef], values: &[bool]) -> fmi2Status {
+        self.call(Function::SetBoolean, |s| {
+            s.trace(|| format!("fmi2SetBoolean(vr={vrs:?}, value={values:?})"));
+            s.lookup_settable(TypeClass::Boolean, vrs)?;
+            for (vr, v) in vrs.iter().zip(values) {
+                let r = s.model.set_boolean(*vr, *v);
+                s.model_result(r)?;
+            }
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2SetString (`None` = a NULL string pointer from the master, rejected).
+    pub fn set_string(&mut self, vrs: &[ValueRef], values: &[Option<&str>]) -> fmi2Status {
+        self.call(Function::SetString, |s| {
+            s.trace(|| format!("fmi2SetString(vr={vrs:?}, value={values:?})"));
+            let idx = s.lookup_settable(TypeClass::String, vrs)?;
+            for (i, v) in idx.iter().zip(values) {
+                if v.is_none() {
+                    let var = &s.data.info.variables[*i];
+                    return Err(Fail::error(format!(
+                        "the value for variable '{}' (vr {}) is NULL or not UTF-8; nothing was set",
+                        var.name, var.vr
+                    )));
+                }
+            }
+            for (vr, v) in vrs.iter().zip(values) {
+                let r = s.model.set_string(*vr, v.unwrap_or_default());
+                s.model_result(r)?;
+            }
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2GetDirectionalDerivative: not provided (`providesDirectionalDerivative=false`).
+    pub fn get_directional_derivative(&mut self) -> fmi2Status {
+        self.call(Function::GetDirectionalDerivative, |_| {
+            Err(Fail::error(
+                "not provided by this FMU (providesDirectionalDerivative=false)",
+            ))
+        })
+    }
+
+    // ----------------------------------------------------------------- FMU state
+
+    /// fmi2GetFMUstate: save into `existing` (a state of this instance to reuse) or, when
+    /// `None`, into a new snapshot stored in `created`.
+    pub fn get_fmu_state(
+        &mut self,
+        existing: Option<&mut Snapshot<M>>,
+        created: &mut Option<Box<Snapshot<M>>>,
+    ) -> fmi2Status {
+        self.call(Function::GetFMUstate, |s| {
+            s.trace(|| format!("fmi2GetFMUstate(reuse={})", existing.is_some()));
+            match existing {
+                Some(snap) => {
+                    snap.layer = s.layer;
+                    snap.model.clone_from(&s.model);
+                }
+                None => *created = Some(Box::new(Snapshot::new(s.layer, s.model.clone()))),
+            }
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2SetFMUstate: restore model and layer state (state-machine state included).
+    pub fn set_fmu_state(&mut self, snap: &Snapshot<M>) -> fmi2Status {
+        self.call(Function::SetFMUstate, |s| {
+            s.trace(|| {
+                format!(
+                    "fmi2SetFMUstate(t={}, state={})",
+                    snap.layer.time, snap.layer.state
+                )
+            });
+            if snap.layer.co_simulation != s.layer.co_simulation {
+                return Err(Fail::error(
+                    "the FMU state was saved by an instance of the other interface type",
+                ));
+            }
+            s.model.clone_from(&snap.model);
+            s.layer = snap.layer;
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2FreeFMUstate: the state check and the trace; on fmi2OK the C layer frees the
+    /// snapshot and nulls the pointer.
+    pub fn free_fmu_state(&mut self) -> fmi2Status {
+        self.call(Function::FreeFMUstate, |s| {
+            s.trace(|| "fmi2FreeFMUstate()".into());
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    fn serialize_snapshot(&self, snap: &Snapshot<M>) -> Step<Vec<u8>> {
+        fmustate::serialize(&self.data.info.guid, &snap.layer, &snap.model).map_err(Fail::error)
+    }
+
+    /// fmi2SerializedFMUstateSize.
+    pub fn serialized_fmu_state_size(
+        &mut self,
+        snap: &Snapshot<M>,
+        size: &mut usize,
+    ) -> fmi2Status {
+        self.call(Function::SerializedFMUstateSize, |s| {
+            *size = s.serialize_snapshot(snap)?.len();
+            s.trace(|| format!("fmi2SerializedFMUstateSize() -> {size}"));
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2SerializeFMUstate into `buffer` (at least fmi2SerializedFMUstateSize bytes; the
+    /// rest is zeroed).
+    pub fn serialize_fmu_state(&mut self, snap: &Snapshot<M>, buffer: &mut [u8]) -> fmi2Status {
+        self.call(Function::SerializeFMUstate, |s| {
+            let bytes = s.serialize_snapshot(snap)?;
+            s.trace(|| {
+                format!(
+                    "fmi2SerializeFMUstate(size={}) needs {}",
+                    buffer.len(),
+                    bytes.len()
+                )
+            });
+            if buffer.len() < bytes.len() {
+                return Err(Fail::error(format!(
+                    "the buffer has {} bytes, the state needs {} (see fmi2SerializedFMUstateSize)",
+                    buffer.len(),
+                    bytes.len()
+                )));
+            }
+            buffer[..bytes.len()].copy_from_slice(&bytes);
+            buffer[bytes.len()..].fill(0);
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2DeSerializeFMUstate into `existing` (reused) or a new snapshot in `created`.
+    pub fn deserialize_fmu_state(
+        &mut self,
+        bytes: &[u8],
+        existing: Option<&mut Snapshot<M>>,
+        created: &mut Option<Box<Snapshot<M>>>,
+    ) -> fmi2Status {
+        self.call(Function::DeSerializeFMUstate, |s| {
+            s.trace(|| format!("fmi2DeSerializeFMUstate(size={})", bytes.len()));
+            let (layer, model) =
+                fmustate::deserialize::<M>(&s.data.info.guid, bytes).map_err(Fail::error)?;
+            match existing {
+                Some(snap) => {
+                    snap.layer = layer;
+                    snap.model = model;
+                }
+                None => *created = Some(Box::new(Snapshot::new(layer, model))),
+            }
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    // ----------------------------------------------------------------- Model Exchange
+
+    /// fmi2EnterEventMode.
+    pub fn enter_event_mode(&mut self) -> fmi2Status {
+        self.call(Function::EnterEventMode, |s| {
+            s.trace(|| "fmi2EnterEventMode()".into());
+            s.layer.state = State::EventMode;
+            s.event(|| format!("event mode at t = {}", s.layer.time));
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2NewDiscreteStates: this layer has no discrete-state iteration; reports no event.
+    pub fn new_discrete_states(&mut self, info: &mut fmi2EventInfo) -> fmi2Status {
+        self.call(Function::NewDiscreteStates, |s| {
+            s.trace(|| "fmi2NewDiscreteStates()".into());
+            *info = fmi2EventInfo {
+                newDiscreteStatesNeeded: fmi2False,
+                terminateSimulation: fmi2False,
+                nominalsOfContinuousStatesChanged: fmi2False,
+                valuesOfContinuousStatesChanged: fmi2False,
+                nextEventTimeDefined: fmi2False,
+                nextEventTime: 0.0,
+            };
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2EnterContinuousTimeMode.
+    pub fn enter_continuous_time_mode(&mut self) -> fmi2Status {
+        self.call(Function::EnterContinuousTimeMode, |s| {
+            s.trace(|| "fmi2EnterContinuousTimeMode()".into());
+            s.layer.state = State::ContinuousTimeMode;
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2CompletedIntegratorStep: never requests an event or termination.
+    pub fn completed_integrator_step(
+        &mut self,
+        enter_event_mode: &mut bool,
+        terminate: &mut bool,
+    ) -> fmi2Status {
+        self.call(Function::CompletedIntegratorStep, |s| {
+            s.trace(|| format!("fmi2CompletedIntegratorStep(t={})", s.layer.time));
+            let r = s
+                .model
+                .completed_integrator_step(&mut ModelLog { logger: &s.logger });
+            s.model_result(r)?;
+            *enter_event_mode = false;
+            *terminate = false;
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2SetTime.
+    pub fn set_time(&mut self, t: f64) -> fmi2Status {
+        self.call(Function::SetTime, |s| {
+            s.trace(|| format!("fmi2SetTime({t})"));
+            if !t.is_finite() {
+                return Err(Fail::error(format!("time {t} is not finite")));
+            }
+            let r = s.model.set_time(t);
+            s.model_result(r)?;
+            s.layer.time = t;
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    fn check_nx(&self, n: usize) -> Step<()> {
+        let nx = self.data.info.states.len();
+        if n != nx {
+            return Err(Fail::error(format!(
+                "nx = {n}, but the model has {nx} continuous states"
+            )));
+        }
+        Ok(())
+    }
+
+    /// fmi2SetContinuousStates (length and finiteness checked before anything is set).
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> fmi2Status {
+        self.call(Function::SetContinuousStates, |s| {
+            s.trace(|| format!("fmi2SetContinuousStates({x:?})"));
+            s.check_nx(x.len())?;
+            if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+                let vr = s.data.info.states[k];
+                let name = s
+                    .data
+                    .variable(TypeClass::Real, vr)
+                    .map_or("?", |v| v.name.as_str());
+                return Err(Fail::error(format!(
+                    "value {} for state {k} '{name}' (vr {vr}) is not finite; nothing was set",
+                    x[k]
+                )));
+            }
+            let r = s.model.set_continuous_states(x);
+            s.model_result(r)?;
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2GetDerivatives.
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> fmi2Status {
+        self.call(Function::GetDerivatives, |s| {
+            s.check_nx(dx.len())?;
+            let r = s.model.get_derivatives(dx);
+            s.model_result(r)?;
+            s.trace(|| format!("fmi2GetDerivatives() -> {dx:?}"));
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2GetContinuousStates.
+    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> fmi2Status {
+        self.call(Function::GetContinuousStates, |s| {
+            s.check_nx(x.len())?;
+            let r = s.model.get_continuous_states(x);
+            s.model_result(r)?;
+            s.trace(|| format!("fmi2GetContinuousStates() -> {x:?}"));
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2GetNominalsOfContinuousStates.
+    pub fn get_nominals(&mut self, x: &mut [f64]) -> fmi2Status {
+        self.call(Function::GetNominalsOfContinuousStates, |s| {
+            s.check_nx(x.len())?;
+            let r = s.model.get_nominals(x);
+            s.model_result(r)?;
+            s.trace(|| format!("fmi2GetNominalsOfContinuousStates() -> {x:?}"));
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    /// fmi2GetEventIndicators.
+    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> fmi2Status {
+        self.call(Function::GetEventIndicators, |s| {
+            let ni = s.data.info.event_indicators;
+            if z.len() != ni {
+                return Err(Fail::error(format!(
+                    "ni = {}, but the model has {ni} event indicators",
+                    z.len()
+                )));
+            }
+            let r = s.model.get_event_indicators(z);
+            s.model_result(r)?;
+            s.trace(|| format!("fmi2GetEventIndicators() -> {z:?}"));
+            Ok(fmi2Status::Ok)
+        })
+    }
+
+    // ----------------------------------------------------------------- Co-Simulation
+
+    /// fmi2DoStep: `h` finite and > 0, `t` equal to the current time within
+    /// [`DO_STEP_TIME_TOLERANCE`] (relative); synchronous; on success the time is `t + h`.
+    /// A model Discard leaves the time at `t` and the state StepFailed.
+    pub fn do_step(&mut self, t: f64, h: f64, no_set_prior: bool) -> fmi2Status {
+        self.call(Function::DoStep, |s| {
+            s.trace(|| {
+                format!("fmi2DoStep(t={t}, h={h}, noSetFMUStatePriorToCurrentPoint={no_set_prior})")
+            });
+            if !(h.is_finite() && h > 0.0) {
+                return Err(Fail::error(format!(
+                    "communicationStepSize must be finite and > 0, got {h}"
+                )));
+            }
+            let now = s.layer.time;
+            if !t.is_finite() || (t - now).abs() > DO_STEP_TIME_TOLERANCE * now.abs().max(1.0) {
+                return Err(Fail::error(format!(
+                    "currentCommunicationPoint does not match the FMU time: expected {now}, got {t}"
+                )));
+            }
+            let r = s.model.do_step(t, h, &mut ModelLog { logger: &s.logger });
+            match s.model_result(r) {
+                Ok(()) => {
+                    s.layer.time = t + h;
+                    s.layer.last_successful_time = t + h;
+                    Ok(fmi2Status::Ok)
+                }
+                Err(fail) => {
+                    if fail.status == fmi2Status::Discard {
+                        s.layer.state = State::StepFailed;
+                        s.layer.last_successful_time = t;
+                    }
+                    Err(fail)
+                }
+            }
+        })
+    }
+
+    /// fmi2CancelStep: there is never a pending step (fmi2DoStep is synchronous).
+    pub fn cancel_step(&mut self) -> fmi2Status {
+        self.call(Function::CancelStep, |_| Ok(fmi2Status::Ok))
+    }
+
+    fn status_kind(f: Function, kind: i32) -> Step<&'static str> {
+        match kind {
+            0 => Ok("fmi2DoStepStatus"),
+            1 => Ok("fmi2PendingStatus"),
+            2 => Ok("fmi2LastSuccessfulTime"),
+            3 => Ok("fmi2Terminated"),
+            k => Err(Fail::error(format!(
+                "invalid fmi2StatusKind {k} for {}",
+                f.name()
+            ))),
+        }
+    }
+
+    fn status_discard(kind: &str, ty: &str) -> Fail {
+        Fail::discard(format!(
+            "status kind {kind} is not available as {ty} (fmi2DoStep is synchronous, no step is pending)"
+        ))
+    }
+
+    /// fmi2GetStatus: no kind is available (there is never a pending step) → fmi2Discard.
+    pub fn get_status(&mut self, kind: i32, _value: &mut fmi2Status) -> fmi2Status {
+        self.call(Function::GetStatus, |_| {
+            let k = Self::status_kind(Function::GetStatus, kind)?;
+            Err(Self::status_discard(k, "fmi2Status"))
+        })
+    }
+
+    /// fmi2GetRealStatus: fmi2LastSuccessfulTime.
+    pub fn get_real_status(&mut self, kind: i32, value: &mut f64) -> fmi2Status {
+        self.call(Function::GetRealStatus, |s| {
+            match Self::status_kind(Function::GetRealStatus, kind)? {
+                "fmi2LastSuccessfulTime" => {
+                    *value = s.layer.last_successful_time;
+                    Ok(fmi2Status::Ok)
+                }
+                k => Err(Self::status_discard(k, "fmi2Real")),
+            }
+        })
+    }
+
+    /// fmi2GetIntegerStatus: no kind is available → fmi2Discard.
+    pub fn get_integer_status(&mut self, kind: i32, _value: &mut i32) -> fmi2Status {
+        self.call(Function::GetIntegerStatus, |_| {
+            let k = Self::status_kind(Function::GetIntegerStatus, kind)?;
+            Err(Self::status_discard(k, "fmi2Integer"))
+        })
+    }
+
+    /// fmi2GetBooleanStatus: fmi2Terminated is always false (the model never asks to stop).
+    pub fn get_boolean_status(&mut self, kind: i32, value: &mut bool) -> fmi2Status {
+        self.call(Function::GetBooleanStatus, |_| {
+            match Self::status_kind(Function::GetBooleanStatus, kind)? {
+                "fmi2Terminated" => {
+                    *value = false;
+                    Ok(fmi2Status::Ok)
+                }
+                k => Err(Self::status_discard(k, "fmi2Boolean")),
+            }
+        })
+    }
+
+    /// fmi2GetStringStatus: no kind is available → fmi2Discard.
+    pub fn get_string_status(&mut self, kind: i32) -> fmi2Status {
+        self.call(Function::GetStringStatus, |_| {
+            let k = Self::status_kind(Function::GetStringStatus, kind)?;
+            Err(Self::status_discard(k, "fmi2String"))
+        })
+    }
+
+    /// fmi2SetRealInputDerivatives: not provided (`canInterpolateInputs=false`).
+    pub fn set_real_input_derivatives(&mut self) -> fmi2Status {
+        self.call(Function::SetRealInputDerivatives, |_| {
+            Err(Fail::error(
+                "not provided by this FMU (canInterpolateInputs=false)",
+            ))
+        })
+    }
+
+    /// fmi2GetRealOutputDerivatives: not provided (`maxOutputDerivativeOrder=0`).
+    pub fn get_real_output_derivatives(&mut self) -> fmi2Status {
+        self.call(Function::GetRealOutputDerivatives, |_| {
+            Err(Fail::error(
+                "not provided by this FMU (maxOutputDerivativeOrder=0)",
+            ))
+        })
+    }
+}

@@ -1,0 +1,431 @@
+//! The FMI 2.0 call-sequence state machine (spec sections 2.1.7, 3.2.3 and 4.2.4) and the
+//! rules for which variables may be set in which state.
+//!
+//! Every entry point of the C API is a [`Function`]; [`Function::check`] says whether it may
+//! be called in a [`State`] by an instance of an [`Interface`]. The masks follow the state
+//! tables of the standard (and the Modelica Reference-FMUs, which implement them), with two
+//! deliberate choices:
+//!
+//! * `fmi2FreeInstance` is accepted in every state, including `Fatal` (freeing memory is
+//!   always safe here, and a master has no other way to release the instance);
+//! * the getters of continuous states, derivatives, event indicators and nominals are also
+//!   accepted in `InitializationMode` (the standard lists derivatives as initial unknowns).
+//!
+//! A call that is not allowed returns fmi2Error, logs `"<function>: not allowed in state
+//! <state>"` and does not change the state (the call has no effect).
+
+use serde::{Deserialize, Serialize};
+
+use crate::model::{Causality, Initial, Interface, Variability, Variable};
+
+/// State of an instance in the FMI 2.0 state machine.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum State {
+    /// After fmi2Instantiate or fmi2Reset.
+    Instantiated,
+    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
+    InitializationMode,
+    /// ME: event mode (after initialization, fmi2EnterEventMode).
+    EventMode,
+    /// ME: continuous-time mode (after fmi2EnterContinuousTimeMode).
+    ContinuousTimeMode,
+    /// CS: after initialization or a successful fmi2DoStep.
+    StepComplete,
+    /// CS: fmi2DoStep returned fmi2Discard.
+    StepFailed,
+    /// CS: a step was canceled (never reached: fmi2DoStep is synchronous here).
+    StepCanceled,
+    /// After fmi2Terminate.
+    Terminated,
+    /// A call failed inside the model with fmi2Error: only getters (for diagnostics),
+    /// FMU-state functions, fmi2Reset and fmi2FreeInstance remain.
+    Error,
+    /// A call failed with fmi2Fatal (or panicked): only fmi2FreeInstance remains.
+    Fatal,
+}
+
+impl State {
+    const fn bit(self) -> u16 {
+        1 << (self as u16)
+    }
+
+    /// The state's name as used in log messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            State::Instantiated => "Instantiated",
+            State::InitializationMode => "InitializationMode",
+            State::EventMode => "EventMode",
+            State::ContinuousTimeMode => "ContinuousTimeMode",
+            State::StepComplete => "StepComplete",
+            State::StepFailed => "StepFailed",
+            State::StepCanceled => "StepCanceled",
+            State::Terminated => "Terminated",
+            State::Error => "Error",
+            State::Fatal => "Fatal",
+        }
+    }
+}
+
+impl std::fmt::Display for State {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+const INST: u16 = State::Instantiated.bit();
+const INIT: u16 = State::InitializationMode.bit();
+const EVENT: u16 = State::EventMode.bit();
+const CONT: u16 = State::ContinuousTimeMode.bit();
+const STEP_OK: u16 = State::StepComplete.bit();
+const STEP_FAILED: u16 = State::StepFailed.bit();
+const STEP_CANCELED: u16 = State::StepCanceled.bit();
+const TERM: u16 = State::Terminated.bit();
+const ERROR: u16 = State::Error.bit();
+const FATAL: u16 = State::Fatal.bit();
+
+/// Every state but Fatal.
+const ALIVE: u16 =
+    INST | INIT | EVENT | CONT | STEP_OK | STEP_FAILED | STEP_CANCELED | TERM | ERROR;
+/// Where the getters of variable values are allowed.
+const GETTABLE: u16 = INIT | EVENT | CONT | STEP_OK | STEP_FAILED | STEP_CANCELED | TERM | ERROR;
+
+macro_rules! functions {
+    ($($variant:ident => $name:literal, $mask:expr, $iface:expr;)*) => {
+        /// An entry point of the FMI 2.0 C API.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        pub enum Function {
+            $(
+                #[doc = concat!("`", $name, "`")]
+                $variant,
+            )*
+        }
+
+        impl Function {
+            /// The C name, e.g. `fmi2DoStep`.
+            pub fn name(self) -> &'static str {
+                match self { $(Function::$variant => $name,)* }
+            }
+            /// The states in which the call is allowed (bit mask of [`State`]s).
+            fn mask(self) -> u16 {
+                match self { $(Function::$variant => $mask,)* }
+            }
+            /// The interface the function belongs to (`None` = common to both).
+            pub fn interface(self) -> Option<Interface> {
+                match self { $(Function::$variant => $iface,)* }
+            }
+        }
+    };
+}
+
+const ME: Option<Interface> = Some(Interface::ModelExchange);
+const CS: Option<Interface> = Some(Interface::CoSimulation);
+
+functions! {
+    SetDebugLogging => "fmi2SetDebugLogging", ALIVE, None;
+    FreeInstance => "fmi2FreeInstance", ALIVE | FATAL, None;
+    SetupExperiment => "fmi2SetupExperiment", INST, None;
+    EnterInitializationMode => "fmi2EnterInitializationMode", INST, None;
+    ExitInitializationMode => "fmi2ExitInitializationMode", INIT, None;
+    Terminate => "fmi2Terminate", EVENT | CONT | STEP_OK | STEP_FAILED, None;
+    Reset => "fmi2Reset", ALIVE, None;
+    GetReal => "fmi2GetReal", GETTABLE, None;
+    GetInteger => "fmi2GetInteger", GETTABLE, None;
+    GetBoolean => "fmi2GetBoolean", GETTABLE, None;
+    GetString => "fmi2GetString", GETTABLE, None;
+    SetReal => "fmi2SetReal", INST | INIT | EVENT | CONT | STEP_OK, None;
+    SetInteger => "fmi2SetInteger", INST | INIT | EVENT | STEP_OK, None;
+    SetBoolean => "fmi2SetBoolean", INST | INIT | EVENT | STEP_OK, None;
+    SetString => "fmi2SetString", INST | INIT | EVENT | STEP_OK, None;
+    GetFMUstate => "fmi2GetFMUstate", ALIVE, None;
+    SetFMUstate => "fmi2SetFMUstate", ALIVE, None;
+    FreeFMUstate => "fmi2FreeFMUstate", ALIVE, None;
+    SerializedFMUstateSize => "fmi2SerializedFMUstateSize", ALIVE, None;
+    SerializeFMUstate => "fmi2SerializeFMUstate", ALIVE, None;
+    DeSerializeFMUstate => "fmi2DeSerializeFMUstate", ALIVE, None;
+    GetDirectionalDerivative => "fmi2GetDirectionalDerivative", GETTABLE, None;
+    EnterEventMode => "fmi2EnterEventMode", EVENT | CONT, ME;
+    NewDiscreteStates => "fmi2NewDiscreteStates", EVENT, ME;
+    EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode", EVENT, ME;
+    CompletedIntegratorStep => "fmi2CompletedIntegratorStep", CONT, ME;
+    SetTime => "fmi2SetTime", EVENT | CONT, ME;
+    SetContinuousStates => "fmi2SetContinuousStates", CONT, ME;
+    GetDerivatives => "fmi2GetDerivatives", INIT | EVENT | CONT | TERM | ERROR, ME;
+    GetEventIndicators => "fmi2GetEventIndicators", INIT | EVENT | CONT | TERM | ERROR, ME;
+    GetContinuousStates => "fmi2GetContinuousStates", INIT | EVENT | CONT | TERM | ERROR, ME;
+    GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
+        INST | INIT | EVENT | CONT | TERM | ERROR, ME;
+    SetRealInputDerivatives => "fmi2SetRealInputDerivatives", INST | INIT | STEP_OK, CS;
+    GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
+        STEP_OK | STEP_FAILED | STEP_CANCELED | TERM | ERROR, CS;
+    DoStep => "fmi2DoStep", STEP_OK, CS;
+    CancelStep => "fmi2CancelStep", 0, CS;
+    GetStatus => "fmi2GetStatus", STEP_OK | STEP_FAILED | STEP_CANCELED | TERM, CS;
+    GetRealStatus => "fmi2GetRealStatus", STEP_OK | STEP_FAILED | STEP_CANCELED | TERM, CS;
+    GetIntegerStatus => "fmi2GetIntegerStatus", STEP_OK | STEP_FAILED | STEP_CANCELED | TERM, CS;
+    GetBooleanStatus => "fmi2GetBooleanStatus", STEP_OK | STEP_FAILED | STEP_CANCELED | TERM, CS;
+    GetStringStatus => "fmi2GetStringStatus", STEP_OK | STEP_FAILED | STEP_CANCELED | TERM, CS;
+}
+
+impl Function {
+    /// `Ok` when the call is allowed for an instance of `interface` in `state`, else the
+    /// log message (`"fmi2DoStep: not allowed in state Instantiated"`).
+    pub fn check(self, state: State, interface: Interface) -> Result<(), String> {
+        if let Some(required) = self.interface() {
+            if required != interface {
+                return Err(format!(
+                    "{}: not allowed for a {} instance",
+                    self.name(),
+                    interface_name(interface)
+                ));
+            }
+        }
+        if self.mask() & state.bit() == 0 {
+            return Err(format!(
+                "{}: not allowed in state {}",
+                self.name(),
+                state.name()
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// "Model Exchange" or "Co-Simulation".
+pub fn interface_name(i: Interface) -> &'static str {
+    match i {
+        Interface::ModelExchange => "Model Exchange",
+        Interface::CoSimulation => "Co-Simulation",
+    }
+}
+
+/// May `var` be set (fmi2SetXXX) in `state`? `Err` carries the reason for the log.
+///
+/// * constants and the independent variable: never;
+/// * Instantiated, InitializationMode: inputs and every variable with `initial` exact or
+///   approx (parameters, states with start values);
+/// * EventMode, StepComplete: inputs and tunable parameters;
+/// * ContinuousTimeMode: continuous inputs only;
+/// * other states are already excluded by the state machine.
+pub fn settable(var: &Variable, state: State) -> Result<(), String> {
+    let why = |rule: &str| {
+        Err(format!(
+            "variable '{}' (vr {}, causality {}, variability {}) cannot be set in state {}: {rule}",
+            var.name,
+            var.vr,
+            var.causality.as_str(),
+            var.variability.as_str(),
+            state.name()
+        ))
+    };
+    if var.variability == Variability::Constant {
+        return why("it is a constant");
+    }
+    if var.causality == Causality::Independent {
+        return why("the independent variable is set with fmi2SetTime / fmi2DoStep");
+    }
+    let input = var.causality == Causality::Input;
+    match state {
+        State::Instantiated | State::InitializationMode => {
+            if input
+                || matches!(
+                    var.effective_initial(),
+                    Some(Initial::Exact | Initial::Approx)
+                )
+            {
+                Ok(())
+            } else {
+                why("only inputs and variables with initial exact/approx before initialization ends")
+            }
+        }
+        State::EventMode | State::StepComplete => {
+            if input
+                || (var.causality == Causality::Parameter
+                    && var.variability == Variability::Tunable)
+            {
+                Ok(())
+            } else {
+                why("only inputs and tunable parameters after initialization")
+            }
+        }
+        State::ContinuousTimeMode => {
+            if input && var.variability == Variability::Continuous {
+                Ok(())
+            } else {
+                why("only continuous inputs in continuous-time mode")
+            }
+        }
+        _ => why("no variable can be set in this state"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Start;
+
+    const ALL: [State; 10] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::EventMode,
+        State::ContinuousTimeMode,
+        State::StepComplete,
+        State::StepFailed,
+        State::StepCanceled,
+        State::Terminated,
+        State::Error,
+        State::Fatal,
+    ];
+
+    fn allowed(f: Function, i: Interface) -> Vec<State> {
+        ALL.into_iter().filter(|s| f.check(*s, i).is_ok()).collect()
+    }
+
+    #[test]
+    fn do_step_only_in_step_complete() {
+        assert_eq!(
+            allowed(Function::DoStep, Interface::CoSimulation),
+            vec![State::StepComplete]
+        );
+        assert_eq!(allowed(Function::DoStep, Interface::ModelExchange), vec![]);
+        assert_eq!(
+            Function::DoStep.check(State::Instantiated, Interface::CoSimulation),
+            Err("fmi2DoStep: not allowed in state Instantiated".to_string())
+        );
+        assert_eq!(
+            Function::DoStep.check(State::EventMode, Interface::ModelExchange),
+            Err("fmi2DoStep: not allowed for a Model Exchange instance".to_string())
+        );
+    }
+
+    #[test]
+    fn initialization_sequence() {
+        let cs = Interface::CoSimulation;
+        assert_eq!(
+            allowed(Function::SetupExperiment, cs),
+            vec![State::Instantiated]
+        );
+        assert_eq!(
+            allowed(Function::EnterInitializationMode, cs),
+            vec![State::Instantiated]
+        );
+        assert_eq!(
+            allowed(Function::ExitInitializationMode, cs),
+            vec![State::InitializationMode]
+        );
+        assert!(Function::GetReal.check(State::Instantiated, cs).is_err());
+        assert!(Function::GetReal
+            .check(State::InitializationMode, cs)
+            .is_ok());
+        assert!(Function::GetReal.check(State::Error, cs).is_ok());
+        assert!(Function::GetReal.check(State::Fatal, cs).is_err());
+    }
+
+    #[test]
+    fn fatal_allows_only_free_instance() {
+        for i in [Interface::CoSimulation, Interface::ModelExchange] {
+            let mut ok = Vec::new();
+            for f in [
+                Function::SetDebugLogging,
+                Function::FreeInstance,
+                Function::Reset,
+                Function::GetReal,
+                Function::SetReal,
+                Function::GetFMUstate,
+                Function::SetFMUstate,
+                Function::Terminate,
+            ] {
+                if f.check(State::Fatal, i).is_ok() {
+                    ok.push(f);
+                }
+            }
+            assert_eq!(ok, vec![Function::FreeInstance]);
+        }
+    }
+
+    #[test]
+    fn me_modes() {
+        let me = Interface::ModelExchange;
+        assert_eq!(
+            allowed(Function::SetContinuousStates, me),
+            vec![State::ContinuousTimeMode]
+        );
+        assert_eq!(
+            allowed(Function::EnterEventMode, me),
+            vec![State::EventMode, State::ContinuousTimeMode]
+        );
+        assert_eq!(
+            allowed(Function::NewDiscreteStates, me),
+            vec![State::EventMode]
+        );
+        assert!(Function::SetInteger
+            .check(State::ContinuousTimeMode, me)
+            .is_err());
+        assert!(Function::SetReal
+            .check(State::ContinuousTimeMode, me)
+            .is_ok());
+        assert_eq!(
+            allowed(Function::CancelStep, Interface::CoSimulation),
+            vec![]
+        );
+    }
+
+    #[test]
+    fn set_rules() {
+        let fixed = Variable::parameter("p", 1, 1.0, None);
+        let tunable = Variable::parameter("q", 2, 1.0, None).tunable();
+        let input = Variable::input("u", 3, 0.0, None);
+        let disc_input = Variable::input("d", 4, 0.0, None);
+        let disc_input = Variable {
+            variability: Variability::Discrete,
+            ..disc_input
+        };
+        let output = Variable::output("y", 5, None);
+        let state = Variable::state("x", 6, 0.0, None);
+        let calc = Variable::real(
+            "c",
+            7,
+            Causality::CalculatedParameter,
+            Variability::Fixed,
+            None,
+        );
+        let time = Variable::real(
+            "time",
+            8,
+            Causality::Independent,
+            Variability::Continuous,
+            None,
+        );
+        let constant = Variable::real("k", 9, Causality::Local, Variability::Constant, None)
+            .with_start(Start::Real(1.0));
+
+        for s in [State::Instantiated, State::InitializationMode] {
+            for v in [&fixed, &tunable, &input, &disc_input, &state] {
+                assert!(settable(v, s).is_ok(), "{} in {s}", v.name);
+            }
+            for v in [&output, &calc, &time, &constant] {
+                assert!(settable(v, s).is_err(), "{} in {s}", v.name);
+            }
+        }
+        for s in [State::EventMode, State::StepComplete] {
+            for v in [&tunable, &input, &disc_input] {
+                assert!(settable(v, s).is_ok(), "{} in {s}", v.name);
+            }
+            for v in [&fixed, &output, &state, &calc, &time, &constant] {
+                assert!(settable(v, s).is_err(), "{} in {s}", v.name);
+            }
+        }
+        assert!(settable(&input, State::ContinuousTimeMode).is_ok());
+        for v in [&tunable, &disc_input, &fixed, &output] {
+            assert!(
+                settable(v, State::ContinuousTimeMode).is_err(),
+                "{}",
+                v.name
+            );
+        }
+        let msg = settable(&output, State::StepComplete).unwrap_err();
+        assert!(
+            msg.contains("'y'") && msg.contains("vr 5") && msg.contains("output"),
+            "{msg}"
+        );
+    }
+}
