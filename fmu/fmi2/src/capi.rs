@@ -803,11 +803,9 @@ pub unsafe fn new_discrete_states<M: Model>(
 ) -> fmi2Status {
     let body = |inst: &mut Instance<M>| {
         // SAFETY: NULL or a writable fmi2EventInfo (contract).
-        let info = try_arg!(
-            inst,
-            Function::NewDiscreteStates,
-            unsafe { out(info, "fmi2eventInfo") }
-        );
+        let info = try_arg!(inst, Function::NewDiscreteStates, unsafe {
+            out(info, "fmi2eventInfo")
+        });
         inst.new_discrete_states(info)
     };
     // SAFETY: `c` is NULL or a live component of this model (contract of this function).
