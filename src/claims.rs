@@ -54,9 +54,9 @@ fn sigma_inf(trace: &Trace, k: usize) -> f64 {
 /// σ̇ by backward differences of σ over the control samples (σ̇_0 = 0).
 pub fn sigma_dot(trace: &Trace) -> Vec<nalgebra::Vector6<f64>> {
     let mut out = vec![nalgebra::Vector6::zeros(); trace.len()];
-    for k in 1..trace.len() {
+    for (k, o) in out.iter_mut().enumerate().skip(1) {
         let dt = trace.time[k] - trace.time[k - 1];
-        out[k] = (trace.sigma[k] - trace.sigma[k - 1]) / dt;
+        *o = (trace.sigma[k] - trace.sigma[k - 1]) / dt;
     }
     out
 }

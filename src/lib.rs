@@ -13,6 +13,11 @@
 //! [`report`], [`plot`], [`study`].
 
 #![warn(missing_docs)]
+// Parallel arrays indexed by axis or cable read clearer with an index.
+#![allow(clippy::needless_range_loop)]
+
+/// The linear-algebra crate of the public API (re-exported so that users share its version).
+pub use nalgebra;
 
 pub mod claims;
 pub mod control;

@@ -172,11 +172,29 @@ impl Plant {
         &self.inertial
     }
 
-    /// Set the state (ME), without drawing noise.
-    pub fn set_state(&mut self, time: f64, pose: Vector6<f64>, rates: Vector6<f64>) {
+    /// Set the state (Model Exchange), without drawing noise; refreshes the cable
+    /// kinematics. On error (degenerate pose) nothing is changed.
+    pub fn set_state(
+        &mut self,
+        time: f64,
+        pose: Vector6<f64>,
+        rates: Vector6<f64>,
+    ) -> Result<(), PlantError> {
+        if let Some(x) = rates.iter().find(|x| !x.is_finite()) {
+            return Err(PlantError::Argument(format!("non-finite rate {x}")));
+        }
+        if let Err(e) = self.cables.update(&self.robot, &pose) {
+            let old = self.pose;
+            let _ = self.cables.update(&self.robot, &old);
+            return Err(PlantError::Dynamics {
+                time,
+                source: e.into(),
+            });
+        }
         self.time = time;
         self.pose = pose;
         self.rates = rates;
+        Ok(())
     }
 
     /// Draw the noise of a new sample at the current state.

@@ -112,7 +112,7 @@ pub struct Robot {
 }
 
 /// The raw, unvalidated numbers of a robot, as a file or a set of FMU parameters gives them.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct RobotParams {
     /// Name.
     pub name: String,

@@ -33,7 +33,7 @@ pub enum SimError {
     Plant(#[from] PlantError),
     /// The reference leaves the wrench-feasible workspace.
     #[error("{0}")]
-    Workspace(WorkspaceViolation),
+    Workspace(Box<WorkspaceViolation>),
 }
 
 /// Where a reference leaves the wrench-feasible workspace.
@@ -69,7 +69,7 @@ pub const WORKSPACE_CHECK_INTERVAL: f64 = 0.01;
 
 /// Check that the exact inverse dynamics of the true model along the reference,
 /// disturbance included, has tensions within the limits (every 10 ms).
-pub fn check_workspace(s: &Scenario) -> Result<(), WorkspaceViolation> {
+pub fn check_workspace(s: &Scenario) -> Result<(), Box<WorkspaceViolation>> {
     let robot = &s.plant;
     let inertial = Inertial::of(robot);
     let mut cables = CableState::new(robot);
@@ -106,7 +106,7 @@ pub fn check_workspace(s: &Scenario) -> Result<(), WorkspaceViolation> {
     match first {
         Some(mut v) => {
             v.infeasible_instants = count;
-            Err(v)
+            Err(Box::new(v))
         }
         None => Ok(()),
     }

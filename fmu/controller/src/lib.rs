@@ -1,1 +1,705 @@
-//! controller FMU adapter
+//! CdprController: the ASTC+FF, ASTC and ATSMC controllers with the tension distribution,
+//! as an FMI 2.0 Co-Simulation FMU sampled at `sample_period`. The variable table and the
+//! mapping of value references to [`cdpr::control::Controller`].
+//!
+//! Timing (SPEC sec. 5): after the master sets the inputs at t_k, reading an output returns
+//! the command u_k, computed once from those inputs (direct feedthrough); fmi2DoStep(t_k, h)
+//! then advances the internal states (v, α, θ̂) to t_k + h. h must be a whole multiple n of
+//! `sample_period`; n > 1 runs n samples with the inputs held.
+
+#![warn(missing_docs)]
+// Parallel arrays indexed by axis or cable read clearer with an index.
+#![allow(clippy::needless_range_loop)]
+
+use std::sync::OnceLock;
+
+use cdpr::control::astc::{AlphaLaw, AstcGains, MuLaw};
+use cdpr::control::atsmc::{AtsmcGains, N_PARAMS};
+use cdpr::control::{Controller, Gains, Law, Measurement};
+use cdpr::nalgebra::Vector6;
+use cdpr::reference::RefPoint;
+use cdpr::robot::{Robot, RobotParams};
+use cdpr_fmi2::{
+    Causality, Enumeration, InstanceContext, Log, Model, ModelError, ModelInfo, ModelResult, Start,
+    ValueRef, Variability, Variable,
+};
+use cdpr_fmu_common::{
+    accel_unit, build_robot, declare_robot, discrete_output, get_robot, guid_of, pose_unit,
+    rate_unit, set_robot, units, wrench_unit, Group, RobotKey, Table, AXES, CABLES,
+};
+use serde::{Deserialize, Serialize};
+
+/// A gain of the controllers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Gain {
+    /// ASTC Λ_j.
+    Lambda(usize),
+    /// ASTC ω_α.
+    OmegaAlpha,
+    /// ASTC γ.
+    Gamma,
+    /// ASTC α_min,j.
+    AlphaMin(usize),
+    /// ASTC α_j(0).
+    AlphaInit(usize),
+    /// ASTC ū_j.
+    UBar(usize),
+    /// ASTC k_β.
+    BetaFactor,
+    /// ASTC μ_j (constant law).
+    Mu(usize),
+    /// ASTC k_μ (proportional law).
+    MuFactor,
+    /// ASTC η (literal law).
+    Eta,
+    /// ATSMC K1_j.
+    K1(usize),
+    /// ATSMC K2_j.
+    K2(usize),
+    /// ATSMC β.
+    Beta,
+    /// ATSMC γ.
+    AtsmcGamma,
+    /// ATSMC ρ.
+    Rho,
+    /// ATSMC Λ_i.
+    Adaptation(usize),
+}
+
+/// What a value reference stands for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Key {
+    /// Input: measured pose j.
+    PoseMeas(usize),
+    /// Input: measured rate j.
+    PoseDotMeas(usize),
+    /// Input: reference pose j.
+    PoseRef(usize),
+    /// Input: reference rate j.
+    PoseDotRef(usize),
+    /// Input: reference acceleration j.
+    PoseDdotRef(usize),
+    /// Output: tension i.
+    Tension(usize),
+    /// Output: wrench j.
+    Wrench(usize),
+    /// Output: feedforward / model part j.
+    WrenchFf(usize),
+    /// Output: sliding-mode / robust part j.
+    WrenchSm(usize),
+    /// Output: sliding variable j.
+    Sigma(usize),
+    /// Output: adaptive gain j.
+    Alpha(usize),
+    /// Output: tension-solver status (Integer).
+    TensionStatus,
+    /// Parameter: the law (Enumeration).
+    Law,
+    /// Parameter: the ASTC μ law (Enumeration).
+    MuLaw,
+    /// Parameter: the ASTC α law (Enumeration).
+    AlphaLaw,
+    /// Parameter: sampling period.
+    SamplePeriod,
+    /// Nominal robot parameter.
+    Robot(RobotKey),
+    /// A gain.
+    Gain(Gain),
+}
+
+/// The variable table, built once.
+pub fn table() -> &'static Table<Key> {
+    static T: OnceLock<Table<Key>> = OnceLock::new();
+    T.get_or_init(build_table)
+}
+
+fn law_code(l: Law) -> i32 {
+    match l {
+        Law::AstcFf => 1,
+        Law::Astc => 2,
+        Law::Atsmc => 3,
+    }
+}
+
+fn enumerations() -> Vec<Enumeration> {
+    vec![
+        Enumeration::new(
+            "Law",
+            &[
+                ("astc_ff", 1, "adaptive super-twisting + feedforward dynamic inversion (the paper's controller)"),
+                ("astc", 2, "adaptive super-twisting alone"),
+                ("atsmc", 3, "adaptive terminal sliding mode (the paper's baseline, ref. [2])"),
+            ],
+        ),
+        Enumeration::new(
+            "MuLaw",
+            &[
+                ("constant", 1, "μ = astc_mu (default; works at Te = 1 ms)"),
+                ("proportional", 2, "μ = astc_mu_factor · α · Te (paper eq. 26; for fast sampling)"),
+            ],
+        ),
+        Enumeration::new(
+            "AlphaLaw",
+            &[
+                ("floor", 1, "α ← max(α_min, α + Te α̇) (default)"),
+                ("literal", 2, "paper eq. 24b: α̇ = η while α <= α_min (overshoots below zero at Te = 1 ms)"),
+            ],
+        ),
+    ]
+}
+
+fn build_table() -> Table<Key> {
+    let nominal = Robot::paper(50.0, 50.0);
+    let g = Gains::default();
+    let mut t = Table::new();
+    let mut inputs = Vec::new();
+    let groups: [Group<Key>; 5] = [
+        ("pose_meas", Key::PoseMeas, pose_unit, "measured pose z1"),
+        (
+            "pose_dot_meas",
+            Key::PoseDotMeas,
+            rate_unit,
+            "measured rate z2",
+        ),
+        ("pose_ref", Key::PoseRef, pose_unit, "reference pose z1,d"),
+        (
+            "pose_dot_ref",
+            Key::PoseDotRef,
+            rate_unit,
+            "reference rate z2,d",
+        ),
+        (
+            "pose_ddot_ref",
+            Key::PoseDdotRef,
+            accel_unit,
+            "reference acceleration ż2,d",
+        ),
+    ];
+    for (name, key, unit, what) in groups {
+        for j in 0..6 {
+            let start = if name == "pose_meas" || name == "pose_ref" {
+                if j == 2 {
+                    5.5
+                } else {
+                    0.0
+                }
+            } else {
+                0.0
+            };
+            inputs.push(t.real(key(j), |vr| {
+                Variable::real(
+                    format!("{name}[{}]", j + 1),
+                    vr,
+                    Causality::Input,
+                    Variability::Discrete,
+                    Some(unit(j)),
+                )
+                .with_start(Start::Real(start))
+                .describe(format!("{what}, {}", AXES[j]))
+            }));
+        }
+    }
+    for i in 0..CABLES {
+        t.real(Key::Tension(i), |vr| {
+            discrete_output(format!("tension[{}]", i + 1), vr, Some("N"))
+                .describe(format!(
+                    "commanded tension of cable {}, within [tension_min, tension_max]",
+                    i + 1
+                ))
+                .depends_on(inputs.clone())
+        });
+    }
+    let outs: [Group<Key>; 3] = [
+        (
+            "wrench",
+            Key::Wrench,
+            wrench_unit,
+            "commanded wrench u = u_SM + u_FF",
+        ),
+        (
+            "wrench_ff",
+            Key::WrenchFf,
+            wrench_unit,
+            "feedforward (ASTC+FF) or model-based Y θ̂ (ATSMC) part of u",
+        ),
+        (
+            "wrench_sm",
+            Key::WrenchSm,
+            wrench_unit,
+            "sliding-mode (ASTC) or robust (ATSMC) part of u",
+        ),
+    ];
+    for (name, key, unit, what) in outs {
+        for j in 0..6 {
+            t.real(key(j), |vr| {
+                discrete_output(format!("{name}[{}]", j + 1), vr, Some(unit(j)))
+                    .describe(format!(
+                        "{what}, {}",
+                        ["Fx", "Fy", "Fz", "Tx", "Ty", "Tz"][j]
+                    ))
+                    .depends_on(inputs.clone())
+            });
+        }
+    }
+    for j in 0..6 {
+        t.real(Key::Sigma(j), |vr| {
+            discrete_output(format!("sigma[{}]", j + 1), vr, Some(rate_unit(j)))
+                .describe(format!("sliding variable, {} (ASTC: σ = ė + Λ e; ATSMC: s = e + |ė|^γ sign(ė)/β, in the units of e)", AXES[j]))
+                .depends_on(inputs.clone())
+        });
+    }
+    for j in 0..6 {
+        t.real(Key::Alpha(j), |vr| {
+            discrete_output(format!("alpha[{}]", j + 1), vr, None)
+                .describe(format!(
+                    "adaptive super-twisting gain α, {} (0 for ATSMC)",
+                    AXES[j]
+                ))
+                .depends_on(vec![])
+        });
+    }
+    t.integer(Key::TensionStatus, |vr| {
+        Variable::integer("tension_status", vr, Causality::Output, Variability::Discrete)
+            .describe("tension solver: 0 = exact closed form, 1 = QP within bounds, 2 = infeasible wrench (nearest feasible tensions), 3 = solver failure (closed form clamped)")
+            .depends_on(inputs.clone())
+    });
+    t.integer(Key::Law, |vr| {
+        Variable::enumeration("law", vr, "Law", Causality::Parameter, Variability::Fixed)
+            .with_start(Start::Integer(law_code(Law::AstcFf)))
+            .describe("control law")
+    });
+    t.real(Key::SamplePeriod, |vr| {
+        Variable::parameter("sample_period", vr, 1e-3, Some("s"))
+            .describe("sampling period Te; a communication step must be a whole multiple of it")
+    });
+    declare_robot(&mut t, Key::Robot, &nominal, true, "nominal");
+    let a = &g.astc;
+    let arr = |t: &mut Table<Key>,
+               name: &str,
+               key: fn(usize) -> Gain,
+               vals: &[f64],
+               unit: fn(usize) -> Option<&'static str>,
+               what: &str| {
+        for (j, v) in vals.iter().enumerate() {
+            t.real(Key::Gain(key(j)), |vr| {
+                Variable::parameter(format!("{name}[{}]", j + 1), vr, *v, unit(j))
+                    .describe(format!("{what}, component {}", j + 1))
+            });
+        }
+    };
+    let scalar =
+        |t: &mut Table<Key>, name: &str, key: Gain, v: f64, unit: Option<&str>, what: &str| {
+            t.real(Key::Gain(key), |vr| {
+                Variable::parameter(name, vr, v, unit).describe(what)
+            });
+        };
+    arr(
+        &mut t,
+        "astc_lambda",
+        Gain::Lambda,
+        &a.lambda,
+        |_| Some("1/s"),
+        "ASTC Λ, sliding surface σ = ė + Λ e",
+    );
+    scalar(
+        &mut t,
+        "astc_omega_alpha",
+        Gain::OmegaAlpha,
+        a.omega_alpha,
+        None,
+        "ASTC ω_α, gain adaptation rate (Table II)",
+    );
+    scalar(
+        &mut t,
+        "astc_gamma",
+        Gain::Gamma,
+        a.gamma,
+        None,
+        "ASTC γ of the adaptation law (Table II)",
+    );
+    arr(
+        &mut t,
+        "astc_alpha_min",
+        Gain::AlphaMin,
+        &a.alpha_min,
+        |_| None,
+        "ASTC α_min (Table II)",
+    );
+    arr(
+        &mut t,
+        "astc_alpha_init",
+        Gain::AlphaInit,
+        &a.alpha_min,
+        |_| None,
+        "ASTC α(0)",
+    );
+    arr(
+        &mut t,
+        "astc_u_bar",
+        Gain::UBar,
+        &a.u_bar,
+        |j| Some(wrench_unit(j)),
+        "ASTC ū, bound of |u_SM| above which v leaks",
+    );
+    scalar(
+        &mut t,
+        "astc_beta_factor",
+        Gain::BetaFactor,
+        a.beta_factor,
+        None,
+        "ASTC k_β in β = k_β α (eq. 25: 2)",
+    );
+    t.integer(Key::MuLaw, |vr| {
+        Variable::enumeration(
+            "astc_mu_law",
+            vr,
+            "MuLaw",
+            Causality::Parameter,
+            Variability::Fixed,
+        )
+        .with_start(Start::Integer(1))
+        .describe("ASTC boundary-layer law")
+    });
+    arr(
+        &mut t,
+        "astc_mu",
+        Gain::Mu,
+        &a.mu,
+        |j| Some(rate_unit(j)),
+        "ASTC μ for the constant law",
+    );
+    scalar(
+        &mut t,
+        "astc_mu_factor",
+        Gain::MuFactor,
+        a.mu_factor,
+        None,
+        "ASTC k_μ for the proportional law (eq. 26: 4)",
+    );
+    t.integer(Key::AlphaLaw, |vr| {
+        Variable::enumeration(
+            "astc_alpha_law",
+            vr,
+            "AlphaLaw",
+            Causality::Parameter,
+            Variability::Fixed,
+        )
+        .with_start(Start::Integer(1))
+        .describe("ASTC lower branch of the gain adaptation")
+    });
+    scalar(
+        &mut t,
+        "astc_eta",
+        Gain::Eta,
+        a.eta,
+        None,
+        "ASTC η for the literal law",
+    );
+    let b = &g.atsmc;
+    arr(
+        &mut t,
+        "atsmc_k1",
+        Gain::K1,
+        &b.k1,
+        |_| None,
+        "ATSMC K1 (Table III)",
+    );
+    arr(
+        &mut t,
+        "atsmc_k2",
+        Gain::K2,
+        &b.k2,
+        |_| None,
+        "ATSMC K2 (Table III)",
+    );
+    scalar(
+        &mut t,
+        "atsmc_beta",
+        Gain::Beta,
+        b.beta,
+        None,
+        "ATSMC β (Table III)",
+    );
+    scalar(
+        &mut t,
+        "atsmc_gamma",
+        Gain::AtsmcGamma,
+        b.gamma,
+        None,
+        "ATSMC γ (Table III)",
+    );
+    scalar(
+        &mut t,
+        "atsmc_rho",
+        Gain::Rho,
+        b.rho,
+        None,
+        "ATSMC ρ (Table III)",
+    );
+    arr(
+        &mut t,
+        "atsmc_adaptation",
+        Gain::Adaptation,
+        &b.adaptation,
+        |_| None,
+        "ATSMC Λ, adaptation rate of (m, m c_E, I_O)",
+    );
+    t
+}
+
+/// The controller FMU instance.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ControllerFmu {
+    law: Law,
+    sample_period: f64,
+    robot: RobotParams,
+    gains: Gains,
+    meas: Measurement,
+    reference: RefPoint,
+    controller: Option<Controller>,
+    /// The inputs changed since the last command.
+    dirty: bool,
+}
+
+fn get_gain(g: &Gains, k: Gain) -> f64 {
+    let (a, b) = (&g.astc, &g.atsmc);
+    match k {
+        Gain::Lambda(j) => a.lambda[j],
+        Gain::OmegaAlpha => a.omega_alpha,
+        Gain::Gamma => a.gamma,
+        Gain::AlphaMin(j) => a.alpha_min[j],
+        Gain::AlphaInit(j) => a.alpha_init.unwrap_or(a.alpha_min)[j],
+        Gain::UBar(j) => a.u_bar[j],
+        Gain::BetaFactor => a.beta_factor,
+        Gain::Mu(j) => a.mu[j],
+        Gain::MuFactor => a.mu_factor,
+        Gain::Eta => a.eta,
+        Gain::K1(j) => b.k1[j],
+        Gain::K2(j) => b.k2[j],
+        Gain::Beta => b.beta,
+        Gain::AtsmcGamma => b.gamma,
+        Gain::Rho => b.rho,
+        Gain::Adaptation(i) => b.adaptation[i],
+    }
+}
+
+fn set_gain(g: &mut Gains, k: Gain, v: f64) {
+    let (a, b): (&mut AstcGains, &mut AtsmcGains) = (&mut g.astc, &mut g.atsmc);
+    match k {
+        Gain::Lambda(j) => a.lambda[j] = v,
+        Gain::OmegaAlpha => a.omega_alpha = v,
+        Gain::Gamma => a.gamma = v,
+        Gain::AlphaMin(j) => a.alpha_min[j] = v,
+        Gain::AlphaInit(j) => a.alpha_init.get_or_insert(a.alpha_min)[j] = v,
+        Gain::UBar(j) => a.u_bar[j] = v,
+        Gain::BetaFactor => a.beta_factor = v,
+        Gain::Mu(j) => a.mu[j] = v,
+        Gain::MuFactor => a.mu_factor = v,
+        Gain::Eta => a.eta = v,
+        Gain::K1(j) => b.k1[j] = v,
+        Gain::K2(j) => b.k2[j] = v,
+        Gain::Beta => b.beta = v,
+        Gain::AtsmcGamma => b.gamma = v,
+        Gain::Rho => b.rho = v,
+        Gain::Adaptation(i) => b.adaptation[i] = v,
+    }
+}
+
+const _: () = assert!(N_PARAMS == 10);
+
+impl ControllerFmu {
+    fn controller(&mut self) -> ModelResult<&mut Controller> {
+        if self.controller.is_none() {
+            let robot = build_robot(&self.robot)?;
+            let c = Controller::new(self.law, &robot, &self.gains, self.sample_period)
+                .map_err(|e| ModelError::error(e.to_string()))?;
+            self.controller = Some(c);
+            self.dirty = true;
+        }
+        Ok(self.controller.as_mut().expect("just built"))
+    }
+
+    /// The command for the current inputs, computed once per sample.
+    fn command(&mut self) -> ModelResult<&cdpr::control::Command> {
+        let (meas, reference, dirty) = (self.meas, self.reference, self.dirty);
+        let c = self.controller()?;
+        if dirty {
+            c.command(&meas, &reference)
+                .map_err(|e| ModelError::error(format!("control step: {e}")))?;
+        }
+        self.dirty = false;
+        Ok(self.controller.as_ref().expect("built").last())
+    }
+}
+
+fn check_enum(name: &str, v: i32, max: i32) -> ModelResult<()> {
+    if (1..=max).contains(&v) {
+        Ok(())
+    } else {
+        Err(ModelError::error(format!(
+            "{name} = {v} is not one of its items 1..={max}"
+        )))
+    }
+}
+
+impl Model for ControllerFmu {
+    fn info() -> ModelInfo {
+        let t = table();
+        ModelInfo {
+            model_name: "CdprController".into(),
+            model_identifier: "CdprController".into(),
+            guid: guid_of("CdprController", &t.vars),
+            description: "Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)".into(),
+            version: env!("CARGO_PKG_VERSION").into(),
+            co_simulation: true,
+            model_exchange: false,
+            can_handle_variable_step: true,
+            default_experiment: Some((0.0, 10.0, 1e-3)),
+            units: units(),
+            enumerations: enumerations(),
+            log_categories: vec![],
+            variables: t.vars.clone(),
+            states: vec![],
+            event_indicators: 0,
+        }
+    }
+
+    fn instantiate(_ctx: &InstanceContext) -> ModelResult<Self> {
+        let mut reference = RefPoint::default();
+        reference.pose[2] = 5.5;
+        Ok(Self {
+            law: Law::AstcFf,
+            sample_period: 1e-3,
+            robot: Robot::paper(50.0, 50.0).to_params(),
+            gains: Gains::default(),
+            meas: Measurement {
+                pose: reference.pose,
+                rates: Vector6::zeros(),
+            },
+            reference,
+            controller: None,
+            dirty: true,
+        })
+    }
+
+    fn get_real(&mut self, vr: ValueRef) -> ModelResult<f64> {
+        let key = table()
+            .real_key(vr)
+            .ok_or_else(|| ModelError::error(format!("no Real {vr}")))?;
+        Ok(match key {
+            Key::PoseMeas(j) => self.meas.pose[j],
+            Key::PoseDotMeas(j) => self.meas.rates[j],
+            Key::PoseRef(j) => self.reference.pose[j],
+            Key::PoseDotRef(j) => self.reference.rates[j],
+            Key::PoseDdotRef(j) => self.reference.accel[j],
+            Key::SamplePeriod => self.sample_period,
+            Key::Robot(k) => get_robot(&self.robot, k),
+            Key::Gain(g) => get_gain(&self.gains, g),
+            Key::Tension(i) => self.command()?.tension[i],
+            Key::Wrench(j) => self.command()?.wrench[j],
+            Key::WrenchFf(j) => self.command()?.wrench_ff[j],
+            Key::WrenchSm(j) => self.command()?.wrench_sm[j],
+            Key::Sigma(j) => self.command()?.sigma[j],
+            Key::Alpha(j) => self.command()?.alpha[j],
+            Key::TensionStatus | Key::Law | Key::MuLaw | Key::AlphaLaw => {
+                return Err(ModelError::error(format!("variable {vr} is not a Real")))
+            }
+        })
+    }
+
+    fn set_real(&mut self, vr: ValueRef, value: f64) -> ModelResult<()> {
+        let key = table()
+            .real_key(vr)
+            .ok_or_else(|| ModelError::error(format!("no Real {vr}")))?;
+        match key {
+            Key::PoseMeas(j) => self.meas.pose[j] = value,
+            Key::PoseDotMeas(j) => self.meas.rates[j] = value,
+            Key::PoseRef(j) => self.reference.pose[j] = value,
+            Key::PoseDotRef(j) => self.reference.rates[j] = value,
+            Key::PoseDdotRef(j) => self.reference.accel[j] = value,
+            Key::SamplePeriod => {
+                self.sample_period = value;
+                self.controller = None;
+            }
+            Key::Robot(k) => {
+                set_robot(&mut self.robot, k, value);
+                self.controller = None;
+            }
+            Key::Gain(g) => {
+                set_gain(&mut self.gains, g, value);
+                self.controller = None;
+            }
+            _ => return Err(ModelError::error(format!("variable {vr} cannot be set"))),
+        }
+        self.dirty = true;
+        Ok(())
+    }
+
+    fn get_integer(&mut self, vr: ValueRef) -> ModelResult<i32> {
+        match table().integer_key(vr) {
+            Some(Key::TensionStatus) => Ok(self.command()?.tension_status.code()),
+            Some(Key::Law) => Ok(law_code(self.law)),
+            Some(Key::MuLaw) => Ok(match self.gains.astc.mu_law {
+                MuLaw::Constant => 1,
+                MuLaw::Proportional => 2,
+            }),
+            Some(Key::AlphaLaw) => Ok(match self.gains.astc.alpha_law {
+                AlphaLaw::Floor => 1,
+                AlphaLaw::Literal => 2,
+            }),
+            _ => Err(ModelError::error(format!("no Integer {vr}"))),
+        }
+    }
+
+    fn set_integer(&mut self, vr: ValueRef, value: i32) -> ModelResult<()> {
+        match table().integer_key(vr) {
+            Some(Key::Law) => {
+                check_enum("law", value, 3)?;
+                self.law = [Law::AstcFf, Law::Astc, Law::Atsmc][(value - 1) as usize];
+            }
+            Some(Key::MuLaw) => {
+                check_enum("astc_mu_law", value, 2)?;
+                self.gains.astc.mu_law =
+                    [MuLaw::Constant, MuLaw::Proportional][(value - 1) as usize];
+            }
+            Some(Key::AlphaLaw) => {
+                check_enum("astc_alpha_law", value, 2)?;
+                self.gains.astc.alpha_law =
+                    [AlphaLaw::Floor, AlphaLaw::Literal][(value - 1) as usize];
+            }
+            _ => return Err(ModelError::error(format!("no settable Integer {vr}"))),
+        }
+        self.controller = None;
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self, _log: &mut dyn Log) -> ModelResult<()> {
+        self.controller().map(|_| ())
+    }
+
+    fn do_step(&mut self, _t: f64, h: f64, _log: &mut dyn Log) -> ModelResult<()> {
+        let te = self.sample_period;
+        let n = (h / te).round();
+        if n < 1.0 || (n * te - h).abs() > 1e-9 * h {
+            return Err(ModelError::error(format!(
+                "communication step {h} s is not a whole multiple of sample_period {te} s: the controller computes one command per sample"
+            )));
+        }
+        // Several samples in one step: keep the state to restore if one of them fails.
+        let saved = (n > 1.0).then(|| (self.controller.clone(), self.dirty));
+        for _ in 0..n as usize {
+            if let Err(e) = self.command() {
+                if let Some((c, d)) = saved {
+                    self.controller = c;
+                    self.dirty = d;
+                }
+                return Err(e);
+            }
+            self.controller()?.advance();
+            self.dirty = true;
+        }
+        Ok(())
+    }
+}
+
+cdpr_fmi2::export_fmu!(ControllerFmu);
