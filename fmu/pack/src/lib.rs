@@ -1,0 +1,505 @@
+//! # cdpr-pack: FMU and SSP packing
+//!
+//! * [`pack_fmu`] writes an `.fmu` (zip, deflate) from a [`ModelInfo`] and the built shared
+//!   library: `modelDescription.xml`, `binaries/<platform>/<modelIdentifier>.so`,
+//!   `documentation/index.html`;
+//! * [`pack_fmu_from_library`] does the same with the description read from the library
+//!   itself ([`cdpr_fmi2::introspect`]), so the packer needs no link to the adapter crates;
+//! * [`write_ssp`] writes an SSP 1.0 archive (`SystemStructure.ssd` + `resources/*.fmu`);
+//!   [`connect_by_name`] derives the connections "equal names connect".
+//!
+//! Archives are deterministic: fixed entry order and timestamps (1980-01-01), so packing the
+//! same inputs twice gives the same bytes.
+
+use std::collections::{BTreeMap, HashMap, HashSet};
+use std::fs::File;
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+
+use cdpr_fmi2::introspect::{read_library, LibraryDescription};
+use cdpr_fmi2::ModelInfo;
+use fmi_rs::model_description::fmi2::{Causality, ModelDescription, VariableType};
+use quick_xml::events::{BytesDecl, Event};
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipArchive, ZipWriter};
+
+/// An error while packing, with its context.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct PackError(pub String);
+
+impl std::fmt::Display for PackError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for PackError {}
+
+/// Result of the packing functions.
+pub type Result<T> = std::result::Result<T, PackError>;
+
+fn err<T>(msg: impl Into<String>) -> Result<T> {
+    Err(PackError(msg.into()))
+}
+
+trait Context<T> {
+    fn ctx(self, what: impl FnOnce() -> String) -> Result<T>;
+}
+
+impl<T, E: std::fmt::Display> Context<T> for std::result::Result<T, E> {
+    fn ctx(self, what: impl FnOnce() -> String) -> Result<T> {
+        self.map_err(|e| PackError(format!("{}: {e}", what())))
+    }
+}
+
+/// The FMI 2.0 platform folder of the machine we build on (`linux64` on x86-64 Linux).
+pub const PLATFORM: &str = if cfg!(all(target_os = "linux", target_arch = "x86_64")) {
+    "linux64"
+} else if cfg!(all(target_os = "linux", target_arch = "x86")) {
+    "linux32"
+} else if cfg!(all(target_os = "windows", target_arch = "x86_64")) {
+    "win64"
+} else if cfg!(target_os = "macos") {
+    "darwin64"
+} else {
+    "aarch64-linux"
+};
+
+/// The shared-library file name a platform folder holds, `<modelIdentifier>.so` on Linux.
+pub fn binary_name(model_identifier: &str) -> String {
+    format!("{model_identifier}{}", std::env::consts::DLL_SUFFIX)
+}
+
+fn options(method: CompressionMethod) -> SimpleFileOptions {
+    SimpleFileOptions::default()
+        .compression_method(method)
+        .last_modified_time(DateTime::default())
+        .unix_permissions(0o644)
+}
+
+/// Write `entries` (name, bytes, executable) into a zip at `out`, atomically (via a
+/// temporary file in the same folder). Folders of the entries are added first.
+fn write_zip(
+    out: &Path,
+    entries: &[(String, Vec<u8>, bool)],
+    method: CompressionMethod,
+) -> Result<()> {
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).ctx(|| format!("cannot create {}", dir.display()))?;
+    }
+    let tmp = out.with_extension("tmp-pack");
+    let file = File::create(&tmp).ctx(|| format!("cannot create {}", tmp.display()))?;
+    let mut zip = ZipWriter::new(file);
+    let mut dirs = std::collections::BTreeSet::new();
+    for (name, _, _) in entries {
+        let mut p = name.as_str();
+        while let Some(i) = p.rfind('/') {
+            p = &p[..i];
+            dirs.insert(format!("{p}/"));
+        }
+    }
+    let dir_opts = options(CompressionMethod::Stored).unix_permissions(0o755);
+    for d in &dirs {
+        zip.add_directory(d.as_str(), dir_opts)
+            .ctx(|| format!("zip {d}"))?;
+    }
+    for (name, bytes, exec) in entries {
+        let opts = options(method).unix_permissions(if *exec { 0o755 } else { 0o644 });
+        zip.start_file(name.as_str(), opts)
+            .ctx(|| format!("zip {name}"))?;
+        zip.write_all(bytes).ctx(|| format!("zip {name}"))?;
+    }
+    zip.finish()
+        .ctx(|| format!("cannot finish {}", tmp.display()))?;
+    std::fs::rename(&tmp, out).ctx(|| format!("cannot write {}", out.display()))?;
+    Ok(())
+}
+
+/// Write an FMU from its parts.
+fn write_fmu(
+    model_identifier: &str,
+    xml: &str,
+    html: &str,
+    shared_lib: &Path,
+    out: &Path,
+) -> Result<()> {
+    let lib = std::fs::read(shared_lib).ctx(|| format!("cannot read {}", shared_lib.display()))?;
+    let entries = vec![
+        (
+            "modelDescription.xml".to_string(),
+            xml.as_bytes().to_vec(),
+            false,
+        ),
+        (
+            format!("binaries/{PLATFORM}/{}", binary_name(model_identifier)),
+            lib,
+            true,
+        ),
+        (
+            "documentation/index.html".to_string(),
+            html.as_bytes().to_vec(),
+            false,
+        ),
+    ];
+    write_zip(out, &entries, CompressionMethod::Deflated)
+}
+
+/// Pack `shared_lib` (the adapter's cdylib) with the modelDescription.xml and the
+/// documentation generated from `info` into the FMU `out`. Refuses a `ModelInfo` with
+/// problems ([`cdpr_fmi2::check::check`]).
+pub fn pack_fmu(info: &ModelInfo, shared_lib: &Path, out: &Path) -> Result<()> {
+    let problems = cdpr_fmi2::check::check(info);
+    if !problems.is_empty() {
+        return err(format!(
+            "the model description of '{}' is inconsistent:\n  {}",
+            info.model_name,
+            problems.join("\n  ")
+        ));
+    }
+    let xml = cdpr_fmi2::xml::model_description(info);
+    let html = cdpr_fmi2::docs::html(info);
+    write_fmu(&info.model_identifier, &xml, &html, shared_lib, out)
+}
+
+/// Pack `shared_lib` into the FMU `out` with the description the library exports
+/// (a cdylib built with `cdpr_fmi2::export_fmu!`). Returns that description.
+pub fn pack_fmu_from_library(shared_lib: &Path, out: &Path) -> Result<LibraryDescription> {
+    let d = read_library(shared_lib).map_err(PackError)?;
+    if !d.problems.is_empty() {
+        return err(format!(
+            "the model description in {} is inconsistent:\n  {}",
+            shared_lib.display(),
+            d.problems.join("\n  ")
+        ));
+    }
+    write_fmu(
+        &d.model_identifier,
+        &d.model_description,
+        &d.documentation,
+        shared_lib,
+        out,
+    )?;
+    Ok(d)
+}
+
+/// Pack every `(info, shared library)` into `out_dir/<modelIdentifier>.fmu`; returns the
+/// FMU paths.
+pub fn pack_all(models: &[(ModelInfo, PathBuf)], out_dir: &Path) -> Result<Vec<PathBuf>> {
+    models
+        .iter()
+        .map(|(info, lib)| {
+            let out = out_dir.join(format!("{}.fmu", info.model_identifier));
+            pack_fmu(info, lib, &out)?;
+            Ok(out)
+        })
+        .collect()
+}
+
+/// Pack every shared library into `out_dir/<modelIdentifier>.fmu` (description read from the
+/// library); returns the descriptions and FMU paths.
+pub fn pack_libraries(
+    libs: &[PathBuf],
+    out_dir: &Path,
+) -> Result<Vec<(LibraryDescription, PathBuf)>> {
+    libs.iter()
+        .map(|lib| {
+            let d = read_library(lib).map_err(PackError)?;
+            let out = out_dir.join(format!("{}.fmu", d.model_identifier));
+            let d = pack_fmu_from_library(lib, &out)?;
+            Ok((d, out))
+        })
+        .collect()
+}
+
+/// The modelDescription.xml inside an FMU.
+pub fn read_model_description(fmu: &Path) -> Result<String> {
+    let file = File::open(fmu).ctx(|| format!("cannot open {}", fmu.display()))?;
+    let mut zip =
+        ZipArchive::new(file).ctx(|| format!("{} is not a zip archive", fmu.display()))?;
+    let mut entry = zip
+        .by_name("modelDescription.xml")
+        .ctx(|| format!("{} has no modelDescription.xml", fmu.display()))?;
+    let mut xml = String::new();
+    entry
+        .read_to_string(&mut xml)
+        .ctx(|| format!("cannot read the modelDescription.xml of {}", fmu.display()))?;
+    Ok(xml)
+}
+
+/// A variable as far as SSP connectors need it.
+#[derive(Debug, Clone)]
+struct Port {
+    index: usize,
+    causality: Causality,
+    ty: &'static str,
+}
+
+fn ports(fmu: &Path) -> Result<HashMap<String, Port>> {
+    let xml = read_model_description(fmu)?;
+    let md = ModelDescription::from_string(&xml)
+        .ctx(|| format!("modelDescription.xml of {}", fmu.display()))?;
+    Ok(md
+        .modelVariables
+        .iter()
+        .enumerate()
+        .map(|(index, v)| {
+            let ty = match v.variableType {
+                VariableType::Real { .. } => "Real",
+                VariableType::Integer { .. } => "Integer",
+                VariableType::Boolean { .. } => "Boolean",
+                VariableType::String { .. } => "String",
+                VariableType::Enumeration { .. } => "Enumeration",
+            };
+            (
+                v.name.clone(),
+                Port {
+                    index,
+                    causality: v.causality,
+                    ty,
+                },
+            )
+        })
+        .collect())
+}
+
+/// The connections "equal names connect": for every input of a component, the output of the
+/// same name of another component. An input with no such output stays unconnected; an input
+/// that two components could feed is an error. Sorted by target component and variable.
+pub fn connect_by_name(fmus: &[(&str, &Path)]) -> Result<Vec<(String, String, String, String)>> {
+    let all: Vec<(&str, HashMap<String, Port>)> = fmus
+        .iter()
+        .map(|(c, p)| Ok((*c, ports(p)?)))
+        .collect::<Result<_>>()?;
+    let mut out = Vec::new();
+    for (to_comp, to_ports) in &all {
+        let mut inputs: Vec<(&String, &Port)> = to_ports
+            .iter()
+            .filter(|(_, p)| p.causality == Causality::Input)
+            .collect();
+        inputs.sort_by_key(|(_, p)| p.index);
+        for (name, _) in inputs {
+            let sources: Vec<&str> = all
+                .iter()
+                .filter(|(c, ps)| {
+                    c != to_comp
+                        && ps
+                            .get(name)
+                            .is_some_and(|p| p.causality == Causality::Output)
+                })
+                .map(|(c, _)| *c)
+                .collect();
+            match sources.as_slice() {
+                [] => {}
+                [from] => out.push((
+                    from.to_string(),
+                    name.clone(),
+                    to_comp.to_string(),
+                    name.clone(),
+                )),
+                many => {
+                    return err(format!(
+                        "input {to_comp}.{name} could be fed by several components: {}",
+                        many.join(", ")
+                    ))
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Write the SSP 1.0 archive `out`: `SystemStructure.ssd` (one Component of type
+/// `application/x-fmu-sharedlibrary` per `(component name, fmu)`, with Connectors for the
+/// connected variables, and the Connections `(from_comp, from_var, to_comp, to_var)`) and the
+/// FMUs under `resources/`. The system is named after the file stem of `out`. Each connection
+/// is checked against the FMUs' modelDescription.xml: the start is an output, the end an
+/// input of the same type, and no input is fed twice.
+pub fn write_ssp(
+    out: &Path,
+    fmus: &[(&str, &Path)],
+    connections: &[(&str, &str, &str, &str)],
+) -> Result<()> {
+    let name = out
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .filter(|s| !s.is_empty())
+        .ok_or_else(|| PackError(format!("{}: no file name", out.display())))?
+        .to_owned();
+
+    // components, their ports and resource names
+    let mut comps: Vec<(&str, HashMap<String, Port>, String)> = Vec::new();
+    let mut resources: BTreeMap<String, PathBuf> = BTreeMap::new();
+    for (comp, fmu) in fmus {
+        if comp.is_empty() || comps.iter().any(|(c, _, _)| c == comp) {
+            return err(format!("component name '{comp}' is empty or used twice"));
+        }
+        let file = fmu
+            .file_name()
+            .and_then(|f| f.to_str())
+            .ok_or_else(|| PackError(format!("{}: no file name", fmu.display())))?
+            .to_owned();
+        match resources.get(&file) {
+            Some(p) if p != fmu => {
+                return err(format!(
+                    "two different FMUs are named {file}: {} and {}",
+                    p.display(),
+                    fmu.display()
+                ))
+            }
+            _ => {
+                resources.insert(file.clone(), fmu.to_path_buf());
+            }
+        }
+        comps.push((comp, ports(fmu)?, format!("resources/{file}")));
+    }
+
+    // check connections, collect connectors
+    let mut connectors: HashMap<&str, BTreeMap<usize, (&str, &'static str, &'static str)>> =
+        HashMap::new();
+    let mut fed = HashSet::new();
+    for (fc, fv, tc, tv) in connections {
+        let port = |c: &str, v: &str| -> Result<Port> {
+            let (_, ps, _) = comps.iter().find(|(n, _, _)| *n == c).ok_or_else(|| {
+                PackError(format!(
+                    "connection {fc}.{fv} -> {tc}.{tv}: unknown component '{c}'"
+                ))
+            })?;
+            ps.get(v).cloned().ok_or_else(|| {
+                PackError(format!(
+                    "connection {fc}.{fv} -> {tc}.{tv}: component '{c}' has no variable '{v}'"
+                ))
+            })
+        };
+        let (from, to) = (port(fc, fv)?, port(tc, tv)?);
+        if from.causality != Causality::Output {
+            return err(format!(
+                "connection {fc}.{fv} -> {tc}.{tv}: {fc}.{fv} is not an output"
+            ));
+        }
+        if to.causality != Causality::Input {
+            return err(format!(
+                "connection {fc}.{fv} -> {tc}.{tv}: {tc}.{tv} is not an input"
+            ));
+        }
+        if from.ty != to.ty || from.ty == "Enumeration" {
+            return err(format!(
+                "connection {fc}.{fv} -> {tc}.{tv}: types {} and {} cannot be connected",
+                from.ty, to.ty
+            ));
+        }
+        if !fed.insert((*tc, *tv)) {
+            return err(format!("input {tc}.{tv} is connected twice"));
+        }
+        connectors
+            .entry(fc)
+            .or_default()
+            .insert(from.index, (fv, "output", from.ty));
+        connectors
+            .entry(tc)
+            .or_default()
+            .insert(to.index, (tv, "input", to.ty));
+    }
+
+    let ssd =
+        ssd_xml(&name, &comps, &connectors, connections).ctx(|| "SystemStructure.ssd".into())?;
+    let mut entries = vec![("SystemStructure.ssd".to_string(), ssd.into_bytes(), false)];
+    for (file, path) in &resources {
+        let bytes = std::fs::read(path).ctx(|| format!("cannot read {}", path.display()))?;
+        entries.push((format!("resources/{file}"), bytes, false));
+    }
+    write_zip(out, &entries, CompressionMethod::Deflated)
+}
+
+type Connectors<'a> = HashMap<&'a str, BTreeMap<usize, (&'a str, &'static str, &'static str)>>;
+
+fn ssd_xml(
+    name: &str,
+    comps: &[(&str, HashMap<String, Port>, String)],
+    connectors: &Connectors<'_>,
+    connections: &[(&str, &str, &str, &str)],
+) -> std::io::Result<String> {
+    let mut w = quick_xml::Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    w.create_element("ssd:SystemStructureDescription")
+        .with_attribute((
+            "xmlns:ssc",
+            "http://ssp-standard.org/SSP1/SystemStructureCommon",
+        ))
+        .with_attribute((
+            "xmlns:ssd",
+            "http://ssp-standard.org/SSP1/SystemStructureDescription",
+        ))
+        .with_attribute(("version", "1.0"))
+        .with_attribute(("name", name))
+        .with_attribute(("generationTool", "cdpr-pack"))
+        .write_inner_content(|w| {
+            w.create_element("ssd:System")
+                .with_attribute(("name", name))
+                .write_inner_content(|w| {
+                    w.create_element("ssd:Elements").write_inner_content(|w| {
+                        for (comp, _, source) in comps {
+                            let el = w
+                                .create_element("ssd:Component")
+                                .with_attribute(("name", *comp))
+                                .with_attribute(("type", "application/x-fmu-sharedlibrary"))
+                                .with_attribute(("source", source.as_str()));
+                            match connectors.get(comp) {
+                                Some(cs) if !cs.is_empty() => {
+                                    el.write_inner_content(|w| {
+                                        w.create_element("ssd:Connectors").write_inner_content(
+                                            |w| {
+                                                for (var, kind, ty) in cs.values() {
+                                                    w.create_element("ssd:Connector")
+                                                        .with_attribute(("name", *var))
+                                                        .with_attribute(("kind", *kind))
+                                                        .write_inner_content(|w| {
+                                                            w.create_element(format!("ssc:{ty}"))
+                                                                .write_empty()?;
+                                                            Ok(())
+                                                        })?;
+                                                }
+                                                Ok(())
+                                            },
+                                        )?;
+                                        Ok(())
+                                    })?;
+                                }
+                                _ => {
+                                    el.write_empty()?;
+                                }
+                            }
+                        }
+                        Ok(())
+                    })?;
+                    if !connections.is_empty() {
+                        w.create_element("ssd:Connections")
+                            .write_inner_content(|w| {
+                                for (fc, fv, tc, tv) in connections {
+                                    w.create_element("ssd:Connection")
+                                        .with_attribute(("startElement", *fc))
+                                        .with_attribute(("startConnector", *fv))
+                                        .with_attribute(("endElement", *tc))
+                                        .with_attribute(("endConnector", *tv))
+                                        .write_empty()?;
+                                }
+                                Ok(())
+                            })?;
+                    }
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
+    let mut s = String::from_utf8(w.into_inner()).map_err(std::io::Error::other)?;
+    s.push('\n');
+    Ok(s)
+}
+
+/// The names of the entries of a zip archive, in archive order.
+pub fn zip_entries(path: &Path) -> Result<Vec<String>> {
+    let file = File::open(path).ctx(|| format!("cannot open {}", path.display()))?;
+    let zip = ZipArchive::new(file).ctx(|| format!("{} is not a zip archive", path.display()))?;
+    zip.file_names()
+        .map(|n| n.map(|n| n.into_owned()))
+        .collect::<std::result::Result<_, _>>()
+        .ctx(|| format!("{}: bad entry name", path.display()))
+}

@@ -1,0 +1,250 @@
+//! End to end: pack the cdpr-fmi2 example (examples/oscillator.rs) into an FMU, validate it
+//! and simulate it with fmi-rs's importer; SSP packing.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+use cdpr_fmi2::{Causality, ModelInfo, UnitDef, Variability, Variable};
+use cdpr_pack::{
+    connect_by_name, pack_fmu, pack_fmu_from_library, read_model_description, write_ssp,
+    zip_entries,
+};
+use fmi_rs::fmi2::builder::FMU2Builder;
+use fmi_rs::fmi2::types::{fmi2Status, fmi2True};
+use fmi_rs::model_description::fmi2::ModelDescription;
+
+const GUID: &str = "{8c4e810f-3df3-4a00-8276-176fa3c9f000}";
+
+/// Build the example cdylib (no-op when up to date) in this test's profile.
+fn example_library() -> PathBuf {
+    static PATH: OnceLock<PathBuf> = OnceLock::new();
+    PATH.get_or_init(|| {
+        let exe = std::env::current_exe().unwrap();
+        let profile_dir = exe.parent().and_then(|d| d.parent()).unwrap().to_path_buf();
+        let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+        cmd.args(["build", "-p", "cdpr-fmi2", "--example", "oscillator"]);
+        if profile_dir.file_name().is_some_and(|n| n == "release") {
+            cmd.arg("--release");
+        }
+        assert!(
+            cmd.status().unwrap().success(),
+            "cargo build --example oscillator"
+        );
+        profile_dir.join("examples").join(format!(
+            "{}oscillator{}",
+            std::env::consts::DLL_PREFIX,
+            std::env::consts::DLL_SUFFIX
+        ))
+    })
+    .clone()
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("cdpr-pack-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn oscillator_fmu() -> PathBuf {
+    static FMU: OnceLock<PathBuf> = OnceLock::new();
+    FMU.get_or_init(|| {
+        let out = tmp("Oscillator.fmu");
+        let d = pack_fmu_from_library(&example_library(), &out).unwrap();
+        assert_eq!(d.model_identifier, "Oscillator");
+        out
+    })
+    .clone()
+}
+
+fn analytic_x(t: f64) -> f64 {
+    let (zw, wd) = (0.2, (4.0f64 - 0.04).sqrt());
+    (-zw * t).exp() * ((wd * t).cos() + zw / wd * (wd * t).sin())
+}
+
+#[test]
+fn packed_fmu_has_the_fmi_layout_and_validates() {
+    let fmu = oscillator_fmu();
+    assert_eq!(
+        zip_entries(&fmu).unwrap(),
+        [
+            "binaries/",
+            "binaries/linux64/",
+            "documentation/",
+            "modelDescription.xml",
+            "binaries/linux64/Oscillator.so",
+            "documentation/index.html",
+        ]
+    );
+    let xml = read_model_description(&fmu).unwrap();
+    let md = ModelDescription::from_string(&xml).unwrap();
+    let problems: Vec<String> = md.validate().into_iter().map(|p| p.message).collect();
+    assert_eq!(problems, Vec::<String>::new());
+    assert_eq!(md.guid, GUID);
+    assert_eq!(md.modelVariables.len(), 15);
+    assert!(md.coSimulation.is_some() && md.modelExchange.is_some());
+    assert_eq!(md.derivatives.len(), 2);
+}
+
+#[test]
+fn packing_is_deterministic() {
+    let a = tmp("a/Oscillator.fmu");
+    let b = tmp("b/Oscillator.fmu");
+    pack_fmu_from_library(&example_library(), &a).unwrap();
+    pack_fmu_from_library(&example_library(), &b).unwrap();
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+}
+
+#[test]
+fn fmi_rs_importer_simulates_the_packed_fmu_in_cs_and_me() {
+    let fmu = oscillator_fmu();
+    let builder = FMU2Builder::new(&fmu).unwrap();
+    let cs = builder.instantiate_cs("cs").unwrap();
+    assert_eq!(cs.setupExperiment(None, 0.0, Some(2.0)), fmi2Status::Ok);
+    assert_eq!(cs.enterInitializationMode(), fmi2Status::Ok);
+    assert_eq!(cs.exitInitializationMode(), fmi2Status::Ok);
+    let mut x = [0.0];
+    for k in 0..200 {
+        assert_eq!(cs.doStep(k as f64 * 0.01, 0.01, fmi2True), fmi2Status::Ok);
+    }
+    assert_eq!(cs.getReal(&[1], &mut x), fmi2Status::Ok);
+    assert!((x[0] - analytic_x(2.0)).abs() < 1e-9, "{}", x[0]);
+
+    let me = builder.instantiate_me("me").unwrap();
+    assert_eq!(me.setupExperiment(None, 0.0, None), fmi2Status::Ok);
+    assert_eq!(me.enterInitializationMode(), fmi2Status::Ok);
+    assert_eq!(me.exitInitializationMode(), fmi2Status::Ok);
+    assert_eq!(me.enterContinuousTimeMode(), fmi2Status::Ok);
+    let mut dx = [0.0; 2];
+    assert_eq!(me.getDerivatives(&mut dx), fmi2Status::Ok);
+    assert_eq!(dx, [0.0, -4.0]);
+}
+
+fn source_info(output_name: &str) -> ModelInfo {
+    ModelInfo {
+        model_name: "Source".into(),
+        model_identifier: "Source".into(),
+        guid: "{source}".into(),
+        description: "a force source (static test model)".into(),
+        version: "1".into(),
+        co_simulation: true,
+        model_exchange: false,
+        can_handle_variable_step: true,
+        default_experiment: None,
+        units: vec![UnitDef::new("N", 1, 1, -2, 0)],
+        enumerations: vec![],
+        log_categories: vec![],
+        variables: vec![
+            Variable::output(output_name, 0, Some("N")),
+            Variable::integer("count", 0, Causality::Output, Variability::Discrete),
+        ],
+        states: vec![],
+        event_indicators: 0,
+    }
+}
+
+#[test]
+fn pack_fmu_writes_the_xml_of_the_model_info_and_refuses_a_broken_one() {
+    let info = source_info("F");
+    let out = tmp("Source.fmu");
+    pack_fmu(&info, &example_library(), &out).unwrap();
+    assert_eq!(
+        read_model_description(&out).unwrap(),
+        cdpr_fmi2::xml::model_description(&info)
+    );
+    assert!(zip_entries(&out)
+        .unwrap()
+        .contains(&"binaries/linux64/Source.so".to_string()));
+
+    let mut broken = info.clone();
+    broken.variables[1].vr = 0;
+    broken.variables[1].ty = cdpr_fmi2::VarType::Real {
+        unit: None,
+        derivative_of: None,
+    };
+    let e = pack_fmu(&broken, &example_library(), &tmp("Broken.fmu")).unwrap_err();
+    assert!(e.0.contains("share the Real value reference 0"), "{e}");
+    assert!(!tmp("Broken.fmu").exists());
+}
+
+#[test]
+fn ssp_connects_components_and_checks_connections() {
+    let osc = oscillator_fmu();
+    let src = tmp("src/Source.fmu");
+    pack_fmu(&source_info("F"), &example_library(), &src).unwrap();
+
+    // equal names connect: Source.F -> osc.F
+    let fmus: [(&str, &Path); 2] = [("osc", &osc), ("src", &src)];
+    let conns = connect_by_name(&fmus).unwrap();
+    assert_eq!(
+        conns,
+        vec![("src".into(), "F".into(), "osc".into(), "F".into())]
+    );
+
+    let ssp = tmp("Loop.ssp");
+    write_ssp(&ssp, &fmus, &[("src", "F", "osc", "F")]).unwrap();
+    assert_eq!(
+        zip_entries(&ssp).unwrap(),
+        [
+            "resources/",
+            "SystemStructure.ssd",
+            "resources/Oscillator.fmu",
+            "resources/Source.fmu"
+        ]
+    );
+    let file = std::fs::File::open(&ssp).unwrap();
+    let mut zip = zip::ZipArchive::new(file).unwrap();
+    let mut ssd = String::new();
+    std::io::Read::read_to_string(&mut zip.by_name("SystemStructure.ssd").unwrap(), &mut ssd)
+        .unwrap();
+    assert!(ssd.contains("<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" version=\"1.0\" name=\"Loop\""), "{ssd}");
+    assert!(ssd.contains("<ssd:Component name=\"osc\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/Oscillator.fmu\">"));
+    assert!(
+        ssd.contains("<ssd:Connector name=\"F\" kind=\"input\">\n            <ssc:Real/>"),
+        "{ssd}"
+    );
+    assert!(ssd.contains("<ssd:Connector name=\"F\" kind=\"output\">"));
+    assert!(ssd.contains("<ssd:Connection startElement=\"src\" startConnector=\"F\" endElement=\"osc\" endConnector=\"F\"/>"));
+    // the packed FMU inside is the same file
+    let mut inner = Vec::new();
+    std::io::Read::read_to_end(
+        &mut zip.by_name("resources/Oscillator.fmu").unwrap(),
+        &mut inner,
+    )
+    .unwrap();
+    assert_eq!(inner, std::fs::read(&osc).unwrap());
+
+    // two instances of one FMU share the resource
+    let twice: [(&str, &Path); 2] = [("a", &osc), ("b", &osc)];
+    write_ssp(&tmp("Two.ssp"), &twice, &[("a", "x", "b", "F")]).unwrap();
+    assert_eq!(zip_entries(&tmp("Two.ssp")).unwrap().len(), 3);
+
+    // bad connections
+    let bad = |c: (&str, &str, &str, &str)| write_ssp(&tmp("Bad.ssp"), &fmus, &[c]).unwrap_err().0;
+    assert!(bad(("osc", "F", "src", "F")).contains("osc.F is not an output"));
+    assert!(bad(("osc", "x", "src", "count")).contains("src.count is not an input"));
+    assert!(bad(("osc", "nope", "src", "F")).contains("has no variable 'nope'"));
+    assert!(bad(("zzz", "x", "osc", "F")).contains("unknown component 'zzz'"));
+    assert!(
+        bad(("src", "count", "osc", "F")).contains("types Integer and Real cannot be connected")
+    );
+    let e = write_ssp(
+        &tmp("Bad.ssp"),
+        &fmus,
+        &[("src", "F", "osc", "F"), ("osc", "x", "osc", "F")],
+    )
+    .unwrap_err();
+    assert!(e.0.contains("input osc.F is connected twice"), "{e}");
+
+    // two possible sources for one input
+    let src2 = tmp("src2/Source2.fmu");
+    let mut info2 = source_info("F");
+    info2.model_identifier = "Source2".into();
+    pack_fmu(&info2, &example_library(), &src2).unwrap();
+    let three: [(&str, &Path); 3] = [("osc", &osc), ("src", &src), ("src2", &src2)];
+    let e = connect_by_name(&three).unwrap_err();
+    assert!(
+        e.0.contains("input osc.F could be fed by several components: src, src2"),
+        "{e}"
+    );
+}
