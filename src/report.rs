@@ -252,7 +252,7 @@ fn tension_series(trace: &Trace, t0: f64, t1: f64) -> Vec<Series> {
 const NAMES: [&str; 6] = ["x", "y", "z", "φ", "θ", "ψ"];
 
 /// Window of the tension zoom figure [s]: the onset of the second disturbance pulse.
-pub const ZOOM_WINDOW: (f64, f64) = (3.3, 3.9);
+pub const ZOOM_WINDOW: (f64, f64) = (3.4, 3.7);
 
 /// Draw the paper's figures (Figs. 2-6 and a tension zoom) into `dir`; returns the files.
 pub fn paper_figures(
@@ -382,27 +382,53 @@ pub fn paper_figures(
         1100,
     )?;
     files.push(f.display().to_string());
-    // Tension zoom
+    // Tension zoom: one cable (the one that chatters most under the last law), same axes
+    let last = traces.values().last().expect("non-empty");
+    let cable = (0..last.cables)
+        .max_by(|&a, &b| {
+            let ch = |i: usize| {
+                (1..last.len())
+                    .map(|k| (last.tensions(k)[i] - last.tensions(k - 1)[i]).abs())
+                    .sum::<f64>()
+            };
+            ch(a).total_cmp(&ch(b))
+        })
+        .unwrap_or(0);
+    let (z0, z1) = ZOOM_WINDOW;
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for tr in traces.values() {
+        for k in (0..tr.len()).filter(|&k| tr.time[k] >= z0 && tr.time[k] <= z1) {
+            lo = lo.min(tr.tensions(k)[cable]);
+            hi = hi.max(tr.tensions(k)[cable]);
+        }
+    }
     let panels: Vec<Panel> = traces
         .iter()
-        .map(|(law, tr)| Panel {
-            title: format!(
-                "tensions {:.1}-{:.1} s — {}",
-                ZOOM_WINDOW.0,
-                ZOOM_WINDOW.1,
-                law.label()
-            ),
-            x_label: t.into(),
-            y_label: "t [N]".into(),
-            series: tension_series(tr, ZOOM_WINDOW.0, ZOOM_WINDOW.1),
-            legend: false,
-            ..Default::default()
+        .map(|(law, tr)| {
+            let idx: Vec<usize> = (0..tr.len())
+                .filter(|&k| tr.time[k] >= z0 && tr.time[k] <= z1)
+                .collect();
+            Panel {
+                title: format!("cable {} — {}", cable + 1, law.label()),
+                x_label: t.into(),
+                y_label: "t [N]".into(),
+                series: vec![Series {
+                    label: format!("t{}", cable + 1),
+                    x: idx.iter().map(|&k| tr.time[k]).collect(),
+                    y: idx.iter().map(|&k| tr.tensions(k)[cable]).collect(),
+                }],
+                y_range: lo.is_finite().then_some((lo, hi)),
+                legend: false,
+            }
         })
         .collect();
     let f = dir.join("fig5_tension_zoom.png");
     figure(
         &f,
-        "Tension zoom on the onset of pulse 2 (chattering)",
+        &format!(
+            "Tension of cable {} around the onset of pulse 2, {z0}-{z1} s (chattering)",
+            cable + 1
+        ),
         &panels,
         traces.len(),
         520 * traces.len() as u32,
