@@ -33,7 +33,7 @@ pub const RECOVERY_DELAY: f64 = 0.5;
 pub const RECOVERY_WINDOW: f64 = 0.3;
 /// A spike of σ has vanished when its 20 ms moving RMS is back below this multiple of the
 /// pre-pulse RMS.
-pub const SETTLE_FACTOR: f64 = 2.0;
+pub const SETTLE_FACTOR: f64 = 1.5;
 /// The largest settle time that counts as "vanish quickly" [s].
 pub const SETTLE_LIMIT: f64 = 0.5;
 
@@ -207,29 +207,28 @@ pub fn decide(
                 let base = window_mean(tr, p.start - BASELINE_WINDOW, p.start, &sq)
                     .unwrap_or(0.0)
                     .sqrt();
+                // 20 ms moving RMS of |σ|, forward window.
+                let mrms = |k: usize| {
+                    let hi = (k + win).min(n);
+                    ((k..hi).map(sq).sum::<f64>() / (hi - k).max(1) as f64).sqrt()
+                };
                 let k0 = tr.time.iter().position(|&t| t >= p.start).unwrap_or(n);
                 let k1 = tr.time.iter().position(|&t| t >= p.start + 0.3).unwrap_or(n);
-                if k0 >= k1 {
+                if k0 >= k1 || base == 0.0 {
                     continue;
                 }
-                let kp = (k0..k1)
-                    .max_by(|&a, &b| tr.sigma[a].norm().total_cmp(&tr.sigma[b].norm()))
-                    .unwrap_or(k0);
-                let peak = tr.sigma[kp].norm();
-                let mut settle = None;
-                for k in kp..n.saturating_sub(win) {
-                    let rms = ((k..k + win).map(sq).sum::<f64>() / win as f64).sqrt();
-                    if rms <= SETTLE_FACTOR * base {
-                        settle = Some(tr.time[k] - tr.time[kp]);
-                        break;
-                    }
-                }
+                let kp = (k0..k1).max_by(|&a, &b| mrms(a).total_cmp(&mrms(b))).unwrap_or(k0);
+                let peak = mrms(kp);
+                let settle = (kp..n.saturating_sub(win))
+                    .find(|&k| mrms(k) <= SETTLE_FACTOR * base)
+                    .map(|k| tr.time[k] - p.start);
                 let ok = settle.is_some_and(|s| s <= SETTLE_LIMIT);
                 holds &= ok;
                 parts.push(format!(
-                    "pulse {} at {:.2} s: peak |σ| {peak:.2e}, pre-pulse RMS {base:.2e}, back within {SETTLE_FACTOR}x in {}",
+                    "pulse {} at {:.2} s: 20 ms RMS of |σ| peaks at {peak:.2e} ({:.1}x the pre-pulse {base:.2e}) and is back within {SETTLE_FACTOR}x {} after onset",
                     i + 1,
                     p.start,
+                    peak / base,
                     settle.map_or("never".into(), |s| format!("{s:.3} s"))
                 ));
             }
@@ -238,7 +237,7 @@ pub fn decide(
                 statement: "σ and σ̇ stay near zero and their spikes at disturbance onsets vanish quickly".into(),
                 holds,
                 evidence: format!(
-                    "ASTC+FF: RMS |σ| {rms_sigma:.2e}, max |σ_j| {max_sigma:.2e}, RMS |σ̇| {rms_sd:.2e}, max |σ̇_j| {max_sd:.2e} (σ̇ by differences over Te; measurement noise dominates it); spike settles when the 20 ms RMS of |σ| is within {SETTLE_FACTOR}x of the pre-pulse RMS, quickly = within {SETTLE_LIMIT} s: {}",
+                    "ASTC+FF: RMS |σ| {rms_sigma:.2e}, max |σ_j| {max_sigma:.2e}, RMS |σ̇| {rms_sd:.2e}, max |σ̇_j| {max_sd:.2e} (σ̇ by differences over Te; measurement noise dominates it); a spike has vanished when the 20 ms moving RMS of |σ| is back within {SETTLE_FACTOR}x of its RMS over the {BASELINE_WINDOW} s before the pulse; quickly = within {SETTLE_LIMIT} s of onset: {}",
                     parts.join("; ")
                 ),
             }
