@@ -135,7 +135,6 @@ pub struct RobotParams {
 }
 
 #[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
 struct FileRobot {
     name: Option<String>,
     #[allow(dead_code)]
@@ -147,7 +146,6 @@ struct FileRobot {
 }
 
 #[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
 struct FilePlatform {
     mass: f64,
     com: Option<Vec<f64>>,
@@ -155,14 +153,12 @@ struct FilePlatform {
 }
 
 #[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
 struct FileTension {
     min: f64,
     max: f64,
 }
 
 #[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
 struct FileCable {
     world_anchor: Vec<f64>,
     platform_anchor: Vec<f64>,
@@ -376,8 +372,55 @@ impl Robot {
 
     /// Parse a description from TOML text; `source` names it in errors.
     pub fn from_toml_str(text: &str, source: &str) -> Result<Robot, DescriptionError> {
-        let file: FileRobot = toml::from_str(text).map_err(|e| toml_error(source, &e))?;
-        Self::from_file_struct(file, source)
+        // Unknown keys are collected first, so that they are reported together with every
+        // other problem of the file.
+        let table: toml::Table = toml::from_str(text).map_err(|e| toml_error(source, text, &e))?;
+        let mut problems = unknown_keys(
+            &table,
+            &[
+                "name",
+                "description",
+                "gravity",
+                "platform",
+                "tension",
+                "cable",
+            ],
+            "",
+        );
+        if let Some(toml::Value::Table(t)) = table.get("platform") {
+            problems.extend(unknown_keys(t, &["mass", "com", "inertia"], "platform."));
+        }
+        if let Some(toml::Value::Table(t)) = table.get("tension") {
+            problems.extend(unknown_keys(t, &["min", "max"], "tension."));
+        }
+        if let Some(toml::Value::Array(cables)) = table.get("cable") {
+            for (i, c) in cables.iter().enumerate() {
+                if let toml::Value::Table(t) = c {
+                    problems.extend(unknown_keys(
+                        t,
+                        &["world_anchor", "platform_anchor"],
+                        &format!("cable[{}].", i + 1),
+                    ));
+                }
+            }
+        }
+        let result = toml::from_str::<FileRobot>(text)
+            .map_err(|e| toml_error(source, text, &e))
+            .and_then(|file| Self::from_file_struct(file, source));
+        match result {
+            Ok(robot) if problems.is_empty() => Ok(robot),
+            Ok(_) => Err(DescriptionError {
+                source: source.to_string(),
+                problems,
+            }),
+            Err(mut e) => {
+                problems.append(&mut e.problems);
+                Err(DescriptionError {
+                    source: source.to_string(),
+                    problems,
+                })
+            }
+        }
     }
 
     fn from_file_struct(file: FileRobot, source: &str) -> Result<Robot, DescriptionError> {
@@ -445,10 +488,28 @@ impl Robot {
     }
 }
 
-/// Turn a toml parse error into a [`DescriptionError`] that names the key where possible.
-pub(crate) fn toml_error(source: &str, e: &toml::de::Error) -> DescriptionError {
+/// The keys of `table` that are not in `allowed`, as problems keyed `prefix` + key.
+pub(crate) fn unknown_keys(table: &toml::Table, allowed: &[&str], prefix: &str) -> Vec<Problem> {
+    table
+        .keys()
+        .filter(|k| !allowed.contains(&k.as_str()))
+        .map(|k| Problem {
+            key: format!("{prefix}{k}"),
+            message: format!(
+                "unknown field; the known fields here are: {}",
+                allowed.join(", ")
+            ),
+        })
+        .collect()
+}
+
+/// Turn a toml parse error into a [`DescriptionError`] keyed by its line in `text`.
+pub(crate) fn toml_error(source: &str, text: &str, e: &toml::de::Error) -> DescriptionError {
     let key = match e.span() {
-        Some(span) => format!("<toml at byte {}>", span.start),
+        Some(span) => {
+            let line = text[..span.start.min(text.len())].matches('\n').count() + 1;
+            format!("line {line}")
+        }
         None => "<toml>".into(),
     };
     // The toml message already says "unknown field `x`" / "missing field `y`" / type errors;

@@ -162,7 +162,7 @@ impl Scenario {
         dir: &Path,
     ) -> Result<Scenario, DescriptionError> {
         let f: FileScenario =
-            toml::from_str(text).map_err(|e| crate::robot::toml_error(source, &e))?;
+            toml::from_str(text).map_err(|e| crate::robot::toml_error(source, text, &e))?;
         let mut problems = Vec::new();
         let mut bad = |key: &str, message: String| {
             problems.push(Problem {
@@ -210,10 +210,12 @@ impl Scenario {
             match Robot::load(&p) {
                 Ok(r) => Some(r),
                 Err(e) => {
-                    problems.push(Problem {
-                        key: key.to_string(),
-                        message: format!("robot file {}: {}", p.display(), e),
-                    });
+                    for inner in e.problems {
+                        problems.push(Problem {
+                            key: key.to_string(),
+                            message: format!("robot file {}: {}", e.source, inner),
+                        });
+                    }
                     None
                 }
             }
@@ -364,7 +366,7 @@ impl Scenario {
     pub fn paper() -> Scenario {
         Scenario {
             name: "paper".into(),
-            description: "Schenk et al. 2015, Sec. IV".into(),
+            description: "Paper Sec. IV: 10 s trajectory, four wrench pulses, 20 % mass/inertia mismatch, noisy measurements".into(),
             source: None,
             duration: 10.0,
             sample_period: 1e-3,
@@ -372,7 +374,10 @@ impl Scenario {
             disturbance_sampling: DisturbanceSampling::Stage,
             laws: Law::ALL.to_vec(),
             plant: Robot::paper(40.0, 40.0),
-            nominal: Robot::paper(50.0, 50.0),
+            nominal: Robot {
+                name: "paper-nominal".into(),
+                ..Robot::paper(50.0, 50.0)
+            },
             reference: Trajectory::paper(),
             disturbance: Disturbance::paper(),
             noise: Some(NoiseSpec {

@@ -85,7 +85,10 @@ pub fn check_workspace(s: &Scenario) -> Result<(), Box<WorkspaceViolation>> {
         let feasible = match cables.update(robot, &r.pose) {
             Ok(()) => {
                 let o = solver.solve(&cables.structure, &u, &mut t_out);
-                (o.status != TensionStatus::Infeasible, o.wrench_error)
+                (
+                    matches!(o.status, TensionStatus::Exact | TensionStatus::Qp),
+                    o.wrench_error,
+                )
             }
             Err(_) => (false, f64::INFINITY),
         };

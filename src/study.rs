@@ -146,7 +146,7 @@ impl Study {
         })?;
         // The common keys, then the rest must be exactly one kind's keys.
         let mut table: toml::Table =
-            toml::from_str(&text).map_err(|e| crate::robot::toml_error(&source, &e))?;
+            toml::from_str(&text).map_err(|e| crate::robot::toml_error(&source, &text, &e))?;
         let mut common = toml::Table::new();
         for k in ["name", "description", "scenario", "laws"] {
             if let Some(v) = table.remove(k) {

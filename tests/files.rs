@@ -232,7 +232,6 @@ fn unknown_keys() {
 /// An unknown key and a bad value in the same file: both are reported (the module promises
 /// "every problem of a file is reported at once").
 #[test]
-#[ignore = "bug: src/robot.rs:379 a toml/serde error (unknown key, wrong type) aborts before validation, so the other problems are not reported"]
 fn unknown_key_is_reported_together_with_other_problems() {
     let text = robot_toml("-1.0", COM, INERTIA, "10.0", "10000.0", &CABLES)
         .replace("mass = -1.0", "masss = 40.0\nmass = -1.0");
@@ -483,7 +482,6 @@ fn shipped_scenario_has_the_paper_numbers() {
 
 /// The brief's stricter reading: equal in every field except `source`, labels included.
 #[test]
-#[ignore = "bug: Scenario::paper() (src/scenario.rs) says description \"Schenk et al. 2015, Sec. IV\" and names the nominal robot \"paper\"; scenarios/paper.toml and robots/paper-nominal.toml say otherwise"]
 fn shipped_scenario_equals_builtin_except_source() {
     let mut file = load_paper_scenario();
     file.source = None;

@@ -170,7 +170,6 @@ fn static_roll_limit_at_home_is_about_0_175_rad() {
 /// the workspace. The tension solver answers such a wrench with `SolverFailed`, which
 /// check_workspace counts as feasible.
 #[test]
-#[ignore = "bug: src/sim.rs:88 check_workspace treats TensionStatus::SolverFailed as feasible (only Infeasible is flagged)"]
 fn a_non_finite_required_wrench_leaves_the_workspace() {
     let mut s = paper_scenario();
     // Valid by the scenario rules (finite amplitude, period > 0), but ẍ_d = A (2π/P)² sin
