@@ -1,0 +1,73 @@
+//! The hot paths allocate nothing: a control step (every law), a plant step and a
+//! closed-form tension solve, counted with a global allocator.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use cdpr::control::{Controller, Law};
+use cdpr::plant::{Noise, Plant};
+use cdpr::scenario::Scenario;
+
+struct Counting;
+static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+// SAFETY: forwards to the system allocator; only counts.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: same contract as the caller's.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: same contract as the caller's.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static A: Counting = Counting;
+
+#[test]
+fn control_and_plant_steps_allocate_nothing() {
+    let s = Scenario::paper();
+    let r0 = s.reference.eval(0.0);
+    let n = s.noise.clone().unwrap();
+    let mut plant = Plant::new(
+        &s.plant,
+        0.0,
+        r0.pose,
+        r0.rates,
+        Noise::new(n.seed, n.pose_std, n.pose_dot_std),
+    )
+    .unwrap();
+    let mut ctrls: Vec<Controller> = Law::ALL
+        .iter()
+        .map(|&l| Controller::new(l, &s.nominal, &s.gains, s.sample_period).unwrap())
+        .collect();
+    let mut tension = vec![0.0; 8];
+    let zeta = |t: f64| s.disturbance.eval(t);
+    // Warm up (first calls may initialise lazily), then count.
+    for pass in 0..2 {
+        let before = ALLOCS.load(Ordering::Relaxed);
+        for k in 0..200 {
+            let t = k as f64 * s.sample_period;
+            let r = s.reference.eval(t);
+            let meas = *plant.measurement();
+            for c in ctrls.iter_mut() {
+                c.command(&meas, &r).unwrap();
+                c.advance();
+            }
+            tension.copy_from_slice(&ctrls[0].last().tension);
+            plant
+                .step(s.sample_period, s.plant_step, &tension, &zeta)
+                .unwrap();
+        }
+        let allocs = ALLOCS.load(Ordering::Relaxed) - before;
+        if pass == 1 {
+            assert_eq!(
+                allocs, 0,
+                "{allocs} allocations in 200 control + plant steps"
+            );
+        }
+    }
+}
