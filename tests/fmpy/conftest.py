@@ -40,12 +40,14 @@ def target_dir():
 
 
 def build_and_pack_example(out_dir, ssp=None):
-    """Build the cdpr-fmi2 example libraries and pack them into ``out_dir``; returns the
-    path of Oscillator.fmu."""
-    _run([_cargo(), "build", "-q", "-p", "cdpr-fmi2", "--example", "oscillator", "--example", "force_source"])
-    examples = target_dir() / "debug" / "examples"
-    libs = [examples / "liboscillator.so", examples / "libforce_source.so"]
-    args = [_cargo(), "run", "-q", "-p", "cdpr-pack", "--", "--out", str(out_dir)]
+    """Build the cdpr-fmi2 example libraries and cdpr-pack (release: after scripts/pack this
+    is almost a no-op) and pack them into ``out_dir``; returns the path of Oscillator.fmu."""
+    _run([_cargo(), "build", "-q", "--release", "-p", "cdpr-pack"])
+    _run([_cargo(), "build", "-q", "--release", "-p", "cdpr-fmi2",
+          "--example", "oscillator", "--example", "force_source"])
+    release = target_dir() / "release"
+    libs = [release / "examples" / "liboscillator.so", release / "examples" / "libforce_source.so"]
+    args = [str(release / "cdpr-pack"), "--out", str(out_dir)]
     args += ["--ssp", ssp] if ssp else ["--no-ssp"]
     _run(args + [str(lib) for lib in libs])
     return Path(out_dir) / "Oscillator.fmu"

@@ -248,7 +248,8 @@ def test_ssp_connects_the_examples_by_equal_names(example_dir):
     assert conns == [("ForceSource", "F", "Oscillator", "F")]
     result = simulate_ssp(str(example_dir / "Example.ssp"), stop_time=1.0, step_size=0.01)
     t = result["time"]
-    # fmpy's SSP master copies the connections after each step: F of the oscillator is the
-    # source's sin(t) one communication step later
-    f_in = result["Oscillator.F"]
-    assert np.max(np.abs(f_in[1:] - np.sin(t[1:]))) < 1e-12
+    # fmpy's SSP master steps every component from t to t + h, then copies the connections
+    # and records the row for t: the oscillator's input holds the source's sin(t + h)
+    h = 0.01
+    assert np.max(np.abs(result["ForceSource.F"] - np.sin(t + h))) < 1e-12
+    assert np.max(np.abs(result["Oscillator.F"] - np.sin(t + h))) < 1e-12

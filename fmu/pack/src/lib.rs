@@ -77,13 +77,12 @@ fn options(method: CompressionMethod) -> SimpleFileOptions {
         .unix_permissions(0o644)
 }
 
-/// Write `entries` (name, bytes, executable) into a zip at `out`, atomically (via a
-/// temporary file in the same folder). Folders of the entries are added first.
-fn write_zip(
-    out: &Path,
-    entries: &[(String, Vec<u8>, bool)],
-    method: CompressionMethod,
-) -> Result<()> {
+/// One archive entry: name, content, executable, compression.
+type Entry = (String, Vec<u8>, bool, CompressionMethod);
+
+/// Write `entries` into a zip at `out`, atomically (via a temporary file in the same
+/// folder). Folders of the entries are added first.
+fn write_zip(out: &Path, entries: &[Entry]) -> Result<()> {
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).ctx(|| format!("cannot create {}", dir.display()))?;
     }
@@ -91,7 +90,7 @@ fn write_zip(
     let file = File::create(&tmp).ctx(|| format!("cannot create {}", tmp.display()))?;
     let mut zip = ZipWriter::new(file);
     let mut dirs = std::collections::BTreeSet::new();
-    for (name, _, _) in entries {
+    for (name, ..) in entries {
         let mut p = name.as_str();
         while let Some(i) = p.rfind('/') {
             p = &p[..i];
@@ -103,8 +102,8 @@ fn write_zip(
         zip.add_directory(d.as_str(), dir_opts)
             .ctx(|| format!("zip {d}"))?;
     }
-    for (name, bytes, exec) in entries {
-        let opts = options(method).unix_permissions(if *exec { 0o755 } else { 0o644 });
+    for (name, bytes, exec, method) in entries {
+        let opts = options(*method).unix_permissions(if *exec { 0o755 } else { 0o644 });
         zip.start_file(name.as_str(), opts)
             .ctx(|| format!("zip {name}"))?;
         zip.write_all(bytes).ctx(|| format!("zip {name}"))?;
@@ -124,24 +123,28 @@ fn write_fmu(
     out: &Path,
 ) -> Result<()> {
     let lib = std::fs::read(shared_lib).ctx(|| format!("cannot read {}", shared_lib.display()))?;
+    let deflate = CompressionMethod::Deflated;
     let entries = vec![
         (
             "modelDescription.xml".to_string(),
             xml.as_bytes().to_vec(),
             false,
+            deflate,
         ),
         (
             format!("binaries/{PLATFORM}/{}", binary_name(model_identifier)),
             lib,
             true,
+            deflate,
         ),
         (
             "documentation/index.html".to_string(),
             html.as_bytes().to_vec(),
             false,
+            deflate,
         ),
     ];
-    write_zip(out, &entries, CompressionMethod::Deflated)
+    write_zip(out, &entries)
 }
 
 /// Pack `shared_lib` (the adapter's cdylib) with the modelDescription.xml and the
@@ -209,6 +212,34 @@ pub fn pack_libraries(
             Ok((d, out))
         })
         .collect()
+}
+
+/// Write a copy of the shared library `lib` without debug information into `dir` (with the
+/// same file name) using `strip --strip-debug` (the tool named by `$STRIP`, default `strip`);
+/// the dynamic symbols, and so the FMI API, stay. `Ok(None)` when the tool is not installed.
+/// A release build of an adapter with `debug = 1` shrinks from tens of MB to well under 1 MB.
+pub fn strip_debug_copy(lib: &Path, dir: &Path) -> Result<Option<PathBuf>> {
+    let name = lib
+        .file_name()
+        .ok_or_else(|| PackError(format!("{}: no file name", lib.display())))?;
+    std::fs::create_dir_all(dir).ctx(|| format!("cannot create {}", dir.display()))?;
+    let out = dir.join(name);
+    let tool = std::env::var("STRIP").unwrap_or_else(|_| "strip".into());
+    let status = std::process::Command::new(&tool)
+        .arg("--strip-debug")
+        .arg("-o")
+        .arg(&out)
+        .arg(lib)
+        .status();
+    match status {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
+        Err(e) => err(format!("cannot run {tool}: {e}")),
+        Ok(s) if s.success() => Ok(Some(out)),
+        Ok(s) => err(format!(
+            "{tool} --strip-debug {} failed ({s})",
+            lib.display()
+        )),
+    }
 }
 
 /// The modelDescription.xml inside an FMU.
@@ -311,7 +342,7 @@ pub fn connect_by_name(fmus: &[(&str, &Path)]) -> Result<Vec<(String, String, St
 /// Write the SSP 1.0 archive `out`: `SystemStructure.ssd` (one Component of type
 /// `application/x-fmu-sharedlibrary` per `(component name, fmu)`, with Connectors for the
 /// connected variables, and the Connections `(from_comp, from_var, to_comp, to_var)`) and the
-/// FMUs under `resources/`. The system is named after the file stem of `out`. Each connection
+/// FMUs under `resources/` (stored, not compressed again). The system is named after the file stem of `out`. Each connection
 /// is checked against the FMUs' modelDescription.xml: the start is an output, the end an
 /// input of the same type, and no input is fed twice.
 pub fn write_ssp(
@@ -402,12 +433,23 @@ pub fn write_ssp(
 
     let ssd =
         ssd_xml(&name, &comps, &connectors, connections).ctx(|| "SystemStructure.ssd".into())?;
-    let mut entries = vec![("SystemStructure.ssd".to_string(), ssd.into_bytes(), false)];
+    let mut entries = vec![(
+        "SystemStructure.ssd".to_string(),
+        ssd.into_bytes(),
+        false,
+        CompressionMethod::Deflated,
+    )];
     for (file, path) in &resources {
         let bytes = std::fs::read(path).ctx(|| format!("cannot read {}", path.display()))?;
-        entries.push((format!("resources/{file}"), bytes, false));
+        // an FMU is already compressed: stored as it is
+        entries.push((
+            format!("resources/{file}"),
+            bytes,
+            false,
+            CompressionMethod::Stored,
+        ));
     }
-    write_zip(out, &entries, CompressionMethod::Deflated)
+    write_zip(out, &entries)
 }
 
 type Connectors<'a> = HashMap<&'a str, BTreeMap<usize, (&'a str, &'static str, &'static str)>>;

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use cdpr_pack::{connect_by_name, pack_libraries, write_ssp, PackError, Result};
+use cdpr_pack::{connect_by_name, pack_libraries, strip_debug_copy, write_ssp, PackError, Result};
 
 /// The FMUs of this project: (SSP component name, library crate name).
 const DEFAULT_MODELS: &[(&str, &str)] = &[
@@ -32,6 +32,8 @@ the library itself).
   --ssp FILE       write this SSP (in --out) connecting the FMUs by equal variable names
   --no-ssp         do not write an SSP
   --xml-dir DIR    also write DIR/<modelIdentifier>.xml (the modelDescription.xml)
+  --no-strip       pack the libraries as they are (default: without debug information,
+                   via `strip --strip-debug` when the tool is installed)
   -h, --help       this text
 ";
 
@@ -43,6 +45,7 @@ struct Options {
     ssp: Option<String>,
     no_ssp: bool,
     xml_dir: Option<PathBuf>,
+    no_strip: bool,
     help: bool,
 }
 
@@ -60,6 +63,7 @@ fn parse(args: impl IntoIterator<Item = String>) -> Result<Options> {
             "--out" => o.out = Some(value("--out")?.into()),
             "--ssp" => o.ssp = Some(value("--ssp")?),
             "--no-ssp" => o.no_ssp = true,
+            "--no-strip" => o.no_strip = true,
             "--xml-dir" => o.xml_dir = Some(value("--xml-dir")?.into()),
             s if s.starts_with('-') => {
                 return Err(PackError(format!("unknown option {s}\n\n{USAGE}")))
@@ -108,7 +112,36 @@ fn run(o: Options) -> Result<()> {
         (vec![None; o.libs.len()], o.libs.clone())
     };
 
-    let packed = pack_libraries(&libs, &out)?;
+    let scratch = std::env::temp_dir().join(format!("cdpr-pack-{}", std::process::id()));
+    let result = pack_and_write(&o, &out, defaults, &names, &libs, &scratch);
+    let _ = std::fs::remove_dir_all(&scratch);
+    result
+}
+
+fn pack_and_write(
+    o: &Options,
+    out: &Path,
+    defaults: bool,
+    names: &[Option<&str>],
+    libs: &[PathBuf],
+    scratch: &Path,
+) -> Result<()> {
+    let mut to_pack = Vec::with_capacity(libs.len());
+    for (i, lib) in libs.iter().enumerate() {
+        let stripped = if o.no_strip {
+            None
+        } else {
+            strip_debug_copy(lib, &scratch.join(i.to_string()))?
+        };
+        if stripped.is_none() && !o.no_strip {
+            eprintln!(
+                "cdpr-pack: no `strip` tool found, packing {} with its debug information",
+                lib.display()
+            );
+        }
+        to_pack.push(stripped.unwrap_or_else(|| lib.clone()));
+    }
+    let packed = pack_libraries(&to_pack, out)?;
     for (d, path) in &packed {
         println!("wrote {} ({})", path.display(), d.model_identifier);
         if let Some(dir) = &o.xml_dir {
@@ -130,7 +163,7 @@ fn run(o: Options) -> Result<()> {
     if let Some(ssp) = ssp {
         let comps: Vec<(String, PathBuf)> = packed
             .iter()
-            .zip(&names)
+            .zip(names)
             .map(|((d, path), n)| {
                 (
                     n.map_or_else(|| d.model_identifier.clone(), str::to_owned),

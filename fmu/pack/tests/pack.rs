@@ -7,8 +7,8 @@ use std::sync::OnceLock;
 
 use cdpr_fmi2::{Causality, ModelInfo, UnitDef, Variability, Variable};
 use cdpr_pack::{
-    connect_by_name, pack_fmu, pack_fmu_from_library, read_model_description, write_ssp,
-    zip_entries,
+    connect_by_name, pack_fmu, pack_fmu_from_library, read_model_description, strip_debug_copy,
+    write_ssp, zip_entries,
 };
 use fmi_rs::fmi2::builder::FMU2Builder;
 use fmi_rs::fmi2::types::{fmi2Status, fmi2True};
@@ -247,4 +247,28 @@ fn ssp_connects_components_and_checks_connections() {
         e.0.contains("input osc.F could be fed by several components: src, src2"),
         "{e}"
     );
+}
+
+#[test]
+fn stripped_library_keeps_the_fmi_api() {
+    let lib = example_library();
+    let Some(stripped) = strip_debug_copy(&lib, &tmp("stripped")).unwrap() else {
+        eprintln!("no strip tool: nothing to test");
+        return;
+    };
+    let (a, b) = (
+        std::fs::metadata(&lib).unwrap().len(),
+        std::fs::metadata(&stripped).unwrap().len(),
+    );
+    assert!(b < a, "stripped {b} bytes, original {a}");
+    let d = cdpr_fmi2::introspect::read_library(&stripped).unwrap();
+    assert_eq!(d.model_identifier, "Oscillator");
+    let out = tmp("stripped/Oscillator.fmu");
+    pack_fmu_from_library(&stripped, &out).unwrap();
+    let builder = FMU2Builder::new(&out).unwrap();
+    let cs = builder.instantiate_cs("s").unwrap();
+    assert_eq!(cs.setupExperiment(None, 0.0, None), fmi2Status::Ok);
+    assert_eq!(cs.enterInitializationMode(), fmi2Status::Ok);
+    assert_eq!(cs.exitInitializationMode(), fmi2Status::Ok);
+    assert_eq!(cs.doStep(0.0, 0.5, fmi2True), fmi2Status::Ok);
 }
