@@ -1,0 +1,159 @@
+"""Drive the cdpr FMUs step by step with fmpy's FMU2Slave: a small wrapper per unit and the
+closed loop of SPEC sec. 5 (read reference and plant, set the controller's inputs, read the
+tensions, set the plant's inputs, then step all three)."""
+
+import csv
+from ctypes import byref
+from pathlib import Path
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
+
+
+class Unit:
+    """One FMU instance (Co-Simulation) with its value references and a message log."""
+
+    def __init__(self, path, name, logging_on=False):
+        from fmpy import calloc, free
+        from fmpy.logging import addLoggerProxy
+
+        self.md = read_model_description(str(path))
+        self.dir = extract(str(path))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages = []
+        self._groups = {}
+
+        def log(env, instance, status, category, message):
+            self.messages.append(message.decode())
+
+        cb = fmi2CallbackFunctions()
+        cb.logger = fmi2CallbackLoggerTYPE(log)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(byref(cb))
+        self._cb = cb
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
+                             modelIdentifier=self.md.coSimulation.modelIdentifier,
+                             instanceName=name)
+        self.fmu.instantiate(callbacks=cb, loggingOn=logging_on)
+
+    def vrs(self, group, n=None):
+        key = (group, n)
+        if key not in self._groups:
+            if n is None:
+                n = sum(1 for v in self.vr if v.startswith(group + "["))
+            self._groups[key] = [self.vr[f"{group}[{i}]"] for i in range(1, n + 1)]
+        return self._groups[key]
+
+    def init(self, start=None, t0=0.0):
+        self.fmu.setupExperiment(startTime=t0)
+        for name, value in (start or {}).items():
+            if isinstance(value, int) and not isinstance(value, bool):
+                self.fmu.setInteger([self.vr[name]], [value])
+            else:
+                self.fmu.setReal([self.vr[name]], [float(value)])
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+
+    def get(self, group, n=None):
+        return self.fmu.getReal(self.vrs(group, n))
+
+    def set(self, group, values):
+        self.fmu.setReal(self.vrs(group, len(values)), [float(v) for v in values])
+
+    def step(self, t, h):
+        self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+
+    def free(self):
+        """Terminate (when the state allows it: not after an error) and free."""
+        from fmpy.fmi1 import FMICallException
+
+        try:
+            self.fmu.terminate()
+        except FMICallException:
+            pass
+        self.fmu.freeInstance()
+
+
+def closed_loop(plant_fmu, controller_fmu, reference_fmu, duration=10.0, te=1e-3,
+                law=1, progress=None):
+    """The three FMUs connected by equal names, stepped at te; returns a dict of arrays
+    with the columns of `cdpr simulate`'s timeseries.csv (time, pose_*, pose_dot_*,
+    pose_meas_*, tension_i, ...)."""
+    plant = Unit(plant_fmu, "plant")
+    ctrl = Unit(controller_fmu, "controller")
+    ref = Unit(reference_fmu, "reference")
+    plant.init()
+    ctrl.init({"law": law, "sample_period": te})
+    ref.init()
+    n = int(round(duration / te))
+    cols = {k: [] for k in ["time", "pose", "pose_dot", "pose_meas", "pose_dot_meas",
+                            "ref", "wrench", "sigma", "alpha", "tension", "wrench_ext"]}
+    for k in range(n + 1):
+        t = k * te
+        r = {g: ref.get(g, 6) for g in ["pose_ref", "pose_dot_ref", "pose_ddot_ref", "wrench_ext"]}
+        meas = plant.get("pose_meas", 6), plant.get("pose_dot_meas", 6)
+        ctrl.set("pose_meas", meas[0])
+        ctrl.set("pose_dot_meas", meas[1])
+        for g in ["pose_ref", "pose_dot_ref", "pose_ddot_ref"]:
+            ctrl.set(g, r[g])
+        tension = ctrl.get("tension", 8)
+        cols["time"].append(t)
+        cols["pose"].append(plant.get("pose", 6))
+        cols["pose_dot"].append(plant.get("pose_dot", 6))
+        cols["pose_meas"].append(meas[0])
+        cols["pose_dot_meas"].append(meas[1])
+        cols["ref"].append(r["pose_ref"])
+        cols["wrench"].append(ctrl.get("wrench", 6))
+        cols["sigma"].append(ctrl.get("sigma", 6))
+        cols["alpha"].append(ctrl.get("alpha", 6))
+        cols["tension"].append(tension)
+        cols["wrench_ext"].append(r["wrench_ext"])
+        if k == n:
+            break
+        plant.set("tension", tension)
+        plant.set("wrench_ext", r["wrench_ext"])
+        for u in (ref, ctrl, plant):
+            u.step(t, te)
+        if progress and k % 1000 == 0:
+            progress(k, n)
+    for u in (plant, ctrl, ref):
+        u.free()
+    return {k: np.array(v) for k, v in cols.items()}
+
+
+AXES = ["x", "y", "z", "phi", "theta", "psi"]
+
+
+def read_native(path):
+    """`cdpr simulate`'s timeseries.csv as the same dict of arrays as closed_loop()."""
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+
+    def group(prefix, names):
+        return np.array([[float(r[f"{prefix}_{a}"]) for a in names] for r in rows])
+
+    out = {"time": np.array([float(r["time"]) for r in rows])}
+    for key, prefix in [("pose", "pose"), ("pose_dot", "pose_dot"), ("pose_meas", "pose_meas"),
+                        ("pose_dot_meas", "pose_dot_meas"), ("ref", "ref"), ("wrench", "wrench"),
+                        ("sigma", "sigma"), ("alpha", "alpha"), ("wrench_ext", "wrench_ext")]:
+        out[key] = group(prefix, AXES)
+    out["tension"] = np.array([[float(r[f"tension_{i}"]) for i in range(1, 9)] for r in rows])
+    return out
+
+
+def max_difference(a, b):
+    """Largest absolute difference per signal group."""
+    return {k: float(np.max(np.abs(np.asarray(a[k]) - np.asarray(b[k])))) for k in a if k in b}
+
+
+def scale(a):
+    """Largest magnitude per signal group (at least 1), for relative tolerances."""
+    return {k: max(1.0, float(np.max(np.abs(np.asarray(v))))) for k, v in a.items()}

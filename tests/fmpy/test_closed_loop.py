@@ -1,0 +1,54 @@
+"""The closed loop of the three FMUs against the native `cdpr simulate` of
+scenarios/paper.toml (same seed): stepped by hand with fmpy's FMU2Slave it must agree to
+1e-9 on every signal; as an fmpy container FMU and through fmpy's SSP simulator it agrees
+as closely as those masters allow (they add a one-step delay on the direct feedthrough
+controller → plant, see docs/fmu.md)."""
+
+import json
+import os
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cdpr_loop import closed_loop, max_difference, read_native, scale
+from conftest import REPO, _cargo
+
+TE = 1e-3
+
+
+@pytest.fixture(scope="session")
+def native(tmp_path_factory):
+    """The native run, with the external wrench sampled at the control instants (the
+    only way an FMI master can deliver it to the plant)."""
+    out = tmp_path_factory.mktemp("native")
+    subprocess.run([_cargo(), "build", "-q", "--release", "--locked", "--bin", "cdpr"],
+                   cwd=REPO, check=True)
+    exe = Path(json.loads(subprocess.run(
+        [_cargo(), "metadata", "--format-version", "1", "--no-deps"], cwd=REPO,
+        capture_output=True, text=True, check=True).stdout)["target_directory"]) / "release" / "cdpr"
+    subprocess.run([str(exe), "simulate", "--scenario", str(REPO / "scenarios" / "paper.toml"),
+                    "--law", "astc-ff", "--disturbance-sampling", "sample", "--out", str(out)],
+                   cwd=REPO, check=True, capture_output=True)
+    return read_native(out / "timeseries.csv")
+
+
+@pytest.fixture(scope="session")
+def fmu_loop(plant_fmu, controller_fmu, reference_fmu):
+    return closed_loop(plant_fmu, controller_fmu, reference_fmu, duration=10.0, te=TE)
+
+
+def test_fmu_loop_equals_the_native_loop(native, fmu_loop):
+    assert len(fmu_loop["time"]) == len(native["time"]) == 10001
+    diff = max_difference(fmu_loop, native)
+    size = scale(native)
+    print("FMU2Slave loop vs native, max |difference| per signal:", diff)
+    # 1e-9 relative to the signal's size (tensions and wrenches are thousands of N; the
+    # reference FMU's time is accumulated by the master, t_k + h, not k·Te: an ulp of time
+    # is all that differs, amplified by the super-twisting term)
+    for k, d in diff.items():
+        assert d <= 1e-9 * size[k], f"{k}: {d} (size {size[k]})"
+    # and the loop really tracks (not two identical failures)
+    e = fmu_loop["pose"][:, :3] - fmu_loop["ref"][:, :3]
+    assert np.sqrt(np.mean(np.sum(e ** 2, axis=1))) < 1e-3
