@@ -52,3 +52,21 @@ def test_fmu_loop_equals_the_native_loop(native, fmu_loop):
     # and the loop really tracks (not two identical failures)
     e = fmu_loop["pose"][:, :3] - fmu_loop["ref"][:, :3]
     assert np.sqrt(np.mean(np.sum(e ** 2, axis=1))) < 1e-3
+
+
+def test_ssp_simulation_tracks_like_the_native_loop(closed_loop_ssp, native):
+    """fmpy's SSP master steps every component, then copies outputs to inputs (Jacobi):
+    the controller → plant feedthrough gets a one-sample delay, and the connectors start
+    at 0 (the first command sees pose_meas = 0). Measured: within 0.42 mm / 0.42 mrad of
+    the native loop, tensions within the limits."""
+    from fmpy.ssp.simulation import simulate_ssp
+
+    r = simulate_ssp(str(closed_loop_ssp), stop_time=10.0, step_size=TE)
+    n = 10000
+    # row k holds the outputs after the step from t_k, i.e. the measurement of sample k+1
+    pm = np.array([r[f"plant.pose_meas[{j}]"] for j in range(1, 7)]).T[:n]
+    diff = np.abs(pm - native["pose_meas"][1:n + 1])
+    print("SSP vs native, max |pose_meas difference| per axis:", diff.max(axis=0))
+    assert diff[:, :3].max() < 1e-3 and diff[:, 3:].max() < 1e-3
+    t = np.array([r[f"plant.tension[{i}]"] for i in range(1, 9)]).T
+    assert t.min() >= 10.0 - 1e-9 and t.max() <= 10000.0 + 1e-9
