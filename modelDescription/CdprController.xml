@@ -1,0 +1,934 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="CdprController" guid="{feccfc25-73c6-1299-e156-ed1a20354926}" description="Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)" version="0.1.0" generationTool="cdpr-fmi2" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="CdprController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Law">
+      <Enumeration>
+        <Item name="astc_ff" value="1" description="adaptive super-twisting + feedforward dynamic inversion (the paper&apos;s controller)"/>
+        <Item name="astc" value="2" description="adaptive super-twisting alone"/>
+        <Item name="atsmc" value="3" description="adaptive terminal sliding mode (the paper&apos;s baseline, ref. [2])"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="MuLaw">
+      <Enumeration>
+        <Item name="constant" value="1" description="μ = astc_mu (default; works at Te = 1 ms)"/>
+        <Item name="proportional" value="2" description="μ = astc_mu_factor · α · Te (paper eq. 26; for fast sampling)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="AlphaLaw">
+      <Enumeration>
+        <Item name="floor" value="1" description="α ← max(α_min, α + Te α̇) (default)"/>
+        <Item name="literal" value="2" description="paper eq. 24b: α̇ = η while α &lt;= α_min (overshoots below zero at Te = 1 ms)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="State transitions: initialization, event mode, termination, reset"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error (always delivered, even with logging off)"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal (always delivered, even with logging off)"/>
+    <Category name="logAll" description="Everything, including a trace of every fmi2 call with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="pose_meas[1]" valueReference="0" description="measured pose z1, x" causality="input" variability="discrete">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="pose_meas[2]" valueReference="1" description="measured pose z1, y" causality="input" variability="discrete">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="pose_meas[3]" valueReference="2" description="measured pose z1, z" causality="input" variability="discrete">
+      <Real unit="m" start="5.5"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="pose_meas[4]" valueReference="3" description="measured pose z1, roll φ" causality="input" variability="discrete">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="pose_meas[5]" valueReference="4" description="measured pose z1, pitch θ" causality="input" variability="discrete">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="pose_meas[6]" valueReference="5" description="measured pose z1, yaw ψ" causality="input" variability="discrete">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="pose_dot_meas[1]" valueReference="6" description="measured rate z2, x" causality="input" variability="discrete">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="pose_dot_meas[2]" valueReference="7" description="measured rate z2, y" causality="input" variability="discrete">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="pose_dot_meas[3]" valueReference="8" description="measured rate z2, z" causality="input" variability="discrete">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="pose_dot_meas[4]" valueReference="9" description="measured rate z2, roll φ" causality="input" variability="discrete">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="pose_dot_meas[5]" valueReference="10" description="measured rate z2, pitch θ" causality="input" variability="discrete">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="pose_dot_meas[6]" valueReference="11" description="measured rate z2, yaw ψ" causality="input" variability="discrete">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="pose_ref[1]" valueReference="12" description="reference pose z1,d, x" causality="input" variability="discrete">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="pose_ref[2]" valueReference="13" description="reference pose z1,d, y" causality="input" variability="discrete">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="pose_ref[3]" valueReference="14" description="reference pose z1,d, z" causality="input" variability="discrete">
+      <Real unit="m" start="5.5"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="pose_ref[4]" valueReference="15" description="reference pose z1,d, roll φ" causality="input" variability="discrete">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="pose_ref[5]" valueReference="16" description="reference pose z1,d, pitch θ" causality="input" variability="discrete">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="pose_ref[6]" valueReference="17" description="reference pose z1,d, yaw ψ" causality="input" variability="discrete">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="pose_dot_ref[1]" valueReference="18" description="reference rate z2,d, x" causality="input" variability="discrete">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="pose_dot_ref[2]" valueReference="19" description="reference rate z2,d, y" causality="input" variability="discrete">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="pose_dot_ref[3]" valueReference="20" description="reference rate z2,d, z" causality="input" variability="discrete">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="pose_dot_ref[4]" valueReference="21" description="reference rate z2,d, roll φ" causality="input" variability="discrete">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="pose_dot_ref[5]" valueReference="22" description="reference rate z2,d, pitch θ" causality="input" variability="discrete">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="pose_dot_ref[6]" valueReference="23" description="reference rate z2,d, yaw ψ" causality="input" variability="discrete">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="pose_ddot_ref[1]" valueReference="24" description="reference acceleration ż2,d, x" causality="input" variability="discrete">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="pose_ddot_ref[2]" valueReference="25" description="reference acceleration ż2,d, y" causality="input" variability="discrete">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="pose_ddot_ref[3]" valueReference="26" description="reference acceleration ż2,d, z" causality="input" variability="discrete">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="pose_ddot_ref[4]" valueReference="27" description="reference acceleration ż2,d, roll φ" causality="input" variability="discrete">
+      <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="pose_ddot_ref[5]" valueReference="28" description="reference acceleration ż2,d, pitch θ" causality="input" variability="discrete">
+      <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="pose_ddot_ref[6]" valueReference="29" description="reference acceleration ż2,d, yaw ψ" causality="input" variability="discrete">
+      <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="tension[1]" valueReference="30" description="commanded tension of cable 1, within [tension_min, tension_max]" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="tension[2]" valueReference="31" description="commanded tension of cable 2, within [tension_min, tension_max]" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="tension[3]" valueReference="32" description="commanded tension of cable 3, within [tension_min, tension_max]" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="tension[4]" valueReference="33" description="commanded tension of cable 4, within [tension_min, tension_max]" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="tension[5]" valueReference="34" description="commanded tension of cable 5, within [tension_min, tension_max]" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="tension[6]" valueReference="35" description="commanded tension of cable 6, within [tension_min, tension_max]" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="tension[7]" valueReference="36" description="commanded tension of cable 7, within [tension_min, tension_max]" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="tension[8]" valueReference="37" description="commanded tension of cable 8, within [tension_min, tension_max]" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="wrench[1]" valueReference="38" description="commanded wrench u = u_SM + u_FF, Fx" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="wrench[2]" valueReference="39" description="commanded wrench u = u_SM + u_FF, Fy" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="wrench[3]" valueReference="40" description="commanded wrench u = u_SM + u_FF, Fz" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="wrench[4]" valueReference="41" description="commanded wrench u = u_SM + u_FF, Tx" causality="output" variability="discrete">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="wrench[5]" valueReference="42" description="commanded wrench u = u_SM + u_FF, Ty" causality="output" variability="discrete">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="wrench[6]" valueReference="43" description="commanded wrench u = u_SM + u_FF, Tz" causality="output" variability="discrete">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="wrench_ff[1]" valueReference="44" description="feedforward (ASTC+FF) or model-based Y θ̂ (ATSMC) part of u, Fx" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="wrench_ff[2]" valueReference="45" description="feedforward (ASTC+FF) or model-based Y θ̂ (ATSMC) part of u, Fy" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="wrench_ff[3]" valueReference="46" description="feedforward (ASTC+FF) or model-based Y θ̂ (ATSMC) part of u, Fz" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="wrench_ff[4]" valueReference="47" description="feedforward (ASTC+FF) or model-based Y θ̂ (ATSMC) part of u, Tx" causality="output" variability="discrete">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="wrench_ff[5]" valueReference="48" description="feedforward (ASTC+FF) or model-based Y θ̂ (ATSMC) part of u, Ty" causality="output" variability="discrete">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="wrench_ff[6]" valueReference="49" description="feedforward (ASTC+FF) or model-based Y θ̂ (ATSMC) part of u, Tz" causality="output" variability="discrete">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="wrench_sm[1]" valueReference="50" description="sliding-mode (ASTC) or robust (ATSMC) part of u, Fx" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="wrench_sm[2]" valueReference="51" description="sliding-mode (ASTC) or robust (ATSMC) part of u, Fy" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="wrench_sm[3]" valueReference="52" description="sliding-mode (ASTC) or robust (ATSMC) part of u, Fz" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="wrench_sm[4]" valueReference="53" description="sliding-mode (ASTC) or robust (ATSMC) part of u, Tx" causality="output" variability="discrete">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="wrench_sm[5]" valueReference="54" description="sliding-mode (ASTC) or robust (ATSMC) part of u, Ty" causality="output" variability="discrete">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="wrench_sm[6]" valueReference="55" description="sliding-mode (ASTC) or robust (ATSMC) part of u, Tz" causality="output" variability="discrete">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="sigma[1]" valueReference="56" description="sliding variable, x (ASTC: σ = ė + Λ e; ATSMC: s = e + |ė|^γ sign(ė)/β, in the units of e)" causality="output" variability="discrete">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="sigma[2]" valueReference="57" description="sliding variable, y (ASTC: σ = ė + Λ e; ATSMC: s = e + |ė|^γ sign(ė)/β, in the units of e)" causality="output" variability="discrete">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="sigma[3]" valueReference="58" description="sliding variable, z (ASTC: σ = ė + Λ e; ATSMC: s = e + |ė|^γ sign(ė)/β, in the units of e)" causality="output" variability="discrete">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="sigma[4]" valueReference="59" description="sliding variable, roll φ (ASTC: σ = ė + Λ e; ATSMC: s = e + |ė|^γ sign(ė)/β, in the units of e)" causality="output" variability="discrete">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="sigma[5]" valueReference="60" description="sliding variable, pitch θ (ASTC: σ = ė + Λ e; ATSMC: s = e + |ė|^γ sign(ė)/β, in the units of e)" causality="output" variability="discrete">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="sigma[6]" valueReference="61" description="sliding variable, yaw ψ (ASTC: σ = ė + Λ e; ATSMC: s = e + |ė|^γ sign(ė)/β, in the units of e)" causality="output" variability="discrete">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="alpha[1]" valueReference="62" description="adaptive super-twisting gain α, x (0 for ATSMC)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="alpha[2]" valueReference="63" description="adaptive super-twisting gain α, y (0 for ATSMC)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="alpha[3]" valueReference="64" description="adaptive super-twisting gain α, z (0 for ATSMC)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="alpha[4]" valueReference="65" description="adaptive super-twisting gain α, roll φ (0 for ATSMC)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="alpha[5]" valueReference="66" description="adaptive super-twisting gain α, pitch θ (0 for ATSMC)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="alpha[6]" valueReference="67" description="adaptive super-twisting gain α, yaw ψ (0 for ATSMC)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="tension_status" valueReference="0" description="tension solver: 0 = exact closed form, 1 = QP within bounds, 2 = infeasible wrench (nearest feasible tensions), 3 = solver failure (closed form clamped)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="law" valueReference="1" description="control law" causality="parameter" variability="fixed">
+      <Enumeration declaredType="Law" start="1"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="sample_period" valueReference="68" description="sampling period Te; a communication step must be a whole multiple of it" causality="parameter" variability="fixed">
+      <Real unit="s" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="mass" valueReference="69" description="nominal platform mass" causality="parameter" variability="fixed">
+      <Real unit="kg" start="50.0"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="com[1]" valueReference="70" description="nominal centre of mass, x in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="com[2]" valueReference="71" description="nominal centre of mass, y in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="com[3]" valueReference="72" description="nominal centre of mass, z in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="inertia[1]" valueReference="73" description="nominal inertia about the centre of mass, platform frame: Ixx" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="50.0"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="inertia[2]" valueReference="74" description="nominal inertia about the centre of mass, platform frame: Iyy" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="50.0"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="inertia[3]" valueReference="75" description="nominal inertia about the centre of mass, platform frame: Izz" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="50.0"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="inertia[4]" valueReference="76" description="nominal inertia about the centre of mass, platform frame: Ixy" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="inertia[5]" valueReference="77" description="nominal inertia about the centre of mass, platform frame: Ixz" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="inertia[6]" valueReference="78" description="nominal inertia about the centre of mass, platform frame: Iyz" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="gravity" valueReference="79" description="gravitational acceleration, acting along -z of the world frame" causality="parameter" variability="fixed">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="world_anchor[1,1]" valueReference="80" description="cable 1 exit point a_1, x in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="world_anchor[1,2]" valueReference="81" description="cable 1 exit point a_1, y in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="world_anchor[1,3]" valueReference="82" description="cable 1 exit point a_1, z in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="world_anchor[2,1]" valueReference="83" description="cable 2 exit point a_2, x in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="world_anchor[2,2]" valueReference="84" description="cable 2 exit point a_2, y in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="world_anchor[2,3]" valueReference="85" description="cable 2 exit point a_2, z in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="world_anchor[3,1]" valueReference="86" description="cable 3 exit point a_3, x in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="world_anchor[3,2]" valueReference="87" description="cable 3 exit point a_3, y in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="-5.0"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="world_anchor[3,3]" valueReference="88" description="cable 3 exit point a_3, z in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="world_anchor[4,1]" valueReference="89" description="cable 4 exit point a_4, x in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="world_anchor[4,2]" valueReference="90" description="cable 4 exit point a_4, y in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="-5.0"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="world_anchor[4,3]" valueReference="91" description="cable 4 exit point a_4, z in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="world_anchor[5,1]" valueReference="92" description="cable 5 exit point a_5, x in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="-5.0"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="world_anchor[5,2]" valueReference="93" description="cable 5 exit point a_5, y in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="world_anchor[5,3]" valueReference="94" description="cable 5 exit point a_5, z in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="world_anchor[6,1]" valueReference="95" description="cable 6 exit point a_6, x in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="-5.0"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="world_anchor[6,2]" valueReference="96" description="cable 6 exit point a_6, y in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="world_anchor[6,3]" valueReference="97" description="cable 6 exit point a_6, z in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="world_anchor[7,1]" valueReference="98" description="cable 7 exit point a_7, x in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="-5.0"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="world_anchor[7,2]" valueReference="99" description="cable 7 exit point a_7, y in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="-5.0"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="world_anchor[7,3]" valueReference="100" description="cable 7 exit point a_7, z in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="world_anchor[8,1]" valueReference="101" description="cable 8 exit point a_8, x in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="-5.0"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="world_anchor[8,2]" valueReference="102" description="cable 8 exit point a_8, y in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="-5.0"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="world_anchor[8,3]" valueReference="103" description="cable 8 exit point a_8, z in the world frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="platform_anchor[1,1]" valueReference="104" description="cable 1 attachment point b_1, x in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="-0.5"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="platform_anchor[1,2]" valueReference="105" description="cable 1 attachment point b_1, y in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.4"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="platform_anchor[1,3]" valueReference="106" description="cable 1 attachment point b_1, z in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="platform_anchor[2,1]" valueReference="107" description="cable 2 attachment point b_2, x in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="platform_anchor[2,2]" valueReference="108" description="cable 2 attachment point b_2, y in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="platform_anchor[2,3]" valueReference="109" description="cable 2 attachment point b_2, z in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="-0.4"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="platform_anchor[3,1]" valueReference="110" description="cable 3 attachment point b_3, x in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="-0.5"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="platform_anchor[3,2]" valueReference="111" description="cable 3 attachment point b_3, y in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="-0.4"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="platform_anchor[3,3]" valueReference="112" description="cable 3 attachment point b_3, z in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="platform_anchor[4,1]" valueReference="113" description="cable 4 attachment point b_4, x in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="platform_anchor[4,2]" valueReference="114" description="cable 4 attachment point b_4, y in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="-0.5"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="platform_anchor[4,3]" valueReference="115" description="cable 4 attachment point b_4, z in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="-0.4"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="platform_anchor[5,1]" valueReference="116" description="cable 5 attachment point b_5, x in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="platform_anchor[5,2]" valueReference="117" description="cable 5 attachment point b_5, y in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="platform_anchor[5,3]" valueReference="118" description="cable 5 attachment point b_5, z in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.4"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="platform_anchor[6,1]" valueReference="119" description="cable 6 attachment point b_6, x in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="platform_anchor[6,2]" valueReference="120" description="cable 6 attachment point b_6, y in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.4"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="platform_anchor[6,3]" valueReference="121" description="cable 6 attachment point b_6, z in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="platform_anchor[7,1]" valueReference="122" description="cable 7 attachment point b_7, x in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="platform_anchor[7,2]" valueReference="123" description="cable 7 attachment point b_7, y in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="-0.5"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="platform_anchor[7,3]" valueReference="124" description="cable 7 attachment point b_7, z in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.4"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="platform_anchor[8,1]" valueReference="125" description="cable 8 attachment point b_8, x in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="platform_anchor[8,2]" valueReference="126" description="cable 8 attachment point b_8, y in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="-0.4"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="platform_anchor[8,3]" valueReference="127" description="cable 8 attachment point b_8, z in the platform frame" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="tension_min" valueReference="128" description="lowest admissible cable tension" causality="parameter" variability="fixed">
+      <Real unit="N" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="tension_max" valueReference="129" description="highest admissible cable tension" causality="parameter" variability="fixed">
+      <Real unit="N" start="10000.0"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="astc_lambda[1]" valueReference="130" description="ASTC Λ, sliding surface σ = ė + Λ e, component 1" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="astc_lambda[2]" valueReference="131" description="ASTC Λ, sliding surface σ = ė + Λ e, component 2" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="astc_lambda[3]" valueReference="132" description="ASTC Λ, sliding surface σ = ė + Λ e, component 3" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="astc_lambda[4]" valueReference="133" description="ASTC Λ, sliding surface σ = ė + Λ e, component 4" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="astc_lambda[5]" valueReference="134" description="ASTC Λ, sliding surface σ = ė + Λ e, component 5" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="astc_lambda[6]" valueReference="135" description="ASTC Λ, sliding surface σ = ė + Λ e, component 6" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="astc_omega_alpha" valueReference="136" description="ASTC ω_α, gain adaptation rate (Table II)" causality="parameter" variability="fixed">
+      <Real start="100000.0"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="astc_gamma" valueReference="137" description="ASTC γ of the adaptation law (Table II)" causality="parameter" variability="fixed">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="astc_alpha_min[1]" valueReference="138" description="ASTC α_min (Table II), component 1" causality="parameter" variability="fixed">
+      <Real start="10.0"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="astc_alpha_min[2]" valueReference="139" description="ASTC α_min (Table II), component 2" causality="parameter" variability="fixed">
+      <Real start="10.0"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="astc_alpha_min[3]" valueReference="140" description="ASTC α_min (Table II), component 3" causality="parameter" variability="fixed">
+      <Real start="10.0"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="astc_alpha_min[4]" valueReference="141" description="ASTC α_min (Table II), component 4" causality="parameter" variability="fixed">
+      <Real start="4.0"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="astc_alpha_min[5]" valueReference="142" description="ASTC α_min (Table II), component 5" causality="parameter" variability="fixed">
+      <Real start="4.0"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="astc_alpha_min[6]" valueReference="143" description="ASTC α_min (Table II), component 6" causality="parameter" variability="fixed">
+      <Real start="4.0"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="astc_alpha_init[1]" valueReference="144" description="ASTC α(0), component 1" causality="parameter" variability="fixed">
+      <Real start="10.0"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="astc_alpha_init[2]" valueReference="145" description="ASTC α(0), component 2" causality="parameter" variability="fixed">
+      <Real start="10.0"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="astc_alpha_init[3]" valueReference="146" description="ASTC α(0), component 3" causality="parameter" variability="fixed">
+      <Real start="10.0"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="astc_alpha_init[4]" valueReference="147" description="ASTC α(0), component 4" causality="parameter" variability="fixed">
+      <Real start="4.0"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="astc_alpha_init[5]" valueReference="148" description="ASTC α(0), component 5" causality="parameter" variability="fixed">
+      <Real start="4.0"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="astc_alpha_init[6]" valueReference="149" description="ASTC α(0), component 6" causality="parameter" variability="fixed">
+      <Real start="4.0"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="astc_u_bar[1]" valueReference="150" description="ASTC ū, bound of |u_SM| above which v leaks, component 1" causality="parameter" variability="fixed">
+      <Real unit="N" start="3000.0"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="astc_u_bar[2]" valueReference="151" description="ASTC ū, bound of |u_SM| above which v leaks, component 2" causality="parameter" variability="fixed">
+      <Real unit="N" start="3000.0"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="astc_u_bar[3]" valueReference="152" description="ASTC ū, bound of |u_SM| above which v leaks, component 3" causality="parameter" variability="fixed">
+      <Real unit="N" start="3000.0"/>
+    </ScalarVariable>
+    <!-- index 156 -->
+    <ScalarVariable name="astc_u_bar[4]" valueReference="153" description="ASTC ū, bound of |u_SM| above which v leaks, component 4" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="1500.0"/>
+    </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="astc_u_bar[5]" valueReference="154" description="ASTC ū, bound of |u_SM| above which v leaks, component 5" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="1500.0"/>
+    </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="astc_u_bar[6]" valueReference="155" description="ASTC ū, bound of |u_SM| above which v leaks, component 6" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="1500.0"/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="astc_beta_factor" valueReference="156" description="ASTC k_β in β = k_β α (eq. 25: 2)" causality="parameter" variability="fixed">
+      <Real start="2.0"/>
+    </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="astc_mu_law" valueReference="2" description="ASTC boundary-layer law" causality="parameter" variability="fixed">
+      <Enumeration declaredType="MuLaw" start="1"/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="astc_mu[1]" valueReference="157" description="ASTC μ for the constant law, component 1" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.005"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="astc_mu[2]" valueReference="158" description="ASTC μ for the constant law, component 2" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.005"/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="astc_mu[3]" valueReference="159" description="ASTC μ for the constant law, component 3" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.005"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="astc_mu[4]" valueReference="160" description="ASTC μ for the constant law, component 4" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.005"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="astc_mu[5]" valueReference="161" description="ASTC μ for the constant law, component 5" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.005"/>
+    </ScalarVariable>
+    <!-- index 166 -->
+    <ScalarVariable name="astc_mu[6]" valueReference="162" description="ASTC μ for the constant law, component 6" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="0.005"/>
+    </ScalarVariable>
+    <!-- index 167 -->
+    <ScalarVariable name="astc_mu_factor" valueReference="163" description="ASTC k_μ for the proportional law (eq. 26: 4)" causality="parameter" variability="fixed">
+      <Real start="4.0"/>
+    </ScalarVariable>
+    <!-- index 168 -->
+    <ScalarVariable name="astc_alpha_law" valueReference="3" description="ASTC lower branch of the gain adaptation" causality="parameter" variability="fixed">
+      <Enumeration declaredType="AlphaLaw" start="1"/>
+    </ScalarVariable>
+    <!-- index 169 -->
+    <ScalarVariable name="astc_eta" valueReference="164" description="ASTC η for the literal law" causality="parameter" variability="fixed">
+      <Real start="100.0"/>
+    </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="atsmc_k1[1]" valueReference="165" description="ATSMC K1 (Table III), component 1" causality="parameter" variability="fixed">
+      <Real start="3000.0"/>
+    </ScalarVariable>
+    <!-- index 171 -->
+    <ScalarVariable name="atsmc_k1[2]" valueReference="166" description="ATSMC K1 (Table III), component 2" causality="parameter" variability="fixed">
+      <Real start="2500.0"/>
+    </ScalarVariable>
+    <!-- index 172 -->
+    <ScalarVariable name="atsmc_k1[3]" valueReference="167" description="ATSMC K1 (Table III), component 3" causality="parameter" variability="fixed">
+      <Real start="3000.0"/>
+    </ScalarVariable>
+    <!-- index 173 -->
+    <ScalarVariable name="atsmc_k1[4]" valueReference="168" description="ATSMC K1 (Table III), component 4" causality="parameter" variability="fixed">
+      <Real start="150.0"/>
+    </ScalarVariable>
+    <!-- index 174 -->
+    <ScalarVariable name="atsmc_k1[5]" valueReference="169" description="ATSMC K1 (Table III), component 5" causality="parameter" variability="fixed">
+      <Real start="300.0"/>
+    </ScalarVariable>
+    <!-- index 175 -->
+    <ScalarVariable name="atsmc_k1[6]" valueReference="170" description="ATSMC K1 (Table III), component 6" causality="parameter" variability="fixed">
+      <Real start="500.0"/>
+    </ScalarVariable>
+    <!-- index 176 -->
+    <ScalarVariable name="atsmc_k2[1]" valueReference="171" description="ATSMC K2 (Table III), component 1" causality="parameter" variability="fixed">
+      <Real start="1200.0"/>
+    </ScalarVariable>
+    <!-- index 177 -->
+    <ScalarVariable name="atsmc_k2[2]" valueReference="172" description="ATSMC K2 (Table III), component 2" causality="parameter" variability="fixed">
+      <Real start="700.0"/>
+    </ScalarVariable>
+    <!-- index 178 -->
+    <ScalarVariable name="atsmc_k2[3]" valueReference="173" description="ATSMC K2 (Table III), component 3" causality="parameter" variability="fixed">
+      <Real start="1000.0"/>
+    </ScalarVariable>
+    <!-- index 179 -->
+    <ScalarVariable name="atsmc_k2[4]" valueReference="174" description="ATSMC K2 (Table III), component 4" causality="parameter" variability="fixed">
+      <Real start="150.0"/>
+    </ScalarVariable>
+    <!-- index 180 -->
+    <ScalarVariable name="atsmc_k2[5]" valueReference="175" description="ATSMC K2 (Table III), component 5" causality="parameter" variability="fixed">
+      <Real start="300.0"/>
+    </ScalarVariable>
+    <!-- index 181 -->
+    <ScalarVariable name="atsmc_k2[6]" valueReference="176" description="ATSMC K2 (Table III), component 6" causality="parameter" variability="fixed">
+      <Real start="500.0"/>
+    </ScalarVariable>
+    <!-- index 182 -->
+    <ScalarVariable name="atsmc_beta" valueReference="177" description="ATSMC β (Table III)" causality="parameter" variability="fixed">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 183 -->
+    <ScalarVariable name="atsmc_gamma" valueReference="178" description="ATSMC γ (Table III)" causality="parameter" variability="fixed">
+      <Real start="1.5"/>
+    </ScalarVariable>
+    <!-- index 184 -->
+    <ScalarVariable name="atsmc_rho" valueReference="179" description="ATSMC ρ (Table III)" causality="parameter" variability="fixed">
+      <Real start="0.33"/>
+    </ScalarVariable>
+    <!-- index 185 -->
+    <ScalarVariable name="atsmc_adaptation[1]" valueReference="180" description="ATSMC Λ, adaptation rate of (m, m c_E, I_O), component 1" causality="parameter" variability="fixed">
+      <Real start="1000.0"/>
+    </ScalarVariable>
+    <!-- index 186 -->
+    <ScalarVariable name="atsmc_adaptation[2]" valueReference="181" description="ATSMC Λ, adaptation rate of (m, m c_E, I_O), component 2" causality="parameter" variability="fixed">
+      <Real start="1000.0"/>
+    </ScalarVariable>
+    <!-- index 187 -->
+    <ScalarVariable name="atsmc_adaptation[3]" valueReference="182" description="ATSMC Λ, adaptation rate of (m, m c_E, I_O), component 3" causality="parameter" variability="fixed">
+      <Real start="1000.0"/>
+    </ScalarVariable>
+    <!-- index 188 -->
+    <ScalarVariable name="atsmc_adaptation[4]" valueReference="183" description="ATSMC Λ, adaptation rate of (m, m c_E, I_O), component 4" causality="parameter" variability="fixed">
+      <Real start="1000.0"/>
+    </ScalarVariable>
+    <!-- index 189 -->
+    <ScalarVariable name="atsmc_adaptation[5]" valueReference="184" description="ATSMC Λ, adaptation rate of (m, m c_E, I_O), component 5" causality="parameter" variability="fixed">
+      <Real start="1000.0"/>
+    </ScalarVariable>
+    <!-- index 190 -->
+    <ScalarVariable name="atsmc_adaptation[6]" valueReference="185" description="ATSMC Λ, adaptation rate of (m, m c_E, I_O), component 6" causality="parameter" variability="fixed">
+      <Real start="1000.0"/>
+    </ScalarVariable>
+    <!-- index 191 -->
+    <ScalarVariable name="atsmc_adaptation[7]" valueReference="186" description="ATSMC Λ, adaptation rate of (m, m c_E, I_O), component 7" causality="parameter" variability="fixed">
+      <Real start="500.0"/>
+    </ScalarVariable>
+    <!-- index 192 -->
+    <ScalarVariable name="atsmc_adaptation[8]" valueReference="187" description="ATSMC Λ, adaptation rate of (m, m c_E, I_O), component 8" causality="parameter" variability="fixed">
+      <Real start="500.0"/>
+    </ScalarVariable>
+    <!-- index 193 -->
+    <ScalarVariable name="atsmc_adaptation[9]" valueReference="188" description="ATSMC Λ, adaptation rate of (m, m c_E, I_O), component 9" causality="parameter" variability="fixed">
+      <Real start="500.0"/>
+    </ScalarVariable>
+    <!-- index 194 -->
+    <ScalarVariable name="atsmc_adaptation[10]" valueReference="189" description="ATSMC Λ, adaptation rate of (m, m c_E, I_O), component 10" causality="parameter" variability="fixed">
+      <Real start="500.0"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
