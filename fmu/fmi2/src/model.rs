@@ -109,6 +109,12 @@ pub struct Variable {
     /// For outputs, derivatives and calculated initial unknowns: the value references of the
     /// inputs (and states) this variable depends on. `None` = depends on all (the FMI default);
     /// `Some(vec![])` = depends on none of them.
+    ///
+    /// How modelDescription.xml uses it ([`crate::xml`]): in `Outputs` and `Derivatives` only
+    /// the entries that are inputs, continuous states or the independent variable are written;
+    /// in `InitialUnknowns` the entries that are inputs or variables with `initial=exact`
+    /// (parameters, exact states), so list parameter value references too if the initial value
+    /// depends on them. A value reference is looked up among those candidates, Real first.
     pub dependencies: Option<Vec<ValueRef>>,
 }
 
