@@ -26,6 +26,9 @@ fn example_library() -> PathBuf {
         cmd.args(["build", "-p", "cdpr-fmi2", "--example", "oscillator"]);
         if profile_dir.file_name().is_some_and(|n| n == "release") {
             cmd.arg("--release");
+        } else {
+            // the profile `cargo test` builds examples with: usually already up to date
+            cmd.args(["--profile", "test"]);
         }
         assert!(
             cmd.status().unwrap().success(),

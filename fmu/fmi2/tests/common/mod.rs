@@ -25,6 +25,9 @@ pub fn example_library() -> PathBuf {
         cmd.args(["build", "-p", "cdpr-fmi2", "--example", "oscillator"]);
         if release {
             cmd.arg("--release");
+        } else {
+            // the profile `cargo test` builds examples with: usually already up to date
+            cmd.args(["--profile", "test"]);
         }
         let status = cmd.status().expect("run cargo build --example oscillator");
         assert!(status.success(), "cargo build --example oscillator failed");
