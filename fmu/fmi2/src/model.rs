@@ -274,6 +274,8 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     fn instantiate(ctx: &InstanceContext) -> ModelResult<Self>;
 
     /// Read a Real. `&mut` so that a model may compute outputs lazily (once per step).
+    /// Not called for the independent variable (time): the layer answers it with its own
+    /// time (fmi2SetTime / the last communication point).
     fn get_real(&mut self, vr: ValueRef) -> ModelResult<f64>;
     /// Write a Real (finite, already checked).
     fn set_real(&mut self, vr: ValueRef, value: f64) -> ModelResult<()>;
