@@ -292,3 +292,32 @@ pub fn simulate(
     progress(n, n);
     Ok(trace)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Matrix3, Vector3};
+
+    #[test]
+    fn payload_combines_mass_com_and_inertia_by_the_parallel_axis_theorem() {
+        let base = Inertial {
+            mass: 40.0,
+            com: Vector3::zeros(),
+            inertia: Matrix3::from_diagonal_element(40.0),
+            gravity: 9.81,
+        };
+        let p = PayloadSpec {
+            time: 5.0,
+            mass: 10.0,
+            position: [0.5, 0.0, 0.0],
+            inertia: [1.0, 1.0, 1.0, 0.0, 0.0, 0.0],
+        };
+        let c = with_payload(&base, &p);
+        assert_eq!(c.mass, 50.0);
+        assert!((c.com - Vector3::new(0.1, 0.0, 0.0)).norm() < 1e-15);
+        // about the new CoM at x = 0.1: base shifted by 0.1, payload by 0.4
+        let iyy = 40.0 + 40.0 * 0.01 + 1.0 + 10.0 * 0.16;
+        assert!((c.inertia[(1, 1)] - iyy).abs() < 1e-12, "{}", c.inertia);
+        assert!((c.inertia[(0, 0)] - 41.0).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,272 @@
+//! The `cdpr` command line: outputs, their schema, and errors that name the file and key.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn cdpr() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_cdpr"))
+}
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The paper scenario shortened to `duration` seconds, written into `dir`.
+fn short_scenario(dir: &Path, duration: f64, extra: &str) -> PathBuf {
+    let text = std::fs::read_to_string(root().join("scenarios/paper.toml")).unwrap();
+    let robots = root().join("robots");
+    let text = text
+        .replace("duration = 10.0", &format!("duration = {duration}"))
+        .replace("../robots", robots.to_str().unwrap())
+        + extra;
+    let path = dir.join("short.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+fn tempdir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("cdpr-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn simulate_writes_timeseries_and_metrics() {
+    let d = tempdir("simulate");
+    let s = short_scenario(&d, 2.0, "");
+    let out = d.join("out");
+    let r = cdpr()
+        .args(["simulate", "--law", "astc-ff", "--scenario"])
+        .arg(&s)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    for col in [
+        "time",
+        "ref_x",
+        "pose_psi",
+        "pose_dot_meas_z",
+        "e_x",
+        "sigma_theta",
+        "alpha_phi",
+        "wrench_ff_z",
+        "wrench_sm_x",
+        "wrench_ext_x",
+        "tension_1",
+        "tension_8",
+        "tension_status",
+    ] {
+        assert!(header.contains(&col), "missing column {col}");
+    }
+    assert_eq!(
+        lines.count(),
+        2001,
+        "one row per control sample, t = 0 .. 2 s"
+    );
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    assert_eq!(m["law"], "astc_ff");
+    assert!(m["metrics"]["rms_e_pos"].as_f64().unwrap() < 1e-3);
+}
+
+#[test]
+fn paper_writes_the_summary_schema_and_figures() {
+    let d = tempdir("paper");
+    let s = short_scenario(&d, 3.0, "");
+    let out = d.join("out");
+    let r = cdpr()
+        .arg("paper")
+        .arg("--scenario")
+        .arg(&s)
+        .arg("--out")
+        .arg(&out)
+        .arg("--no-timeseries")
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(v["scenario"], "paper");
+    for law in ["astc_ff", "astc", "atsmc"] {
+        for key in [
+            "rms_e_pos",
+            "max_e_pos",
+            "rms_e_rot",
+            "max_e_rot",
+            "rms_edot_pos",
+            "rms_edot_rot",
+            "chattering",
+            "tension_min",
+            "tension_max",
+            "solver_fallbacks",
+            "infeasible_steps",
+        ] {
+            assert!(v["laws"][law][key].is_number(), "{law}.{key}");
+        }
+    }
+    let claims = v["claims"].as_array().unwrap();
+    assert_eq!(claims.len(), 5);
+    for (i, c) in claims.iter().enumerate() {
+        assert_eq!(c["id"], i as u64 + 1);
+        assert!(c["holds"].is_boolean());
+        assert!(!c["evidence"].as_str().unwrap().is_empty());
+    }
+    for f in [
+        "fig2_reference.png",
+        "fig3_disturbance.png",
+        "fig4_sigma.png",
+        "fig5_comparison.png",
+        "fig5_tension_zoom.png",
+        "fig6_alpha.png",
+        "summary.md",
+    ] {
+        let len = std::fs::metadata(out.join(f)).map(|m| m.len()).unwrap_or(0);
+        assert!(len > 1000, "{f}: {len} bytes");
+    }
+}
+
+#[test]
+fn a_claim_without_its_law_says_so() {
+    let d = tempdir("claims");
+    let s = short_scenario(&d, 2.0, "");
+    let text = std::fs::read_to_string(&s).unwrap().replace(
+        "laws = [\"astc_ff\", \"astc\", \"atsmc\"]",
+        "laws = [\"astc_ff\"]",
+    );
+    std::fs::write(&s, text).unwrap();
+    let out = d.join("out");
+    let r = cdpr()
+        .arg("paper")
+        .arg("--scenario")
+        .arg(&s)
+        .arg("--out")
+        .arg(&out)
+        .args(["--no-figures", "--no-timeseries"])
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let c1 = &v["claims"][0];
+    assert_eq!(c1["holds"], false);
+    assert!(
+        c1["evidence"]
+            .as_str()
+            .unwrap()
+            .contains("did not run atsmc"),
+        "{c1}"
+    );
+}
+
+#[test]
+fn errors_name_the_file_and_key() {
+    let d = tempdir("errors");
+    let s = short_scenario(&d, 2.0, "");
+    let text = std::fs::read_to_string(&s)
+        .unwrap()
+        .replace("sample_period = 1e-3", "sample_period = -1.0");
+    std::fs::write(&s, text).unwrap();
+    let r = cdpr()
+        .arg("simulate")
+        .arg("--scenario")
+        .arg(&s)
+        .output()
+        .unwrap();
+    assert!(!r.status.success());
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        err.contains("short.toml") && err.contains("sample_period"),
+        "{err}"
+    );
+    let r = cdpr()
+        .args(["check", "/nonexistent/robot.toml"])
+        .output()
+        .unwrap();
+    assert!(!r.status.success());
+    assert!(String::from_utf8_lossy(&r.stderr).contains("/nonexistent/robot.toml"));
+}
+
+#[test]
+fn a_reference_outside_the_workspace_is_refused() {
+    let d = tempdir("workspace");
+    let s = short_scenario(&d, 2.0, "");
+    let text = std::fs::read_to_string(&s)
+        .unwrap()
+        .replace("amplitude = 0.05,", "amplitude = 0.2,");
+    std::fs::write(&s, text).unwrap();
+    let r = cdpr().arg("check").arg(&s).output().unwrap();
+    assert!(!r.status.success());
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        err.contains("leaves the wrench-feasible workspace"),
+        "{err}"
+    );
+    let r = cdpr()
+        .arg("simulate")
+        .arg("--scenario")
+        .arg(&s)
+        .arg("--out")
+        .arg(d.join("o"))
+        .output()
+        .unwrap();
+    assert!(!r.status.success());
+    let r = cdpr()
+        .arg("simulate")
+        .arg("--allow-infeasible")
+        .arg("--scenario")
+        .arg(&s)
+        .arg("--out")
+        .arg(d.join("o"))
+        .output()
+        .unwrap();
+    // it runs; whether the loop survives is not the point, only that it was allowed to try
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        !err.contains("leaves the wrench-feasible workspace"),
+        "{err}"
+    );
+}
+
+#[test]
+fn study_runs_every_case() {
+    let d = tempdir("study");
+    let s = short_scenario(&d, 1.0, "");
+    let study = d.join("mc.toml");
+    std::fs::write(
+        &study,
+        format!("name = \"mc\"\nscenario = \"{}\"\nlaws = [\"astc_ff\", \"atsmc\"]\nkind = \"monte_carlo\"\nseeds = 3\n", s.display()),
+    )
+    .unwrap();
+    let out = d.join("out");
+    let r = cdpr()
+        .arg("study")
+        .arg(&study)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("study.json")).unwrap()).unwrap();
+    assert_eq!(v["rows"].as_array().unwrap().len(), 6);
+    let spread = &v["spread"]["astc_ff"]["rms_e_pos"];
+    assert!(
+        spread["std"].as_f64().unwrap() > 0.0,
+        "different seeds differ: {spread}"
+    );
+    assert!(out.join("mc.png").exists() && out.join("study.md").exists());
+    std::fs::write(
+        &study,
+        "name = \"x\"\nscenario = \"nope.toml\"\nkind = \"monte_carlo\"\nseeds = 3\n",
+    )
+    .unwrap();
+    let r = cdpr().arg("study").arg(&study).output().unwrap();
+    assert!(!r.status.success());
+    assert!(String::from_utf8_lossy(&r.stderr).contains("scenario"));
+}
