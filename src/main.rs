@@ -32,10 +32,13 @@ struct Cli {
 #[derive(Clone, Copy, ValueEnum)]
 enum LawArg {
     /// Adaptive super-twisting + feedforward dynamic inversion (the paper's controller).
+    #[value(name = "astc_ff", alias = "astc-ff")]
     AstcFf,
     /// Adaptive super-twisting alone.
+    #[value(name = "astc")]
     Astc,
     /// Adaptive terminal sliding mode (the paper's baseline).
+    #[value(name = "atsmc")]
     Atsmc,
 }
 
@@ -65,7 +68,7 @@ enum Command {
         #[arg(long, default_value = "scenarios/paper.toml")]
         scenario: PathBuf,
         /// Control law.
-        #[arg(long, value_enum, default_value = "astc-ff")]
+        #[arg(long, value_enum, default_value = "astc_ff")]
         law: LawArg,
         /// Output folder (created).
         #[arg(long, default_value = "out/simulate")]

@@ -37,7 +37,7 @@ fn simulate_writes_timeseries_and_metrics() {
     let s = short_scenario(&d, 2.0, "");
     let out = d.join("out");
     let r = cdpr()
-        .args(["simulate", "--law", "astc-ff", "--scenario"])
+        .args(["simulate", "--law", "astc_ff", "--scenario"])
         .arg(&s)
         .arg("--out")
         .arg(&out)

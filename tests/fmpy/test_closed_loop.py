@@ -18,20 +18,27 @@ from conftest import REPO, _cargo
 TE = 1e-3
 
 
-@pytest.fixture(scope="session")
-def native(tmp_path_factory):
-    """The native run, with the external wrench sampled at the control instants (the
-    only way an FMI master can deliver it to the plant)."""
-    out = tmp_path_factory.mktemp("native")
+def cdpr_exe():
+    """Build (release, a no-op when current) and locate the cdpr binary."""
     subprocess.run([_cargo(), "build", "-q", "--release", "--locked", "--bin", "cdpr"],
                    cwd=REPO, check=True)
-    exe = Path(json.loads(subprocess.run(
-        [_cargo(), "metadata", "--format-version", "1", "--no-deps"], cwd=REPO,
-        capture_output=True, text=True, check=True).stdout)["target_directory"]) / "release" / "cdpr"
-    subprocess.run([str(exe), "simulate", "--scenario", str(REPO / "scenarios" / "paper.toml"),
-                    "--law", "astc-ff", "--disturbance-sampling", "sample", "--out", str(out)],
+    meta = subprocess.run([_cargo(), "metadata", "--format-version", "1", "--no-deps"],
+                          cwd=REPO, capture_output=True, text=True, check=True).stdout
+    return Path(json.loads(meta)["target_directory"]) / "release" / "cdpr"
+
+
+def run_native(out, law):
+    """The native run, with the external wrench sampled at the control instants (the only
+    way an FMI master can deliver it to the plant)."""
+    subprocess.run([str(cdpr_exe()), "simulate", "--scenario", str(REPO / "scenarios" / "paper.toml"),
+                    "--law", law, "--disturbance-sampling", "sample", "--out", str(out)],
                    cwd=REPO, check=True, capture_output=True)
-    return read_native(out / "timeseries.csv")
+    return read_native(Path(out) / "timeseries.csv")
+
+
+@pytest.fixture(scope="session")
+def native(tmp_path_factory):
+    return run_native(tmp_path_factory.mktemp("native"), "astc_ff")
 
 
 @pytest.fixture(scope="session")
@@ -39,19 +46,32 @@ def fmu_loop(plant_fmu, controller_fmu, reference_fmu):
     return closed_loop(plant_fmu, controller_fmu, reference_fmu, duration=10.0, te=TE)
 
 
-def test_fmu_loop_equals_the_native_loop(native, fmu_loop):
+def assert_equal_loops(fmu_loop, native, what):
     assert len(fmu_loop["time"]) == len(native["time"]) == 10001
     diff = max_difference(fmu_loop, native)
     size = scale(native)
-    print("FMU2Slave loop vs native, max |difference| per signal:", diff)
+    print(f"FMU2Slave loop vs native ({what}), max |difference| per signal:", diff)
     # 1e-9 relative to the signal's size (tensions and wrenches are thousands of N; the
     # reference FMU's time is accumulated by the master, t_k + h, not k·Te: an ulp of time
     # is all that differs, amplified by the super-twisting term)
     for k, d in diff.items():
         assert d <= 1e-9 * size[k], f"{k}: {d} (size {size[k]})"
+    return diff
+
+
+def test_fmu_loop_equals_the_native_loop(native, fmu_loop):
+    assert_equal_loops(fmu_loop, native, "ASTC+FF")
     # and the loop really tracks (not two identical failures)
     e = fmu_loop["pose"][:, :3] - fmu_loop["ref"][:, :3]
     assert np.sqrt(np.mean(np.sum(e ** 2, axis=1))) < 1e-3
+
+
+def test_atsmc_fmu_loop_equals_the_native_loop(plant_fmu, controller_fmu, reference_fmu,
+                                              tmp_path):
+    """law = atsmc in CdprController is the library's ATSMC."""
+    loop = closed_loop(plant_fmu, controller_fmu, reference_fmu, duration=10.0, te=TE, law=3)
+    assert_equal_loops(loop, run_native(tmp_path, "atsmc"), "ATSMC")
+    assert np.all(loop["alpha"] == 0.0)
 
 
 def test_ssp_simulation_tracks_like_the_native_loop(closed_loop_ssp, native):
