@@ -1,8 +1,8 @@
 """The closed loop of the three FMUs against the native `cdpr simulate` of
 scenarios/paper.toml (same seed): stepped by hand with fmpy's FMU2Slave it must agree to
-1e-9 on every signal; as an fmpy container FMU and through fmpy's SSP simulator it agrees
-as closely as those masters allow (they add a one-step delay on the direct feedthrough
-controller → plant, see docs/fmu.md)."""
+1e-9 on every signal; through fmpy's SSP simulator (a Jacobi master: one sample of delay on
+the direct feedthrough controller → plant, connectors starting at 0) it agrees within
+0.42 mm. The fmpy container FMU is in test_container.py. See docs/fmu.md."""
 
 import json
 import os
