@@ -34,6 +34,8 @@ pub const RECOVERY_WINDOW: f64 = 0.3;
 /// A spike of σ has vanished when its 20 ms moving RMS is back below this multiple of the
 /// pre-pulse RMS.
 pub const SETTLE_FACTOR: f64 = 1.5;
+/// |σ̇_j| within which σ̇ counts as "near zero": the range of the paper's Fig. 4b.
+pub const SIGMA_DOT_LIMIT: f64 = 40.0;
 /// The largest settle time that counts as "vanish quickly" [s].
 pub const SETTLE_LIMIT: f64 = 0.5;
 
@@ -200,9 +202,15 @@ pub fn decide(
             let max_sd = sd.iter().map(|v| v.amax()).fold(0.0, f64::max);
             let te = scenario.sample_period;
             let win = ((0.02 / te).round() as usize).max(1);
-            let mut holds = true;
+            let mut holds = max_sd <= SIGMA_DOT_LIMIT;
+            let mut judged = 0;
             let mut parts = Vec::new();
-            for (i, p) in pulses.iter().enumerate() {
+            let active: &[crate::reference::Pulse] = if scenario.disturbance.scale != 0.0 {
+                pulses
+            } else {
+                &[]
+            };
+            for (i, p) in active.iter().enumerate() {
                 let sq = |k: usize| tr.sigma[k].norm_squared();
                 let base = window_mean(tr, p.start - BASELINE_WINDOW, p.start, &sq)
                     .unwrap_or(0.0)
@@ -219,11 +227,17 @@ pub fn decide(
                 }
                 let kp = (k0..k1).max_by(|&a, &b| mrms(a).total_cmp(&mrms(b))).unwrap_or(k0);
                 let peak = mrms(kp);
-                let settle = (kp..n.saturating_sub(win))
-                    .find(|&k| mrms(k) <= SETTLE_FACTOR * base)
-                    .map(|k| tr.time[k] - p.start);
+                // 0 when the spike never left the band
+                let settle = if peak <= SETTLE_FACTOR * base {
+                    Some(0.0)
+                } else {
+                    (kp..n.saturating_sub(win))
+                        .find(|&k| mrms(k) <= SETTLE_FACTOR * base)
+                        .map(|k| tr.time[k] - p.start)
+                };
                 let ok = settle.is_some_and(|s| s <= SETTLE_LIMIT);
                 holds &= ok;
+                judged += 1;
                 parts.push(format!(
                     "pulse {} at {:.2} s: 20 ms RMS of |σ| peaks at {peak:.2e} ({:.1}x the pre-pulse {base:.2e}) and is back within {SETTLE_FACTOR}x {} after onset",
                     i + 1,
@@ -232,14 +246,17 @@ pub fn decide(
                     settle.map_or("never".into(), |s| format!("{s:.3} s"))
                 ));
             }
+            let undecided = judged == 0;
             Claim {
                 id: 4,
                 statement: "σ and σ̇ stay near zero and their spikes at disturbance onsets vanish quickly".into(),
-                holds,
-                evidence: format!(
-                    "ASTC+FF: RMS |σ| {rms_sigma:.2e}, max |σ_j| {max_sigma:.2e}, RMS |σ̇| {rms_sd:.2e}, max |σ̇_j| {max_sd:.2e} (σ̇ by differences over Te; measurement noise dominates it); a spike has vanished when the 20 ms moving RMS of |σ| is back within {SETTLE_FACTOR}x of its RMS over the {BASELINE_WINDOW} s before the pulse; quickly = within {SETTLE_LIMIT} s of onset: {}",
+                holds: holds && !undecided,
+                evidence: if undecided {
+                    format!("not decided: no disturbance pulse to judge (RMS |σ| {rms_sigma:.2e}, max |σ̇_j| {max_sd:.2e})")
+                } else { format!(
+                    "ASTC+FF: RMS |σ| {rms_sigma:.2e}, max |σ_j| {max_sigma:.2e}, RMS |σ̇| {rms_sd:.2e}, max |σ̇_j| {max_sd:.2e} (σ̇ by differences over Te; measurement noise dominates it; near zero = within ±{SIGMA_DOT_LIMIT}, the range of the paper's Fig. 4b); a spike has vanished when the 20 ms moving RMS of |σ| is back within {SETTLE_FACTOR}x of its RMS over the {BASELINE_WINDOW} s before the pulse; quickly = within {SETTLE_LIMIT} s of onset: {}",
                     parts.join("; ")
-                ),
+                ) },
             }
         }
         None => Claim {

@@ -135,6 +135,15 @@ pub fn wrap_angle(a: f64) -> f64 {
     w
 }
 
+/// Tracking error `pose − reference` with the angle components wrapped to (−π, π].
+pub fn pose_error(pose: &Vector6<f64>, reference: &Vector6<f64>) -> Vector6<f64> {
+    let mut e = pose - reference;
+    for k in 3..6 {
+        e[k] = wrap_angle(e[k]);
+    }
+    e
+}
+
 /// Scratch data of the cable kinematics at one pose: allocated once for a robot (its cable
 /// count), refilled by [`CableState::update`] without allocating.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

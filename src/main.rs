@@ -96,10 +96,10 @@ enum Command {
         #[arg(long)]
         no_timeseries: bool,
     },
-    /// Validate a robot or scenario file and, for a scenario, check that its reference
-    /// stays in the wrench-feasible workspace.
+    /// Validate a robot, scenario or study file and, for a scenario or study, check that
+    /// its reference stays in the wrench-feasible workspace.
     Check {
-        /// Robot (robots/*.toml) or scenario (scenarios/*.toml) file.
+        /// Robot (robots/*.toml), scenario (scenarios/*.toml) or study (studies/*.toml) file.
         file: PathBuf,
     },
     /// Run a study (studies/*.toml): many runs in parallel over the cores; writes
@@ -286,10 +286,10 @@ fn execute(cmd: Command) -> Result<(), String> {
         Command::Check { file } => {
             let text = std::fs::read_to_string(&file)
                 .map_err(|e| format!("{}: cannot read: {e}", file.display()))?;
-            let is_robot = text
-                .lines()
-                .any(|l| l.trim_start().starts_with("[[cable]]"));
-            if is_robot {
+            // What kind of file: its top-level keys tell.
+            let table: toml::Table =
+                toml::from_str(&text).map_err(|e| format!("{}: {e}", file.display()))?;
+            if table.contains_key("platform") || table.contains_key("cable") {
                 let r = Robot::load(&file).map_err(|e| e.to_string())?;
                 println!(
                     "{}: robot {:?}, {} cables, mass {} kg, tensions [{}, {}] N: ok",
@@ -299,6 +299,16 @@ fn execute(cmd: Command) -> Result<(), String> {
                     r.mass,
                     r.tension_min,
                     r.tension_max
+                );
+            } else if table.contains_key("kind") {
+                let st = Study::load(&file).map_err(|e| e.to_string())?;
+                check_workspace(&st.scenario).map_err(|v| format!("{}: {v}", file.display()))?;
+                println!(
+                    "{}: study {:?} of scenario {:?}, {} runs: ok",
+                    file.display(),
+                    st.name,
+                    st.scenario.name,
+                    st.cases().len()
                 );
             } else {
                 let s = Scenario::load(&file).map_err(|e| e.to_string())?;

@@ -28,7 +28,8 @@ pub struct Metrics {
     pub tension_max: f64,
     /// Samples where the tension solver left the closed form.
     pub solver_fallbacks: usize,
-    /// Samples where no feasible tensions gave the wrench.
+    /// Samples whose tensions miss the wrench: no feasible tensions give it (status 2) or
+    /// the solver failed (status 3).
     pub infeasible_steps: usize,
 }
 

@@ -11,7 +11,7 @@ use thiserror::Error;
 
 use crate::control::{Command, ControlError, Controller, Law, Measurement};
 use crate::dynamics::{inverse, Inertial};
-use crate::kinematics::{wrap_angle, CableState};
+use crate::kinematics::{pose_error, CableState};
 use crate::plant::{Noise, Plant, PlantError};
 use crate::reference::RefPoint;
 use crate::scenario::{DisturbanceSampling, PayloadSpec, Scenario};
@@ -177,11 +177,7 @@ impl Trace {
         self.rates.push(*plant.rates());
         self.measured.push(*plant.measurement());
         self.disturbance.push(zeta);
-        let mut e = plant.pose() - r.pose;
-        for k in 3..6 {
-            e[k] = wrap_angle(e[k]);
-        }
-        self.error.push(e);
+        self.error.push(pose_error(plant.pose(), &r.pose));
         self.error_rate.push(plant.rates() - r.rates);
         self.sigma.push(c.sigma);
         self.alpha.push(c.alpha);

@@ -59,13 +59,24 @@ fn constant_mu_beats_proportional_mu_at_1ms() {
 }
 
 /// Why α has a floor: the literal lower branch lets α go below zero at Te = 1 ms and the
-/// loop is lost (a clear error or an error of centimetres, never a quiet success).
+/// loop is lost within the first seconds (measured: the run stops with an error at
+/// t = 1.65 s), while the floor law tracks the whole run.
 #[test]
 fn literal_alpha_law_fails_at_1ms() {
     let mut s = Scenario::paper();
     s.gains.astc.alpha_law = AlphaLaw::Literal;
-    match rms_pos(&s) {
-        Ok(rms) => assert!(rms > 1e-2, "literal law unexpectedly tracked: RMS {rms}"),
-        Err(e) => assert!(!e.is_empty()),
+    let r = simulate(&s, Law::AstcFf, RunOptions::default(), &mut |_, _| {});
+    match r {
+        Ok(t) => panic!("literal law ran through: RMS {}", Metrics::of(&t).rms_e_pos),
+        Err(e) => {
+            let msg = e.to_string();
+            let at: f64 = msg
+                .split("t = ")
+                .nth(1)
+                .and_then(|x| x.split_whitespace().next())
+                .and_then(|x| x.parse().ok())
+                .unwrap_or_else(|| panic!("no failure time in {msg:?}"));
+            assert!(at < 3.0, "failed only at t = {at} s: {msg}");
+        }
     }
 }

@@ -270,3 +270,78 @@ fn study_runs_every_case() {
     assert!(!r.status.success());
     assert!(String::from_utf8_lossy(&r.stderr).contains("scenario"));
 }
+
+#[test]
+fn check_tells_robot_files_by_their_keys() {
+    let d = tempdir("check");
+    // cables as an inline array of tables, no [[cable]] header
+    let text = std::fs::read_to_string(root().join("robots/paper.toml")).unwrap();
+    let mut inline = String::new();
+    let mut cables = Vec::new();
+    let mut lines = text.lines().peekable();
+    while let Some(l) = lines.next() {
+        if l.starts_with("[[cable]]") {
+            let w = lines
+                .next()
+                .unwrap()
+                .split_once('=')
+                .unwrap()
+                .1
+                .trim()
+                .to_string();
+            let p = lines
+                .next()
+                .unwrap()
+                .split_once('=')
+                .unwrap()
+                .1
+                .trim()
+                .to_string();
+            cables.push(format!("{{ world_anchor = {w}, platform_anchor = {p} }}"));
+        } else if !l.starts_with('#') {
+            inline.push_str(l);
+            inline.push('\n');
+        }
+    }
+    let inline = inline.replacen(
+        "[platform]",
+        &format!("cable = [{}]\n\n[platform]", cables.join(", ")),
+        1,
+    );
+    let f = d.join("inline.toml");
+    std::fs::write(&f, inline).unwrap();
+    let r = cdpr().arg("check").arg(&f).output().unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert!(String::from_utf8_lossy(&r.stdout).contains("8 cables"));
+}
+
+#[test]
+fn claim_4_is_not_decided_without_disturbance() {
+    let d = tempdir("nodist");
+    let s = short_scenario(&d, 2.0, "");
+    let text = std::fs::read_to_string(&s)
+        .unwrap()
+        .replace("disturbance_scale = 1.0", "disturbance_scale = 0.0");
+    std::fs::write(&s, text).unwrap();
+    let out = d.join("out");
+    let r = cdpr()
+        .arg("paper")
+        .arg("--scenario")
+        .arg(&s)
+        .arg("--out")
+        .arg(&out)
+        .args(["--no-figures", "--no-timeseries"])
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    for id in [3, 4] {
+        let c = &v["claims"][id - 1];
+        assert_eq!(c["holds"], false, "{c}");
+        assert!(
+            c["evidence"].as_str().unwrap().contains("not decided"),
+            "{c}"
+        );
+    }
+}

@@ -530,3 +530,42 @@ fn atsmc_on_reference_is_inverse_dynamics() {
         assert_eq!(*ctrl.atsmc_state(), before);
     }
 }
+
+/// A failed command changes nothing: the last command and the pending update stay those of
+/// the last successful call.
+#[test]
+fn a_failed_command_changes_nothing() {
+    let s = Scenario::paper();
+    for law in Law::ALL {
+        let mut c = Controller::new(law, &s.nominal, &s.gains, s.sample_period).unwrap();
+        let r = s.reference.eval(0.3);
+        let mut meas = Measurement {
+            pose: r.pose,
+            rates: r.rates,
+        };
+        meas.pose[2] += 2e-3;
+        let good = c.command(&meas, &r).unwrap().clone();
+        // huge but finite inputs overflow the wrench
+        let mut bad = r;
+        bad.accel[0] = 1e308;
+        bad.accel[1] = 1e308;
+        let mut far = meas;
+        far.pose[0] = 1e308;
+        let err = c.command(&far, &bad);
+        assert!(
+            err.is_err(),
+            "{law}: an overflowing wrench must be an error"
+        );
+        assert_eq!(
+            c.last(),
+            &good,
+            "{law}: the failed call changed the last command"
+        );
+        let mut twin = Controller::new(law, &s.nominal, &s.gains, s.sample_period).unwrap();
+        twin.command(&meas, &r).unwrap();
+        c.advance();
+        twin.advance();
+        assert_eq!(c.astc_state(), twin.astc_state(), "{law}");
+        assert_eq!(c.atsmc_state(), twin.atsmc_state(), "{law}");
+    }
+}

@@ -75,9 +75,30 @@ fn astc_ff_on_the_paper_scenario() {
     // The noise really is on: the measurement differs from the true state.
     let k = 5000;
     assert!((trace.measured[k].pose - trace.pose[k]).norm() > 0.0);
-    // Claim 3 of the paper, qualitatively: α rises during the disturbances.
-    let alpha_max = trace.alpha.iter().map(|a| a.max()).fold(0.0, f64::max);
-    assert!(alpha_max > 10.0, "α never rose above α_min: {alpha_max}");
+    // Claim 3 of the paper, qualitatively: α rises far during the disturbance transients
+    // (the paper's Fig. 6: ~2500) and is back near α_min between them.
+    let max_in = |t0: f64, t1: f64| {
+        (0..trace.len())
+            .filter(|&k| trace.time[k] >= t0 && trace.time[k] < t1)
+            .map(|k| trace.alpha[k].max())
+            .fold(0.0, f64::max)
+    };
+    let mean_in = |t0: f64, t1: f64| {
+        let ks: Vec<usize> = (0..trace.len())
+            .filter(|&k| trace.time[k] >= t0 && trace.time[k] < t1)
+            .collect();
+        ks.iter().map(|&k| trace.alpha[k].sum() / 6.0).sum::<f64>() / ks.len() as f64
+    };
+    let peak = max_in(3.5, 3.8);
+    assert!(
+        peak > 1000.0,
+        "α at the onset of pulse 2 only reached {peak}"
+    );
+    let calm = mean_in(3.0, 3.5);
+    assert!(
+        calm < 30.0,
+        "mean α before pulse 2 is {calm}, not near α_min"
+    );
 }
 
 #[test]

@@ -18,7 +18,7 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::dynamics::Inertial;
-use crate::kinematics::{check_pitch, wrap_angle, CableState, KinematicsError};
+use crate::kinematics::{check_pitch, pose_error, CableState, KinematicsError};
 use crate::reference::RefPoint;
 use crate::robot::Robot;
 use crate::tension::{TensionOutcome, TensionSolver, TensionStatus};
@@ -182,8 +182,13 @@ impl Controller {
                 .map(|(k, m)| (format!("atsmc.{k}"), m))
                 .collect(),
         };
-        if let Some((key, message)) = problems.into_iter().next() {
-            return Err(ControlError::Config { key, message });
+        if !problems.is_empty() {
+            let keys: Vec<&str> = problems.iter().map(|(k, _)| k.as_str()).collect();
+            let all: Vec<String> = problems.iter().map(|(k, m)| format!("{k}: {m}")).collect();
+            return Err(ControlError::Config {
+                key: keys.join(", "),
+                message: all.join("; "),
+            });
         }
         let nominal = Inertial::of(robot);
         let astc = AstcState::initial(&gains.astc);
@@ -265,24 +270,29 @@ impl Controller {
             }
         }
         check_pitch(meas.pose[4])?;
-        let mut e = meas.pose - reference.pose;
-        for k in 3..6 {
-            e[k] = wrap_angle(e[k]);
-        }
+        // Everything is computed into locals and committed only once nothing can fail, so
+        // a failed call changes nothing (and `advance` applies the last successful one).
+        let e = pose_error(&meas.pose, &reference.pose);
         let edot = meas.rates - reference.rates;
-        let c = &mut self.command;
-        c.error = e;
-        c.error_rate = edot;
-        match self.law {
+        let (sigma, alpha, wrench_ff, wrench_sm, astc_next, atsmc_next) = match self.law {
             Law::AstcFf | Law::Astc => {
                 let g = &self.gains.astc;
                 let sigma: [f64; 6] = std::array::from_fn(|j| edot[j] + g.lambda[j] * e[j]);
                 let (u_sm, next) = self.astc.step(g, &sigma, self.te);
-                self.astc_next = next;
-                c.sigma = Vector6::from(sigma);
-                c.alpha = Vector6::from(self.astc.alpha);
-                c.wrench_sm = Vector6::from(u_sm);
-                c.wrench_ff = if self.law == Law::AstcFf {
+                if let Some((i, x)) = next
+                    .v
+                    .iter()
+                    .chain(&next.alpha)
+                    .enumerate()
+                    .find(|(_, x)| !x.is_finite())
+                {
+                    return Err(ControlError::NonFinite {
+                        what: "ASTC state (v, α)",
+                        index: i + 1,
+                        value: *x,
+                    });
+                }
+                let ff = if self.law == Law::AstcFf {
                     feedforward::feedforward(
                         &self.nominal,
                         &meas.pose,
@@ -292,6 +302,15 @@ impl Controller {
                 } else {
                     Vector6::zeros()
                 };
+                let alpha = Vector6::from(self.astc.alpha);
+                (
+                    Vector6::from(sigma),
+                    alpha,
+                    ff,
+                    Vector6::from(u_sm),
+                    Some(next),
+                    None,
+                )
             }
             Law::Atsmc => {
                 let out = self.atsmc.step(
@@ -303,15 +322,39 @@ impl Controller {
                     &edot,
                     self.te,
                 )?;
-                self.atsmc_next = out.next;
-                c.sigma = out.surface;
-                c.alpha = Vector6::zeros();
-                c.wrench_ff = out.wrench_model;
-                c.wrench_sm = out.wrench_robust;
+                (
+                    out.surface,
+                    Vector6::zeros(),
+                    out.wrench_model,
+                    out.wrench_robust,
+                    None,
+                    Some(out.next),
+                )
             }
+        };
+        let wrench = wrench_sm + wrench_ff;
+        if let Some((i, x)) = wrench.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+            return Err(ControlError::NonFinite {
+                what: "commanded wrench",
+                index: i + 1,
+                value: *x,
+            });
         }
-        c.wrench = c.wrench_sm + c.wrench_ff;
         self.cables.update(&self.robot, &meas.pose)?;
+        if let Some(n) = astc_next {
+            self.astc_next = n;
+        }
+        if let Some(n) = atsmc_next {
+            self.atsmc_next = n;
+        }
+        let c = &mut self.command;
+        c.error = e;
+        c.error_rate = edot;
+        c.sigma = sigma;
+        c.alpha = alpha;
+        c.wrench_ff = wrench_ff;
+        c.wrench_sm = wrench_sm;
+        c.wrench = wrench;
         let TensionOutcome {
             status,
             wrench_error,

@@ -189,10 +189,34 @@ def test_controller_output_at_a_sample_depends_on_that_samples_inputs(controller
 
 
 def test_controller_refuses_a_step_off_the_sample_grid(controller_fmu):
+    """A step that is not a whole multiple of sample_period is refused, logged, and changes
+    nothing: the instance keeps working; a step of 2 Te runs two samples."""
     c = Unit(controller_fmu, "controller")
     c.init()
+    c.set("pose_meas", [0.0, 0.0, 5.51, 0, 0, 0])
+    c.set("pose_ref", HOME)
+    a0 = c.get("alpha", 6)
     with pytest.raises(FMICallException):
         c.step(0.0, 1.5e-3)
+    assert any("not a whole multiple of sample_period" in m for m in c.messages), c.messages
+    assert c.get("alpha", 6) == a0
+    c.step(0.0, 2e-3)
+    a2 = c.get("alpha", 6)
+    assert abs(a2[2] - a0[2] - 2 * 1e5 * np.sqrt(0.5) * 1e-3) < 1e-9
+    c.free()
+
+
+def test_controller_parameters_are_independent_of_their_order(controller_fmu):
+    c = Unit(controller_fmu, "controller")
+    c.fmu.setReal([c.vr["astc_alpha_min[1]"]], [20.0])
+    assert c.fmu.getReal([c.vr["astc_alpha_init[1]"]]) == [10.0]
+    c.fmu.setReal([c.vr["astc_alpha_init[2]"]], [30.0])
+    assert c.fmu.getReal([c.vr["astc_alpha_init[1]"], c.vr["astc_alpha_min[1]"]]) == [10.0, 20.0]
+    with pytest.raises(FMICallException):
+        c.fmu.setInteger([c.vr["law"]], [7])
+    assert c.fmu.getInteger([c.vr["law"]]) == [1]
+    c.init()
+    assert c.get("alpha", 6)[:2] == [10.0, 30.0]
     c.free()
 
 
@@ -213,22 +237,22 @@ def test_plant_rejects_invalid_parameters(plant_fmu):
     p.fmu.enterInitializationMode()
     with pytest.raises(FMICallException):
         p.fmu.exitInitializationMode()
-    assert any("platform.mass" in m for m in p.messages), p.messages
+    assert any("invalid robot parameters: mass: must be > 0 kg" in m for m in p.messages), p.messages
     p.free()
 
 
-@pytest.mark.parametrize("name", ["plant", "controller"])
-def test_fmu_state_restores_bit_identically(plant_fmu, controller_fmu, name):
+@pytest.mark.parametrize("name", ["plant", "controller", "reference"])
+def test_fmu_state_restores_bit_identically(plant_fmu, controller_fmu, reference_fmu, name):
     """Save the state, step, restore (also through serialization), step again: identical
     outputs, noise generator and adaptive states included."""
-    path = plant_fmu if name == "plant" else controller_fmu
+    path = {"plant": plant_fmu, "controller": controller_fmu, "reference": reference_fmu}[name]
     u = Unit(path, name)
     u.init()
-    outs = ("pose_meas", 6) if name == "plant" else ("tension", 8)
+    outs = {"plant": ("pose_meas", 6), "controller": ("tension", 8), "reference": ("pose_ref", 6)}[name]
     if name == "controller":
         u.set("pose_meas", [0.0, 0.0, 5.502, 0.001, 0, 0])
         u.set("pose_ref", HOME)
-    else:
+    elif name == "plant":
         u.set("tension", list(equilibrium_tensions() * 1.01))
 
     def run(k0):

@@ -293,17 +293,13 @@ pub fn discrete_output(name: String, vr: ValueRef, unit: Option<&str>) -> Variab
     Variable::real(name, vr, Causality::Output, Variability::Discrete, unit)
 }
 
-/// A GUID derived from the model name and the variable table (names, value references,
-/// causalities, variabilities, types and start values), so that it changes whenever the
-/// interface changes and an FMU never accepts another build's modelDescription.xml.
-pub fn guid_of(model: &str, vars: &[Variable]) -> String {
-    let mut text = String::from(model);
-    for v in vars {
-        text.push_str(&format!(
-            "|{}:{}:{:?}:{:?}:{:?}:{:?}:{:?}",
-            v.name, v.vr, v.causality, v.variability, v.initial, v.ty, v.start
-        ));
-    }
+/// Set the GUID of `info` from a hash of its whole modelDescription.xml (written with an
+/// empty GUID): it changes whenever anything in the description changes (variables,
+/// units, ModelStructure, capabilities), so an FMU never accepts another build's
+/// modelDescription.xml.
+pub fn with_guid(mut info: cdpr_fmi2::ModelInfo) -> cdpr_fmi2::ModelInfo {
+    info.guid = String::new();
+    let text = cdpr_fmi2::xml::model_description(&info);
     // FNV-1a, 64 bit, twice with different offsets: 128 bits.
     let fnv = |offset: u64| {
         let mut h = offset;
@@ -314,14 +310,15 @@ pub fn guid_of(model: &str, vars: &[Variable]) -> String {
         h
     };
     let (a, b) = (fnv(0xcbf2_9ce4_8422_2325), fnv(0x6c62_272e_07bb_0142));
-    format!(
+    info.guid = format!(
         "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
         a >> 32,
         (a >> 16) & 0xffff,
         a & 0xffff,
         b >> 48,
         b & 0xffff_ffff_ffff
-    )
+    );
+    info
 }
 
 /// The unit of component j of a 6-vector group.

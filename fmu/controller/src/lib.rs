@@ -24,8 +24,8 @@ use cdpr_fmi2::{
     ValueRef, Variability, Variable,
 };
 use cdpr_fmu_common::{
-    accel_unit, build_robot, declare_robot, discrete_output, get_robot, guid_of, pose_unit,
-    rate_unit, set_robot, units, wrench_unit, Group, RobotKey, Table, AXES, CABLES,
+    accel_unit, build_robot, declare_robot, discrete_output, get_robot, pose_unit, rate_unit,
+    set_robot, units, with_guid, wrench_unit, Group, RobotKey, Table, AXES, CABLES,
 };
 use serde::{Deserialize, Serialize};
 
@@ -152,7 +152,8 @@ fn build_table() -> Table<Key> {
     let nominal = Robot::paper(50.0, 50.0);
     let g = Gains::default();
     let mut t = Table::new();
-    let mut inputs = Vec::new();
+    // Outputs declare no dependency list: they depend on every input (direct feedthrough)
+    // and, during initialization, on the parameters too (the FMI default).
     let groups: [Group<Key>; 5] = [
         ("pose_meas", Key::PoseMeas, pose_unit, "measured pose z1"),
         (
@@ -186,7 +187,7 @@ fn build_table() -> Table<Key> {
             } else {
                 0.0
             };
-            inputs.push(t.real(key(j), |vr| {
+            t.real(key(j), |vr| {
                 Variable::real(
                     format!("{name}[{}]", j + 1),
                     vr,
@@ -196,17 +197,15 @@ fn build_table() -> Table<Key> {
                 )
                 .with_start(Start::Real(start))
                 .describe(format!("{what}, {}", AXES[j]))
-            }));
+            });
         }
     }
     for i in 0..CABLES {
         t.real(Key::Tension(i), |vr| {
-            discrete_output(format!("tension[{}]", i + 1), vr, Some("N"))
-                .describe(format!(
-                    "commanded tension of cable {}, within [tension_min, tension_max]",
-                    i + 1
-                ))
-                .depends_on(inputs.clone())
+            discrete_output(format!("tension[{}]", i + 1), vr, Some("N")).describe(format!(
+                "commanded tension of cable {}, within [tension_min, tension_max]",
+                i + 1
+            ))
         });
     }
     let outs: [Group<Key>; 3] = [
@@ -232,12 +231,10 @@ fn build_table() -> Table<Key> {
     for (name, key, unit, what) in outs {
         for j in 0..6 {
             t.real(key(j), |vr| {
-                discrete_output(format!("{name}[{}]", j + 1), vr, Some(unit(j)))
-                    .describe(format!(
-                        "{what}, {}",
-                        ["Fx", "Fy", "Fz", "Tx", "Ty", "Tz"][j]
-                    ))
-                    .depends_on(inputs.clone())
+                discrete_output(format!("{name}[{}]", j + 1), vr, Some(unit(j))).describe(format!(
+                    "{what}, {}",
+                    ["Fx", "Fy", "Fz", "Tx", "Ty", "Tz"][j]
+                ))
             });
         }
     }
@@ -245,23 +242,19 @@ fn build_table() -> Table<Key> {
         t.real(Key::Sigma(j), |vr| {
             discrete_output(format!("sigma[{}]", j + 1), vr, Some(rate_unit(j)))
                 .describe(format!("sliding variable, {} (ASTC: σ = ė + Λ e; ATSMC: s = e + |ė|^γ sign(ė)/β, in the units of e)", AXES[j]))
-                .depends_on(inputs.clone())
         });
     }
     for j in 0..6 {
         t.real(Key::Alpha(j), |vr| {
-            discrete_output(format!("alpha[{}]", j + 1), vr, None)
-                .describe(format!(
-                    "adaptive super-twisting gain α, {} (0 for ATSMC)",
-                    AXES[j]
-                ))
-                .depends_on(vec![])
+            discrete_output(format!("alpha[{}]", j + 1), vr, None).describe(format!(
+                "adaptive super-twisting gain α, {} (0 for ATSMC)",
+                AXES[j]
+            ))
         });
     }
     t.integer(Key::TensionStatus, |vr| {
         Variable::integer("tension_status", vr, Causality::Output, Variability::Discrete)
             .describe("tension solver: 0 = exact closed form, 1 = QP within bounds, 2 = infeasible wrench (nearest feasible tensions), 3 = solver failure (closed form clamped)")
-            .depends_on(inputs.clone())
     });
     t.integer(Key::Law, |vr| {
         Variable::enumeration("law", vr, "Law", Causality::Parameter, Variability::Fixed)
@@ -468,7 +461,7 @@ fn get_gain(g: &Gains, k: Gain) -> f64 {
         Gain::OmegaAlpha => a.omega_alpha,
         Gain::Gamma => a.gamma,
         Gain::AlphaMin(j) => a.alpha_min[j],
-        Gain::AlphaInit(j) => a.alpha_init.unwrap_or(a.alpha_min)[j],
+        Gain::AlphaInit(j) => a.alpha_init.unwrap_or(AstcGains::default().alpha_min)[j],
         Gain::UBar(j) => a.u_bar[j],
         Gain::BetaFactor => a.beta_factor,
         Gain::Mu(j) => a.mu[j],
@@ -490,7 +483,7 @@ fn set_gain(g: &mut Gains, k: Gain, v: f64) {
         Gain::OmegaAlpha => a.omega_alpha = v,
         Gain::Gamma => a.gamma = v,
         Gain::AlphaMin(j) => a.alpha_min[j] = v,
-        Gain::AlphaInit(j) => a.alpha_init.get_or_insert(a.alpha_min)[j] = v,
+        Gain::AlphaInit(j) => a.alpha_init.get_or_insert(AstcGains::default().alpha_min)[j] = v,
         Gain::UBar(j) => a.u_bar[j] = v,
         Gain::BetaFactor => a.beta_factor = v,
         Gain::Mu(j) => a.mu[j] = v,
@@ -507,12 +500,32 @@ fn set_gain(g: &mut Gains, k: Gain, v: f64) {
 
 const _: () = assert!(N_PARAMS == 10);
 
+/// The default gains with α(0) explicit (its start value, α_min of Table II), so that
+/// setting `astc_alpha_min` does not change `astc_alpha_init`: parameters are independent.
+fn explicit_gains() -> Gains {
+    let mut g = Gains::default();
+    g.astc.alpha_init = Some(g.astc.alpha_min);
+    g
+}
+
 impl ControllerFmu {
     fn controller(&mut self) -> ModelResult<&mut Controller> {
         if self.controller.is_none() {
             let robot = build_robot(&self.robot)?;
-            let c = Controller::new(self.law, &robot, &self.gains, self.sample_period)
-                .map_err(|e| ModelError::error(e.to_string()))?;
+            let c = Controller::new(self.law, &robot, &self.gains, self.sample_period).map_err(
+                |e| match e {
+                    // name the FMU variables: astc.lambda[1] is astc_lambda[1]
+                    cdpr::control::ControlError::Config { message, .. } => {
+                        ModelError::error(format!(
+                            "invalid controller parameters: {}",
+                            message
+                                .replace("astc.", "astc_")
+                                .replace("atsmc.", "atsmc_")
+                        ))
+                    }
+                    other => ModelError::error(other.to_string()),
+                },
+            )?;
             self.controller = Some(c);
             self.dirty = true;
         }
@@ -536,8 +549,8 @@ fn check_enum(name: &str, v: i32, max: i32) -> ModelResult<()> {
     if (1..=max).contains(&v) {
         Ok(())
     } else {
-        Err(ModelError::error(format!(
-            "{name} = {v} is not one of its items 1..={max}"
+        Err(ModelError::rejected(format!(
+            "{name} = {v} is not one of its items 1..={max}; the value was not set"
         )))
     }
 }
@@ -545,10 +558,10 @@ fn check_enum(name: &str, v: i32, max: i32) -> ModelResult<()> {
 impl Model for ControllerFmu {
     fn info() -> ModelInfo {
         let t = table();
-        ModelInfo {
+        with_guid(ModelInfo {
             model_name: "CdprController".into(),
             model_identifier: "CdprController".into(),
-            guid: guid_of("CdprController", &t.vars),
+            guid: String::new(),
             description: "Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)".into(),
             version: env!("CARGO_PKG_VERSION").into(),
             co_simulation: true,
@@ -561,7 +574,7 @@ impl Model for ControllerFmu {
             variables: t.vars.clone(),
             states: vec![],
             event_indicators: 0,
-        }
+        })
     }
 
     fn instantiate(_ctx: &InstanceContext) -> ModelResult<Self> {
@@ -571,7 +584,7 @@ impl Model for ControllerFmu {
             law: Law::AstcFf,
             sample_period: 1e-3,
             robot: Robot::paper(50.0, 50.0).to_params(),
-            gains: Gains::default(),
+            gains: explicit_gains(),
             meas: Measurement {
                 pose: reference.pose,
                 rates: Vector6::zeros(),
@@ -681,8 +694,8 @@ impl Model for ControllerFmu {
         let te = self.sample_period;
         let n = (h / te).round();
         if n < 1.0 || (n * te - h).abs() > 1e-9 * h {
-            return Err(ModelError::error(format!(
-                "communication step {h} s is not a whole multiple of sample_period {te} s: the controller computes one command per sample"
+            return Err(ModelError::rejected(format!(
+                "communication step {h} s is not a whole multiple of sample_period {te} s: the controller computes one command per sample; nothing was done"
             )));
         }
         // Several samples in one step: keep the state to restore if one of them fails.

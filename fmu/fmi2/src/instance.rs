@@ -272,6 +272,7 @@ impl<M: Model> Instance<M> {
     fn model_result<T>(&mut self, r: ModelResult<T>) -> Step<T> {
         r.map_err(|ModelError { status, message }| {
             let status = match status {
+                ErrorStatus::Rejected => fmi2Status::Error,
                 ErrorStatus::Discard => fmi2Status::Discard,
                 ErrorStatus::Error => {
                     self.layer.state = State::Error;

@@ -209,6 +209,10 @@ pub struct ModelError {
 /// The non-OK status a model may ask for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ErrorStatus {
+    /// fmi2Error for a call whose arguments the model refused before changing anything:
+    /// the instance keeps its state (like the layer's own argument checks), so the master
+    /// can correct the call.
+    Rejected,
     /// fmi2Discard: the step was not done, the instance is still usable.
     Discard,
     /// fmi2Error: the call failed, the instance may be reset or freed.
@@ -222,6 +226,14 @@ impl ModelError {
     pub fn error(message: impl Into<String>) -> Self {
         Self {
             status: ErrorStatus::Error,
+            message: message.into(),
+        }
+    }
+    /// An fmi2Error that leaves the instance in its state: the call was refused before
+    /// anything changed.
+    pub fn rejected(message: impl Into<String>) -> Self {
+        Self {
+            status: ErrorStatus::Rejected,
             message: message.into(),
         }
     }

@@ -24,8 +24,8 @@ use cdpr_fmi2::{
     Start, ValueRef, Variability, Variable,
 };
 use cdpr_fmu_common::{
-    accel_unit, build_robot, declare_robot, get_robot, guid_of, pose_unit, rate_unit, set_robot,
-    units, wrench_unit, RobotKey, Table, AXES, CABLES,
+    accel_unit, build_robot, declare_robot, get_robot, pose_unit, rate_unit, set_robot, units,
+    with_guid, wrench_unit, RobotKey, Table, AXES, CABLES,
 };
 use serde::{Deserialize, Serialize};
 
@@ -329,7 +329,7 @@ impl PlantFmu {
             } else {
                 (self.noise_pose, self.noise_pose_dot)
             };
-            let noise = Noise::new(self.noise_seed as u32 as u64, np, nr);
+            let noise = Noise::new(self.noise_seed as u64, np, nr);
             let p = Plant::new(
                 &robot,
                 self.start_time,
@@ -355,10 +355,10 @@ impl Model for PlantFmu {
             .map(|j| t.vr(&format!("pose[{}]", j + 1)).expect("pose"))
             .chain((0..6).map(|j| t.vr(&format!("pose_dot[{}]", j + 1)).expect("pose_dot")))
             .collect();
-        ModelInfo {
+        with_guid(ModelInfo {
             model_name: "CdprPlant".into(),
             model_identifier: "CdprPlant".into(),
-            guid: guid_of("CdprPlant", &t.vars),
+            guid: String::new(),
             description: "Cable-driven parallel robot (6 DoF, 8 cables): rigid-body dynamics in regular-form coordinates under cable tensions and an external wrench, with seeded measurement noise (Schenk et al., ICSTCC 2015)".into(),
             version: env!("CARGO_PKG_VERSION").into(),
             co_simulation: true,
@@ -371,7 +371,7 @@ impl Model for PlantFmu {
             variables: t.vars.clone(),
             states,
             event_indicators: 0,
-        }
+        })
     }
 
     fn instantiate(ctx: &InstanceContext) -> ModelResult<Self> {
@@ -491,6 +491,11 @@ impl Model for PlantFmu {
     fn set_integer(&mut self, vr: ValueRef, value: i32) -> ModelResult<()> {
         match table().integer_key(vr) {
             Some(Key::NoiseSeed) => {
+                if value < 0 {
+                    return Err(ModelError::rejected(format!(
+                        "noise_seed must be >= 0 (the native seed of the same value gives the same noise), got {value}; the value was not set"
+                    )));
+                }
                 self.noise_seed = value;
                 self.invalidate();
                 Ok(())

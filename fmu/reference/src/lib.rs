@@ -12,12 +12,12 @@
 
 use std::sync::OnceLock;
 
-use cdpr::reference::{Disturbance, Pulse, Sinusoid, Trajectory};
+use cdpr::reference::{Disturbance, Pulse, RefPoint, Sinusoid, Trajectory};
 use cdpr_fmi2::{
     InstanceContext, Log, Model, ModelError, ModelInfo, ModelResult, ValueRef, Variable,
 };
 use cdpr_fmu_common::{
-    accel_unit, discrete_output, guid_of, pose_unit, rate_unit, units, wrench_unit, Group, Table,
+    accel_unit, discrete_output, pose_unit, rate_unit, units, with_guid, wrench_unit, Group, Table,
     AXES,
 };
 use serde::{Deserialize, Serialize};
@@ -92,16 +92,14 @@ fn build_table() -> Table<Key> {
     for (name, key, unit, what) in outs {
         for j in 0..6 {
             t.real(key(j), |vr| {
-                discrete_output(format!("{name}[{}]", j + 1), vr, Some(unit(j)))
-                    .describe(format!(
-                        "{what}, {}",
-                        if name == "wrench_ext" {
-                            ["Fx", "Fy", "Fz", "Tx", "Ty", "Tz"][j]
-                        } else {
-                            AXES[j]
-                        }
-                    ))
-                    .depends_on(vec![])
+                discrete_output(format!("{name}[{}]", j + 1), vr, Some(unit(j))).describe(format!(
+                    "{what}, {}",
+                    if name == "wrench_ext" {
+                        ["Fx", "Fy", "Fz", "Tx", "Ty", "Tz"][j]
+                    } else {
+                        AXES[j]
+                    }
+                ))
             });
         }
     }
@@ -186,15 +184,25 @@ pub struct ReferenceFmu {
     trajectory: Trajectory,
     disturbance: Disturbance,
     time: f64,
+    /// The outputs at `time`, computed once per time (None = to compute).
+    outputs: Option<(RefPoint, [f64; 6])>,
+}
+
+impl ReferenceFmu {
+    fn outputs(&mut self) -> &(RefPoint, [f64; 6]) {
+        let (tr, d, t) = (&self.trajectory, &self.disturbance, self.time);
+        self.outputs
+            .get_or_insert_with(|| (tr.eval(t), d.eval(t).into()))
+    }
 }
 
 impl Model for ReferenceFmu {
     fn info() -> ModelInfo {
         let t = table();
-        ModelInfo {
+        with_guid(ModelInfo {
             model_name: "CdprReference".into(),
             model_identifier: "CdprReference".into(),
-            guid: guid_of("CdprReference", &t.vars),
+            guid: String::new(),
             description: "Reference trajectory (pose, rate, acceleration) and external-wrench profile of the paper scenario (Schenk et al., ICSTCC 2015, Sec. IV)".into(),
             version: env!("CARGO_PKG_VERSION").into(),
             co_simulation: true,
@@ -207,7 +215,7 @@ impl Model for ReferenceFmu {
             variables: t.vars.clone(),
             states: vec![],
             event_indicators: 0,
-        }
+        })
     }
 
     fn instantiate(_ctx: &InstanceContext) -> ModelResult<Self> {
@@ -215,6 +223,7 @@ impl Model for ReferenceFmu {
             trajectory: Trajectory::paper(),
             disturbance: Disturbance::paper(),
             time: 0.0,
+            outputs: None,
         })
     }
 
@@ -222,13 +231,19 @@ impl Model for ReferenceFmu {
         let key = table()
             .real_key(vr)
             .ok_or_else(|| ModelError::error(format!("no Real {vr}")))?;
+        match key {
+            Key::PoseRef(j) => return Ok(self.outputs().0.pose[j]),
+            Key::PoseDotRef(j) => return Ok(self.outputs().0.rates[j]),
+            Key::PoseDdotRef(j) => return Ok(self.outputs().0.accel[j]),
+            Key::WrenchExt(j) => return Ok(self.outputs().1[j]),
+            _ => {}
+        }
         let tr = &self.trajectory;
         let d = &self.disturbance;
         Ok(match key {
-            Key::PoseRef(j) => tr.eval(self.time).pose[j],
-            Key::PoseDotRef(j) => tr.eval(self.time).rates[j],
-            Key::PoseDdotRef(j) => tr.eval(self.time).accel[j],
-            Key::WrenchExt(j) => d.eval(self.time)[j],
+            Key::PoseRef(_) | Key::PoseDotRef(_) | Key::PoseDdotRef(_) | Key::WrenchExt(_) => {
+                unreachable!("answered above")
+            }
             Key::TrajectoryScale => tr.scale,
             Key::DisturbanceScale => d.scale,
             Key::Offset(j) => tr.axes[j].offset,
@@ -246,6 +261,7 @@ impl Model for ReferenceFmu {
         let key = table()
             .real_key(vr)
             .ok_or_else(|| ModelError::error(format!("no Real {vr}")))?;
+        self.outputs = None;
         let tr = &mut self.trajectory;
         let d = &mut self.disturbance;
         match key {
@@ -253,11 +269,26 @@ impl Model for ReferenceFmu {
             Key::DisturbanceScale => d.scale = v,
             Key::Offset(j) => tr.axes[j].offset = v,
             Key::Amplitude(j) => tr.axes[j].terms[0].amplitude = v,
-            Key::Period(j) => tr.axes[j].terms[0].period = v,
+            Key::Period(j) => {
+                if v <= 0.0 {
+                    return Err(ModelError::rejected(format!(
+                        "period[{}] must be > 0 s, got {v}; the value was not set",
+                        j + 1
+                    )));
+                }
+                tr.axes[j].terms[0].period = v
+            }
             Key::Phase(j) => tr.axes[j].terms[0].phase = v,
             Key::PulseStart(p) => d.pulses[p].start = v,
             Key::PulseEnd(p) => d.pulses[p].end = v,
-            Key::PulseEdge => d.pulses.iter_mut().for_each(|p| p.edge = v),
+            Key::PulseEdge => {
+                if v < 0.0 {
+                    return Err(ModelError::rejected(format!(
+                        "pulse_edge must be >= 0 s, got {v}; the value was not set"
+                    )));
+                }
+                d.pulses.iter_mut().for_each(|p| p.edge = v)
+            }
             Key::PulseWrench(p, j) => d.pulses[p].wrench[j] = v,
             _ => return Err(ModelError::error(format!("variable {vr} cannot be set"))),
         }
@@ -266,6 +297,7 @@ impl Model for ReferenceFmu {
 
     fn enter_initialization(&mut self, start_time: f64, _log: &mut dyn Log) -> ModelResult<()> {
         self.time = start_time;
+        self.outputs = None;
         Ok(())
     }
 
@@ -300,6 +332,7 @@ impl Model for ReferenceFmu {
 
     fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn Log) -> ModelResult<()> {
         self.time = t + h;
+        self.outputs = None;
         Ok(())
     }
 }
