@@ -209,13 +209,15 @@ def test_controller_refuses_a_step_off_the_sample_grid(controller_fmu):
 def test_controller_parameters_are_independent_of_their_order(controller_fmu):
     c = Unit(controller_fmu, "controller")
     c.fmu.setReal([c.vr["astc_alpha_min[1]"]], [20.0])
-    assert c.fmu.getReal([c.vr["astc_alpha_init[1]"]]) == [10.0]
     c.fmu.setReal([c.vr["astc_alpha_init[2]"]], [30.0])
-    assert c.fmu.getReal([c.vr["astc_alpha_init[1]"], c.vr["astc_alpha_min[1]"]]) == [10.0, 20.0]
     with pytest.raises(FMICallException):
         c.fmu.setInteger([c.vr["law"]], [7])
+    c.fmu.setupExperiment(startTime=0.0)
+    c.fmu.enterInitializationMode()
+    assert c.fmu.getReal([c.vr["astc_alpha_init[1]"], c.vr["astc_alpha_min[1]"]]) == [10.0, 20.0]
     assert c.fmu.getInteger([c.vr["law"]]) == [1]
-    c.init()
+    c.fmu.exitInitializationMode()
+    # α_1(0) = 10 < α_min,1 = 20 is allowed: the floor applies from the first update on
     assert c.get("alpha", 6)[:2] == [10.0, 30.0]
     c.free()
 

@@ -282,10 +282,36 @@ pub fn set_robot(p: &mut RobotParams, key: RobotKey, v: f64) {
     }
 }
 
-/// Validate the robot parameters (the message names every bad parameter).
+/// Validate the robot parameters; the message names every bad parameter by its FMU
+/// variable name.
 pub fn build_robot(p: &RobotParams) -> Result<Robot, cdpr_fmi2::ModelError> {
-    Robot::from_params(p, "parameters")
-        .map_err(|e| cdpr_fmi2::ModelError::error(format!("invalid robot parameters: {e}")))
+    Robot::from_params(p, "parameters").map_err(|e| {
+        let all: Vec<String> = e
+            .problems
+            .iter()
+            .map(|q| format!("{}: {}", variable_of_key(&q.key), q.message))
+            .collect();
+        cdpr_fmi2::ModelError::error(format!("invalid robot parameters: {}", all.join("; ")))
+    })
+}
+
+/// The FMU variable name(s) of a robot-description key (`platform.mass` → `mass`,
+/// `cable[3].world_anchor` → `world_anchor[3,1..3]`, `tension.min` → `tension_min`).
+pub fn variable_of_key(key: &str) -> String {
+    if let Some(rest) = key.strip_prefix("cable[") {
+        if let Some((i, field)) = rest.split_once("].") {
+            return format!("{field}[{i},1..3]");
+        }
+    }
+    match key {
+        "platform.mass" => "mass".into(),
+        "platform.com" => "com[1..3]".into(),
+        "platform.inertia" => "inertia[1..6]".into(),
+        "tension.min" => "tension_min".into(),
+        "tension.max" => "tension_max".into(),
+        "cable" => "world_anchor, platform_anchor".into(),
+        other => other.into(),
+    }
 }
 
 /// A Real output with `unit`, discrete variability (changes only at communication points).
