@@ -52,6 +52,44 @@ pub struct PayloadSpec {
     pub inertia: [f64; 6],
 }
 
+impl PayloadSpec {
+    /// Check the payload; `(key, message)` for every bad value.
+    pub fn problems(&self) -> Vec<(String, String)> {
+        let mut p = Vec::new();
+        if !self.time.is_finite() {
+            p.push(("time".into(), format!("must be finite, got {}", self.time)));
+        }
+        if !(self.mass.is_finite() && self.mass >= 0.0) {
+            p.push((
+                "mass".into(),
+                format!("must be finite and >= 0 kg, got {}", self.mass),
+            ));
+        }
+        if self.position.iter().any(|x| !x.is_finite()) {
+            p.push((
+                "position".into(),
+                format!("must be finite, got {:?}", self.position),
+            ));
+        }
+        let i = self.inertia;
+        if i.iter().any(|x| !x.is_finite()) {
+            p.push(("inertia".into(), format!("must be finite, got {i:?}")));
+        } else {
+            let m = nalgebra::Matrix3::new(i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2]);
+            let min = m.symmetric_eigenvalues().min();
+            if min < 0.0 {
+                p.push((
+                    "inertia".into(),
+                    format!(
+                        "must be symmetric positive semi-definite; smallest eigenvalue {min:.6e}"
+                    ),
+                ));
+            }
+        }
+        p
+    }
+}
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct FileScenario {
@@ -302,8 +340,8 @@ impl Scenario {
             }
         }
         if let Some(p) = &f.payload {
-            if !(p.mass.is_finite() && p.mass >= 0.0 && p.time.is_finite()) {
-                bad("payload", "needs finite time and mass >= 0".into());
+            for (k, m) in p.problems() {
+                bad(&format!("payload.{k}"), m);
             }
         }
         for (k, m) in f.controller.astc.problems() {

@@ -157,6 +157,30 @@ pub struct Trace {
 }
 
 impl Trace {
+    /// An empty trace with room for `samples` samples of `cables` cables (no regrowth).
+    pub fn with_capacity(samples: usize, cables: usize) -> Self {
+        Trace {
+            law: None,
+            sample_period: 0.0,
+            cables,
+            time: Vec::with_capacity(samples),
+            reference: Vec::with_capacity(samples),
+            pose: Vec::with_capacity(samples),
+            rates: Vec::with_capacity(samples),
+            measured: Vec::with_capacity(samples),
+            disturbance: Vec::with_capacity(samples),
+            error: Vec::with_capacity(samples),
+            error_rate: Vec::with_capacity(samples),
+            sigma: Vec::with_capacity(samples),
+            alpha: Vec::with_capacity(samples),
+            wrench: Vec::with_capacity(samples),
+            wrench_ff: Vec::with_capacity(samples),
+            wrench_sm: Vec::with_capacity(samples),
+            tension: Vec::with_capacity(samples * cables),
+            status: Vec::with_capacity(samples),
+        }
+    }
+
     /// Number of samples.
     pub fn len(&self) -> usize {
         self.time.len()
@@ -247,12 +271,9 @@ pub fn simulate(
     let sampling = options
         .disturbance_sampling
         .unwrap_or(s.disturbance_sampling);
-    let mut trace = Trace {
-        law: Some(law),
-        sample_period: te,
-        cables: s.plant.cables(),
-        ..Default::default()
-    };
+    let mut trace = Trace::with_capacity(n + 1, s.plant.cables());
+    trace.law = Some(law);
+    trace.sample_period = te;
     let mut payload_done = false;
     for k in 0..=n {
         let t = k as f64 * te;

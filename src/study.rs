@@ -205,6 +205,14 @@ impl Study {
                     }
                 }
             }
+            StudyKind::Payload { payload } => {
+                for (k, m) in payload.problems() {
+                    problems.push(Problem {
+                        key: format!("payload.{k}"),
+                        message: m,
+                    });
+                }
+            }
             _ => {}
         }
         if !problems.is_empty() {

@@ -276,3 +276,37 @@ def test_fmu_state_restores_bit_identically(plant_fmu, controller_fmu, reference
     u.fmu.freeFMUstate(state)
     u.fmu.freeFMUstate(restored)
     u.free()
+
+
+def test_model_exchange_derivatives_agree_with_the_derivative_variables(plant_fmu):
+    """fmi2GetDerivatives and fmi2GetReal of der(pose_dot[j]) give the same numbers, after
+    the states and the inputs changed; the ModelStructure lists the inputs as dependencies."""
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Model
+
+    md = read_model_description(str(plant_fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU2Model(guid=md.guid, unzipDirectory=extract(str(plant_fmu)),
+                    modelIdentifier=md.modelExchange.modelIdentifier, instanceName="me")
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.enterContinuousTimeMode()
+    t = equilibrium_tensions()
+    for scale in (1.0, 1.05):
+        fmu.setReal([vr[f"tension[{i}]"] for i in range(1, 9)], list(t * scale))
+        x = np.array(HOME + [0.1, -0.2, 0.05, 0.01, 0.02, -0.03])
+        x[3] = 0.04 * scale
+        from ctypes import c_double
+        xs = (c_double * 12)(*x)
+        fmu.setContinuousStates(xs, 12)
+        dx = (c_double * 12)()
+        fmu.getDerivatives(dx, 12)
+        der = fmu.getReal([vr[f"der(pose_dot[{j}])"] for j in range(1, 7)])
+        assert list(dx)[6:] == der
+        assert list(dx)[:6] == list(x[6:])
+    fmu.terminate()
+    fmu.freeInstance()
+    deriv = {u.variable.name: {d.name for d in u.dependencies} for u in md.derivatives}
+    assert {"tension[1]", "wrench_ext[6]", "pose[4]", "pose_dot[1]"} <= deriv["der(pose_dot[3])"]

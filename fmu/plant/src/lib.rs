@@ -300,6 +300,10 @@ pub struct PlantFmu {
     wrench_ext: [f64; 6],
     start_time: f64,
     plant: Option<Plant>,
+    /// der(pose_dot) and the cable speeds at the current state and inputs, computed once
+    /// (derived data: cleared by every change of state, input or parameter).
+    #[serde(skip)]
+    derived: Option<([f64; 6], [f64; CABLES])>,
 }
 
 impl PlantFmu {
@@ -345,6 +349,24 @@ impl PlantFmu {
 
     fn invalidate(&mut self) {
         self.plant = None;
+        self.derived = None;
+    }
+
+    /// der(pose_dot) and the cable speeds at the current state and inputs.
+    fn derived(&mut self) -> ModelResult<&([f64; 6], [f64; CABLES])> {
+        if self.derived.is_none() {
+            let (tension, wrench) = (self.tension, Vector6::from(self.wrench_ext));
+            let p = self.plant()?;
+            let (time, pose, rates) = (p.time(), *p.pose(), *p.rates());
+            let acc = p
+                .derivative(time, &pose, &rates, &tension, &wrench)
+                .map_err(|e| ModelError::error(e.to_string()))?;
+            // derivative() refreshed the cable scratch at the current state.
+            let mut speeds = [0.0; CABLES];
+            p.cable_speeds(&mut speeds);
+            self.derived = Some((acc.into(), speeds));
+        }
+        Ok(self.derived.as_ref().expect("just computed"))
     }
 }
 
@@ -391,6 +413,7 @@ impl Model for PlantFmu {
             wrench_ext: [0.0; 6],
             start_time: 0.0,
             plant: None,
+            derived: None,
         })
     }
 
@@ -410,13 +433,7 @@ impl Model for PlantFmu {
             Key::NoiseSeed => return Err(ModelError::error("noise_seed is an Integer")),
             Key::Pose(j) => self.plant()?.pose()[j],
             Key::PoseDot(j) => self.plant()?.rates()[j],
-            Key::PoseDdot(j) => {
-                let (tension, wrench) = (self.tension, Vector6::from(self.wrench_ext));
-                let p = self.plant()?;
-                let (time, pose, rates) = (p.time(), *p.pose(), *p.rates());
-                p.derivative(time, &pose, &rates, &tension, &wrench)
-                    .map_err(|e| ModelError::error(e.to_string()))?[j]
-            }
+            Key::PoseDdot(j) => self.derived()?.0[j],
             Key::Omega(k) => self.plant()?.omega()[k],
             Key::PoseMeas(j) => {
                 let me = self.model_exchange;
@@ -437,11 +454,7 @@ impl Model for PlantFmu {
                 }
             }
             Key::CableLength(i) => self.plant()?.cables().length[i],
-            Key::CableSpeed(i) => {
-                let mut s = [0.0; CABLES];
-                self.plant()?.cable_speeds(&mut s);
-                s[i]
-            }
+            Key::CableSpeed(i) => self.derived()?.1[i],
         })
     }
 
@@ -450,8 +463,14 @@ impl Model for PlantFmu {
             .real_key(vr)
             .ok_or_else(|| ModelError::error(format!("no Real {vr}")))?;
         match key {
-            Key::Tension(i) => self.tension[i] = value,
-            Key::WrenchExt(j) => self.wrench_ext[j] = value,
+            Key::Tension(i) => {
+                self.tension[i] = value;
+                self.derived = None;
+            }
+            Key::WrenchExt(j) => {
+                self.wrench_ext[j] = value;
+                self.derived = None;
+            }
             Key::Robot(k) => {
                 set_robot(&mut self.robot, k, value);
                 self.invalidate();
@@ -530,12 +549,14 @@ impl Model for PlantFmu {
     fn do_step(&mut self, _t: f64, h: f64, _log: &mut dyn Log) -> ModelResult<()> {
         let (tension, wrench, max_step) =
             (self.tension, Vector6::from(self.wrench_ext), self.max_step);
+        self.derived = None;
         self.plant()?
             .step(h, max_step, &tension, &|_| wrench)
             .map_err(|e| ModelError::error(format!("doStep: {e}; the state is unchanged")))
     }
 
     fn set_time(&mut self, t: f64) -> ModelResult<()> {
+        self.derived = None;
         let p = self.plant()?;
         let (pose, rates) = (*p.pose(), *p.rates());
         p.set_state(t, pose, rates)
@@ -550,6 +571,7 @@ impl Model for PlantFmu {
     }
 
     fn set_continuous_states(&mut self, x: &[f64]) -> ModelResult<()> {
+        self.derived = None;
         let p = self.plant()?;
         let time = p.time();
         p.set_state(
@@ -561,15 +583,10 @@ impl Model for PlantFmu {
     }
 
     fn get_derivatives(&mut self, dx: &mut [f64]) -> ModelResult<()> {
-        let (tension, wrench) = (self.tension, Vector6::from(self.wrench_ext));
-        let p = self.plant()?;
-        let (time, pose, rates) = (p.time(), *p.pose(), *p.rates());
-        let acc = p
-            .derivative(time, &pose, &rates, &tension, &wrench)
-            .map_err(|e| ModelError::error(format!("fmi2GetDerivatives: {e}")))?;
-        // derivative() refreshed the cable scratch at the current state.
+        let rates = *self.plant()?.rates();
+        let acc = self.derived()?.0;
         dx[..6].copy_from_slice(rates.as_slice());
-        dx[6..12].copy_from_slice(acc.as_slice());
+        dx[6..12].copy_from_slice(&acc);
         Ok(())
     }
 
