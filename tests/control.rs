@@ -17,25 +17,8 @@ use nalgebra::{Matrix3, Vector3, Vector6};
 
 const TE: f64 = 1e-3;
 
-/// SplitMix64: a tiny seeded generator.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        let u = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * u
-    }
-    fn vec6(&mut self, s: f64) -> Vector6<f64> {
-        Vector6::from_fn(|_, _| self.uniform(-s, s))
-    }
-}
+mod common;
+use common::Rng;
 
 /// ω_α √(γ/2) Te with the default gains: 1e5 · √0.5 · 1e-3 ≈ 70.71.
 fn alpha_step(g: &AstcGains) -> f64 {
@@ -297,7 +280,7 @@ fn feedforward_equals_regular_form_inversion() {
         inertia: Matrix3::new(45.0, 2.0, -1.0, 2.0, 50.0, 1.5, -1.0, 1.5, 55.0),
         gravity: 9.81,
     };
-    let mut rng = Rng(21);
+    let mut rng = Rng::new(21);
     let mut worst: f64 = 0.0;
     for k in 0..25 {
         let pose = Vector6::new(
@@ -448,7 +431,7 @@ fn astc_ff_with_true_model_tracks_nearly_exactly() {
 /// Regressor: Y(R, ω, a, g0) θ(inertial) = B a + C ẋ − g for any CoM and full inertia.
 #[test]
 fn atsmc_regressor_reproduces_the_equation_of_motion() {
-    let mut rng = Rng(22);
+    let mut rng = Rng::new(22);
     let mut worst: f64 = 0.0;
     for k in 0..30 {
         // A random physical inertia: R diag(d) Rᵀ with the triangle inequality.

@@ -11,25 +11,8 @@ use cdpr::robot::{Robot, RobotParams};
 use cdpr::tension::{TensionSolver, TensionStatus};
 use nalgebra::{Matrix3, Vector3, Vector6};
 
-/// SplitMix64: a tiny seeded generator.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        let u = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * u
-    }
-    fn vec6(&mut self, s: f64) -> Vector6<f64> {
-        Vector6::from_fn(|_, _| self.uniform(-s, s))
-    }
-}
+mod common;
+use common::Rng;
 
 /// Inertia about the CoM, platform frame, with off-diagonal terms; the major principal
 /// axis is close to platform z. Eigenvalues ≈ 19.6, 25.3, 40.1 (triangle inequality holds).
@@ -135,7 +118,7 @@ fn free_motion_conserves_energy_and_momentum() {
 #[test]
 fn energy_and_momentum_formulas() {
     let inertial = Inertial::of(&asymmetric_robot(9.81));
-    let mut rng = Rng(3);
+    let mut rng = Rng::new(3);
     for _ in 0..20 {
         let (phi, theta, psi) = (
             rng.uniform(-1.0, 1.0),
@@ -165,7 +148,7 @@ fn energy_and_momentum_formulas() {
 #[test]
 fn forward_dynamics_matches_newton_euler_about_com() {
     let inertial = Inertial::of(&asymmetric_robot(9.81));
-    let mut rng = Rng(4);
+    let mut rng = Rng::new(4);
     let mut worst: f64 = 0.0;
     for k in 0..25 {
         let rot = rotation(
@@ -221,7 +204,7 @@ fn random_state(rng: &mut Rng) -> (Vector6<f64>, Vector6<f64>) {
 #[test]
 fn regular_form_matches_rates_derivative() {
     let inertial = Inertial::of(&asymmetric_robot(9.81));
-    let mut rng = Rng(5);
+    let mut rng = Rng::new(5);
     let mut worst: f64 = 0.0;
     for k in 0..40 {
         let (pose, rates) = random_state(&mut rng);
@@ -244,7 +227,7 @@ fn regular_form_matches_rates_derivative() {
 #[test]
 fn rates_derivative_matches_twist_dynamics() {
     let inertial = Inertial::of(&asymmetric_robot(9.81));
-    let mut rng = Rng(6);
+    let mut rng = Rng::new(6);
     let h = 1e-6;
     for k in 0..20 {
         let (pose, rates) = random_state(&mut rng);
@@ -270,7 +253,7 @@ fn rates_derivative_matches_twist_dynamics() {
 #[test]
 fn inverse_dynamics_inverts_forward() {
     let inertial = Inertial::of(&asymmetric_robot(9.81));
-    let mut rng = Rng(7);
+    let mut rng = Rng::new(7);
     let mut worst: f64 = 0.0;
     for k in 0..40 {
         let (pose, rates) = random_state(&mut rng);

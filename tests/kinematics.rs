@@ -14,23 +14,8 @@ use cdpr::reference::RefPoint;
 use cdpr::robot::Robot;
 use nalgebra::{Matrix3, Vector3, Vector6};
 
-/// SplitMix64: a tiny seeded generator, so the test needs no extra dependency.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [lo, hi).
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        let u = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * u
-    }
-}
+mod common;
+use common::Rng;
 
 /// A random pose inside the paper robot's frame, with |θ| well below π/2.
 fn random_pose(rng: &mut Rng) -> Vector6<f64> {
@@ -117,7 +102,7 @@ fn rel_err(a: &[f64], b: &[f64]) -> f64 {
 
 #[test]
 fn rotation_matches_elementary_product_and_is_orthonormal() {
-    let mut rng = Rng(11);
+    let mut rng = Rng::new(11);
     let mut worst_orth: f64 = 0.0;
     let mut worst_det: f64 = 0.0;
     for _ in 0..50 {
@@ -142,7 +127,7 @@ fn rotation_matches_elementary_product_and_is_orthonormal() {
 #[test]
 fn rpy_round_trip() {
     // Pins the RPY convention used by the finite-difference tests below.
-    let mut rng = Rng(12);
+    let mut rng = Rng::new(12);
     for _ in 0..20 {
         let (phi, theta, psi) = (
             rng.uniform(-3.0, 3.0),
@@ -162,7 +147,7 @@ fn rpy_round_trip() {
 fn jacobian_matches_finite_differences_exponential_map() {
     let robot = Robot::paper(40.0, 40.0);
     let mut cs = CableState::new(&robot);
-    let mut rng = Rng(2024);
+    let mut rng = Rng::new(2024);
     let h = 1e-5;
     let mut worst: f64 = 0.0;
     for k in 0..30 {
@@ -217,7 +202,7 @@ fn jacobian_matches_finite_differences_exponential_map() {
 fn jacobian_matches_finite_differences_along_trajectory() {
     let robot = Robot::paper(40.0, 40.0);
     let mut cs = CableState::new(&robot);
-    let mut rng = Rng(99);
+    let mut rng = Rng::new(99);
     let h = 1e-5;
     let mut worst: f64 = 0.0;
     for k in 0..25 {
@@ -258,7 +243,7 @@ fn jacobian_matches_finite_differences_along_trajectory() {
 fn loop_closure_and_structure_columns() {
     let robot = Robot::paper(40.0, 40.0);
     let mut cs = CableState::new(&robot);
-    let mut rng = Rng(5);
+    let mut rng = Rng::new(5);
     for _ in 0..20 {
         let pose = random_pose(&mut rng);
         cs.update(&robot, &pose).unwrap();
@@ -301,7 +286,7 @@ fn vee(s: &Matrix3<f64>) -> Vector3<f64> {
 /// E(ν) ν̇ = ω with [ω×] = Ṙ Rᵀ, Ṙ by central differences of rotation().
 #[test]
 fn euler_rate_map_matches_rotation_derivative() {
-    let mut rng = Rng(7);
+    let mut rng = Rng::new(7);
     let h = 1e-6;
     let mut worst: f64 = 0.0;
     for k in 0..30 {
@@ -340,7 +325,7 @@ fn euler_rate_map_matches_rotation_derivative() {
 
 #[test]
 fn euler_rate_map_inverse_is_inverse() {
-    let mut rng = Rng(8);
+    let mut rng = Rng::new(8);
     for _ in 0..50 {
         let theta = rng.uniform(-1.55, 1.55);
         let psi = rng.uniform(-3.2, 3.2);
@@ -359,7 +344,7 @@ fn euler_rate_map_inverse_is_inverse() {
 
 #[test]
 fn euler_rate_map_dot_matches_finite_differences() {
-    let mut rng = Rng(9);
+    let mut rng = Rng::new(9);
     let h = 1e-6;
     let mut worst: f64 = 0.0;
     for k in 0..30 {

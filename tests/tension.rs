@@ -11,22 +11,8 @@ const T_MIN: f64 = 10.0;
 const T_MAX: f64 = 10_000.0;
 const T_MID: f64 = 0.5 * (T_MIN + T_MAX);
 
-/// SplitMix64: a tiny seeded generator.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        let u = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * u
-    }
-}
+mod common;
+use common::Rng;
 
 fn structure_at(robot: &Robot, pose: &Vector6<f64>) -> Matrix6xX<f64> {
     let mut cs = CableState::new(robot);
@@ -184,7 +170,7 @@ fn reference_pose(t: f64) -> Vector6<f64> {
 fn closed_form_is_exact_and_optimal() {
     let robot = Robot::paper(40.0, 40.0);
     let mut solver = TensionSolver::new(&robot);
-    let mut rng = Rng(1);
+    let mut rng = Rng::new(1);
     let mut t = vec![0.0; 8];
     let mut worst_w: f64 = 0.0;
     let mut worst_kkt: f64 = 0.0;
@@ -245,7 +231,7 @@ fn closed_form_is_exact_and_optimal() {
 fn qp_path_matches_enumeration_and_beats_feasible_points() {
     let robot = Robot::paper(40.0, 40.0);
     let mut solver = TensionSolver::new(&robot);
-    let mut rng = Rng(2);
+    let mut rng = Rng::new(2);
     let mut t = vec![0.0; 8];
     let mut cf = vec![0.0; 8];
     let mut qp_cases = 0;
@@ -348,7 +334,7 @@ fn infeasible_wrenches_give_nearest_feasible_tensions() {
     let robot = Robot::paper(40.0, 40.0);
     let mut solver = TensionSolver::new(&robot);
     let w = structure_at(&robot, &home());
-    let mut rng = Rng(3);
+    let mut rng = Rng::new(3);
     let cases = [
         ("1e6 N force", Vector6::new(1e6, 0.0, 0.0, 0.0, 0.0, 0.0)),
         ("1e6 N lift", Vector6::new(0.0, 0.0, 1e6, 0.0, 0.0, 0.0)),
@@ -447,7 +433,7 @@ fn seven_cable_robot() {
     assert_eq!(w.ncols(), 7);
     let mut solver = TensionSolver::new(&robot);
     let mut t = vec![0.0; 7];
-    let mut rng = Rng(4);
+    let mut rng = Rng::new(4);
     let mut checked = 0;
     for _ in 0..200 {
         let u = Vector6::new(
