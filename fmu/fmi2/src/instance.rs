@@ -43,29 +43,60 @@ pub struct ModelData {
     pub info: ModelInfo,
     /// The problems [`check`] found (instantiation is refused when not empty).
     pub problems: Vec<String>,
-    lookup: HashMap<(TypeClass, ValueRef), usize>,
+    /// Per value-reference class (Real, Integer, Boolean, String), the index in
+    /// `info.variables` of each value reference (value references are dense per class).
+    lookup: [Vec<Option<usize>>; 4],
+    /// Value references too large for the dense tables (a model with sparse numbering).
+    sparse: HashMap<(TypeClass, ValueRef), usize>,
+}
+
+fn class_slot(class: TypeClass) -> usize {
+    match class {
+        TypeClass::Real => 0,
+        TypeClass::Integer => 1,
+        TypeClass::Boolean => 2,
+        TypeClass::String => 3,
+    }
 }
 
 impl ModelData {
     /// Build the lookup tables of `info` and check it.
     pub fn new(info: ModelInfo) -> Self {
         let problems = check(&info);
-        let mut lookup = HashMap::new();
+        let mut lookup: [Vec<Option<usize>>; 4] = Default::default();
+        let mut sparse = HashMap::new();
+        let dense_limit = 4 * info.variables.len() + 1024;
         for (i, v) in info.variables.iter().enumerate() {
-            lookup.entry((v.class(), v.vr)).or_insert(i);
+            let table = &mut lookup[class_slot(v.class())];
+            let vr = v.vr as usize;
+            if vr <= dense_limit {
+                if table.len() <= vr {
+                    table.resize(vr + 1, None);
+                }
+                table[vr].get_or_insert(i);
+            } else {
+                sparse.entry((v.class(), v.vr)).or_insert(i);
+            }
         }
         ModelData {
             info,
             problems,
             lookup,
+            sparse,
         }
     }
 
     /// The variable with value reference `vr` in `class`.
     pub fn variable(&self, class: TypeClass, vr: ValueRef) -> Option<&Variable> {
-        self.lookup
-            .get(&(class, vr))
-            .map(|i| &self.info.variables[*i])
+        self.index(class, vr).map(|i| &self.info.variables[i])
+    }
+
+    /// The index in `info.variables` of value reference `vr` in `class`.
+    pub fn index(&self, class: TypeClass, vr: ValueRef) -> Option<usize> {
+        match self.lookup[class_slot(class)].get(vr as usize) {
+            Some(slot) => *slot,
+            None => self.sparse.get(&(class, vr)).copied(),
+        }
     }
 
     /// Why `vr` is not a variable of `class` (for the log).
@@ -287,26 +318,29 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    /// Look up every value reference in `class` (error naming the first bad one).
-    fn lookup(&self, class: TypeClass, vrs: &[ValueRef]) -> Step<Vec<usize>> {
-        vrs.iter()
-            .map(|vr| {
-                self.data
-                    .lookup
-                    .get(&(class, *vr))
-                    .copied()
-                    .ok_or_else(|| Fail::error(self.data.unknown_vr(class, *vr)))
-            })
-            .collect()
+    /// The index of value reference `vr` in `class` (error naming it when unknown).
+    fn index(&self, class: TypeClass, vr: ValueRef) -> Step<usize> {
+        self.data
+            .index(class, vr)
+            .ok_or_else(|| Fail::error(self.data.unknown_vr(class, vr)))
     }
 
-    /// Look up and check the set rules for every value reference.
-    fn lookup_settable(&self, class: TypeClass, vrs: &[ValueRef]) -> Step<Vec<usize>> {
-        let idx = self.lookup(class, vrs)?;
-        for i in &idx {
-            settable(&self.data.info.variables[*i], self.layer.state).map_err(Fail::error)?;
+    /// Check that every value reference exists in `class` (error naming the first bad
+    /// one), before anything is read or written. Allocates nothing.
+    fn lookup(&self, class: TypeClass, vrs: &[ValueRef]) -> Step<()> {
+        for vr in vrs {
+            self.index(class, *vr)?;
         }
-        Ok(idx)
+        Ok(())
+    }
+
+    /// Check existence and the set rules for every value reference.
+    fn lookup_settable(&self, class: TypeClass, vrs: &[ValueRef]) -> Step<()> {
+        for vr in vrs {
+            let i = self.index(class, *vr)?;
+            settable(&self.data.info.variables[i], self.layer.state).map_err(Fail::error)?;
+        }
+        Ok(())
     }
 
     /// Called by the C layer after a panic was caught in `f`: log, enter Fatal.
@@ -432,10 +466,11 @@ impl<M: Model> Instance<M> {
     /// fmi2GetReal (the independent variable is answered by the layer: the current time).
     pub fn get_real(&mut self, vrs: &[ValueRef], values: &mut [f64]) -> fmi2Status {
         self.call(Function::GetReal, |s| {
-            let idx = s.lookup(TypeClass::Real, vrs)?;
+            s.lookup(TypeClass::Real, vrs)?;
             let data = s.data.clone();
-            for ((vr, i), out) in vrs.iter().zip(&idx).zip(values.iter_mut()) {
-                *out = if data.info.variables[*i].causality == Causality::Independent {
+            for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+                let i = s.index(TypeClass::Real, *vr)?;
+                *out = if data.info.variables[i].causality == Causality::Independent {
                     s.layer.time
                 } else {
                     let r = s.model.get_real(*vr);
@@ -498,10 +533,10 @@ impl<M: Model> Instance<M> {
     pub fn set_real(&mut self, vrs: &[ValueRef], values: &[f64]) -> fmi2Status {
         self.call(Function::SetReal, |s| {
             s.trace(|| format!("fmi2SetReal(vr={vrs:?}, value={values:?})"));
-            let idx = s.lookup_settable(TypeClass::Real, vrs)?;
-            for (i, v) in idx.iter().zip(values) {
+            s.lookup_settable(TypeClass::Real, vrs)?;
+            for (vr, v) in vrs.iter().zip(values) {
                 if !v.is_finite() {
-                    let var = &s.data.info.variables[*i];
+                    let var = &s.data.info.variables[s.index(TypeClass::Real, *vr)?];
                     return Err(Fail::error(format!(
                         "value {v} for variable '{}' (vr {}) is not finite; nothing was set",
                         var.name, var.vr
@@ -521,9 +556,9 @@ impl<M: Model> Instance<M> {
     pub fn set_integer(&mut self, vrs: &[ValueRef], values: &[i32]) -> fmi2Status {
         self.call(Function::SetInteger, |s| {
             s.trace(|| format!("fmi2SetInteger(vr={vrs:?}, value={values:?})"));
-            let idx = s.lookup_settable(TypeClass::Integer, vrs)?;
-            for (i, v) in idx.iter().zip(values) {
-                let var = &s.data.info.variables[*i];
+            s.lookup_settable(TypeClass::Integer, vrs)?;
+            for (vr, v) in vrs.iter().zip(values) {
+                let var = &s.data.info.variables[s.index(TypeClass::Integer, *vr)?];
                 if let crate::model::VarType::Enumeration { type_name } = &var.ty {
                     let items = s.data.info.enumerations.iter().find(|e| &e.name == type_name);
                     if let Some(e) = items {
@@ -561,10 +596,10 @@ impl<M: Model> Instance<M> {
     pub fn set_string(&mut self, vrs: &[ValueRef], values: &[Option<&str>]) -> fmi2Status {
         self.call(Function::SetString, |s| {
             s.trace(|| format!("fmi2SetString(vr={vrs:?}, value={values:?})"));
-            let idx = s.lookup_settable(TypeClass::String, vrs)?;
-            for (i, v) in idx.iter().zip(values) {
+            s.lookup_settable(TypeClass::String, vrs)?;
+            for (vr, v) in vrs.iter().zip(values) {
                 if v.is_none() {
-                    let var = &s.data.info.variables[*i];
+                    let var = &s.data.info.variables[s.index(TypeClass::String, *vr)?];
                     return Err(Fail::error(format!(
                         "the value for variable '{}' (vr {}) is NULL or not UTF-8; nothing was set",
                         var.name, var.vr
