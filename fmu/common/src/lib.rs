@@ -352,3 +352,32 @@ pub type UnitFn = fn(usize) -> &'static str;
 
 /// A group of six variables: name, key constructor, unit of each component, description.
 pub type Group<K> = (&'static str, fn(usize) -> K, UnitFn, &'static str);
+
+/// The description of one of the cdpr FMUs: Co-Simulation (and Model Exchange when it has
+/// `states`), variable communication steps, the paper's default experiment (0-10 s at
+/// 1 ms), the SI units, no event indicators, and the GUID from [`with_guid`].
+pub fn cdpr_model_info(
+    name: &str,
+    description: &str,
+    variables: Vec<Variable>,
+    states: Vec<ValueRef>,
+    enumerations: Vec<cdpr_fmi2::Enumeration>,
+) -> cdpr_fmi2::ModelInfo {
+    with_guid(cdpr_fmi2::ModelInfo {
+        model_name: name.into(),
+        model_identifier: name.into(),
+        guid: String::new(),
+        description: description.into(),
+        version: env!("CARGO_PKG_VERSION").into(),
+        co_simulation: true,
+        model_exchange: !states.is_empty(),
+        can_handle_variable_step: true,
+        default_experiment: Some((0.0, 10.0, 1e-3)),
+        units: units(),
+        enumerations,
+        log_categories: vec![],
+        variables,
+        states,
+        event_indicators: 0,
+    })
+}

@@ -24,8 +24,8 @@ use cdpr_fmi2::{
     ValueRef, Variability, Variable,
 };
 use cdpr_fmu_common::{
-    accel_unit, build_robot, declare_robot, discrete_output, get_robot, pose_unit, rate_unit,
-    set_robot, units, with_guid, wrench_unit, Group, RobotKey, Table, AXES, CABLES,
+    accel_unit, build_robot, cdpr_model_info, declare_robot, discrete_output, get_robot, pose_unit,
+    rate_unit, set_robot, wrench_unit, Group, RobotKey, Table, AXES, CABLES,
 };
 use serde::{Deserialize, Serialize};
 
@@ -558,23 +558,13 @@ fn check_enum(name: &str, v: i32, max: i32) -> ModelResult<()> {
 impl Model for ControllerFmu {
     fn info() -> ModelInfo {
         let t = table();
-        with_guid(ModelInfo {
-            model_name: "CdprController".into(),
-            model_identifier: "CdprController".into(),
-            guid: String::new(),
-            description: "Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)".into(),
-            version: env!("CARGO_PKG_VERSION").into(),
-            co_simulation: true,
-            model_exchange: false,
-            can_handle_variable_step: true,
-            default_experiment: Some((0.0, 10.0, 1e-3)),
-            units: units(),
-            enumerations: enumerations(),
-            log_categories: vec![],
-            variables: t.vars.clone(),
-            states: vec![],
-            event_indicators: 0,
-        })
+        cdpr_model_info(
+            "CdprController",
+            "Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)",
+            t.vars.clone(),
+            vec![],
+            enumerations(),
+        )
     }
 
     fn instantiate(_ctx: &InstanceContext) -> ModelResult<Self> {

@@ -24,8 +24,8 @@ use cdpr_fmi2::{
     Start, ValueRef, Variability, Variable,
 };
 use cdpr_fmu_common::{
-    accel_unit, build_robot, declare_robot, get_robot, pose_unit, rate_unit, set_robot, units,
-    with_guid, wrench_unit, RobotKey, Table, AXES, CABLES,
+    accel_unit, build_robot, cdpr_model_info, declare_robot, get_robot, pose_unit, rate_unit,
+    set_robot, wrench_unit, RobotKey, Table, AXES, CABLES,
 };
 use serde::{Deserialize, Serialize};
 
@@ -377,23 +377,13 @@ impl Model for PlantFmu {
             .map(|j| t.vr(&format!("pose[{}]", j + 1)).expect("pose"))
             .chain((0..6).map(|j| t.vr(&format!("pose_dot[{}]", j + 1)).expect("pose_dot")))
             .collect();
-        with_guid(ModelInfo {
-            model_name: "CdprPlant".into(),
-            model_identifier: "CdprPlant".into(),
-            guid: String::new(),
-            description: "Cable-driven parallel robot (6 DoF, 8 cables): rigid-body dynamics in regular-form coordinates under cable tensions and an external wrench, with seeded measurement noise (Schenk et al., ICSTCC 2015)".into(),
-            version: env!("CARGO_PKG_VERSION").into(),
-            co_simulation: true,
-            model_exchange: true,
-            can_handle_variable_step: true,
-            default_experiment: Some((0.0, 10.0, 1e-3)),
-            units: units(),
-            enumerations: vec![],
-            log_categories: vec![],
-            variables: t.vars.clone(),
+        cdpr_model_info(
+            "CdprPlant",
+            "Cable-driven parallel robot (6 DoF, 8 cables): rigid-body dynamics in regular-form coordinates under cable tensions and an external wrench, with seeded measurement noise (Schenk et al., ICSTCC 2015)",
+            t.vars.clone(),
             states,
-            event_indicators: 0,
-        })
+            vec![],
+        )
     }
 
     fn instantiate(ctx: &InstanceContext) -> ModelResult<Self> {

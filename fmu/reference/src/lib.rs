@@ -17,7 +17,7 @@ use cdpr_fmi2::{
     InstanceContext, Log, Model, ModelError, ModelInfo, ModelResult, ValueRef, Variable,
 };
 use cdpr_fmu_common::{
-    accel_unit, discrete_output, pose_unit, rate_unit, units, with_guid, wrench_unit, Group, Table,
+    accel_unit, cdpr_model_info, discrete_output, pose_unit, rate_unit, wrench_unit, Group, Table,
     AXES,
 };
 use serde::{Deserialize, Serialize};
@@ -199,23 +199,13 @@ impl ReferenceFmu {
 impl Model for ReferenceFmu {
     fn info() -> ModelInfo {
         let t = table();
-        with_guid(ModelInfo {
-            model_name: "CdprReference".into(),
-            model_identifier: "CdprReference".into(),
-            guid: String::new(),
-            description: "Reference trajectory (pose, rate, acceleration) and external-wrench profile of the paper scenario (Schenk et al., ICSTCC 2015, Sec. IV)".into(),
-            version: env!("CARGO_PKG_VERSION").into(),
-            co_simulation: true,
-            model_exchange: false,
-            can_handle_variable_step: true,
-            default_experiment: Some((0.0, 10.0, 1e-3)),
-            units: units(),
-            enumerations: vec![],
-            log_categories: vec![],
-            variables: t.vars.clone(),
-            states: vec![],
-            event_indicators: 0,
-        })
+        cdpr_model_info(
+            "CdprReference",
+            "Reference trajectory (pose, rate, acceleration) and external-wrench profile of the paper scenario (Schenk et al., ICSTCC 2015, Sec. IV)",
+            t.vars.clone(),
+            vec![],
+            vec![],
+        )
     }
 
     fn instantiate(_ctx: &InstanceContext) -> ModelResult<Self> {
