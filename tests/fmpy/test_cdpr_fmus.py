@@ -310,3 +310,23 @@ def test_model_exchange_derivatives_agree_with_the_derivative_variables(plant_fm
     fmu.freeInstance()
     deriv = {u.variable.name: {d.name for d in u.dependencies} for u in md.derivatives}
     assert {"tension[1]", "wrench_ext[6]", "pose[4]", "pose_dot[1]"} <= deriv["der(pose_dot[3])"]
+
+
+def test_controller_alone_with_simulate_fmu(controller_fmu):
+    """At rest on the reference (inputs = HOME, zero rates and accelerations) the ASTC+FF
+    command is the nominal model's gravity compensation at every sample: u = (0, 0, m_n g,
+    0, 0, 0) with m_n = 50 kg, and the tensions are the equilibrium tensions computed here
+    independently; σ = 0 keeps α at α_min."""
+    start = {f"pose_meas[{j + 1}]": v for j, v in enumerate(HOME)}
+    start |= {f"pose_ref[{j + 1}]": v for j, v in enumerate(HOME)}
+    out = [f"wrench[{j}]" for j in range(1, 7)] + [f"tension[{i}]" for i in range(1, 9)] + \
+          [f"alpha[{j}]" for j in range(1, 7)]
+    r = simulate_fmu(str(controller_fmu), start_values=start, stop_time=0.5,
+                     output_interval=1e-3, output=out)
+    assert np.allclose(r["wrench[3]"], 50 * G, atol=1e-9)
+    for j in (1, 2, 4, 5, 6):
+        assert np.allclose(r[f"wrench[{j}]"], 0.0, atol=1e-9)
+    t = equilibrium_tensions(mass=50.0)
+    for i in range(8):
+        assert np.allclose(r[f"tension[{i + 1}]"], t[i], atol=1e-6), i
+    assert np.all(r["alpha[1]"] == 10.0) and np.all(r["alpha[4]"] == 4.0)
