@@ -24,6 +24,21 @@ fn short_scenario(dir: &Path, duration: f64, extra: &str) -> PathBuf {
     path
 }
 
+/// Run `cdpr paper` on scenario `s` into `out` (must succeed); its summary.json.
+fn run_paper(s: &Path, out: &Path, flags: &[&str]) -> serde_json::Value {
+    let r = cdpr()
+        .arg("paper")
+        .arg("--scenario")
+        .arg(s)
+        .arg("--out")
+        .arg(out)
+        .args(flags)
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
+}
+
 fn tempdir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("cdpr-cli-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -80,18 +95,7 @@ fn paper_writes_the_summary_schema_and_figures() {
     let d = tempdir("paper");
     let s = short_scenario(&d, 3.0, "");
     let out = d.join("out");
-    let r = cdpr()
-        .arg("paper")
-        .arg("--scenario")
-        .arg(&s)
-        .arg("--out")
-        .arg(&out)
-        .arg("--no-timeseries")
-        .output()
-        .unwrap();
-    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
-    let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let v = run_paper(&s, &out, &["--no-timeseries"]);
     assert_eq!(v["scenario"], "paper");
     for law in ["astc_ff", "astc", "atsmc"] {
         for key in [
@@ -141,18 +145,7 @@ fn a_claim_without_its_law_says_so() {
     );
     std::fs::write(&s, text).unwrap();
     let out = d.join("out");
-    let r = cdpr()
-        .arg("paper")
-        .arg("--scenario")
-        .arg(&s)
-        .arg("--out")
-        .arg(&out)
-        .args(["--no-figures", "--no-timeseries"])
-        .output()
-        .unwrap();
-    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
-    let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let v = run_paper(&s, &out, &["--no-figures", "--no-timeseries"]);
     let c1 = &v["claims"][0];
     assert_eq!(c1["holds"], false);
     assert!(
@@ -324,18 +317,7 @@ fn claim_4_is_not_decided_without_disturbance() {
         .replace("disturbance_scale = 1.0", "disturbance_scale = 0.0");
     std::fs::write(&s, text).unwrap();
     let out = d.join("out");
-    let r = cdpr()
-        .arg("paper")
-        .arg("--scenario")
-        .arg(&s)
-        .arg("--out")
-        .arg(&out)
-        .args(["--no-figures", "--no-timeseries"])
-        .output()
-        .unwrap();
-    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
-    let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let v = run_paper(&s, &out, &["--no-figures", "--no-timeseries"]);
     for id in [3, 4] {
         let c = &v["claims"][id - 1];
         assert_eq!(c["holds"], false, "{c}");
