@@ -459,8 +459,7 @@ mod tests {
     fn passes_fmi_rs_validation() {
         let xml = model_description(&sample());
         let md = fmi_rs::model_description::fmi2::ModelDescription::from_string(&xml).unwrap();
-        let problems: Vec<String> = md.validate().into_iter().map(|p| p.message).collect();
-        assert_eq!(problems, Vec::<String>::new());
+        assert_eq!(fmi_rs_problems(&md), Vec::<String>::new());
         assert_eq!(md.modelVariables.len(), 9);
         assert_eq!(md.guid, "{1234}");
     }
@@ -473,6 +472,41 @@ mod tests {
         // the state x is now an initial unknown; y depends on it: no dependencies attribute
         assert!(xml.contains("<InitialUnknowns>\n      <Unknown index=\"2\"/>\n      <Unknown index=\"3\"/>\n      <Unknown index=\"5\"/>"), "{xml}");
         let md = fmi_rs::model_description::fmi2::ModelDescription::from_string(&xml).unwrap();
-        assert!(md.validate().is_empty());
+        assert_eq!(fmi_rs_problems(&md), Vec::<String>::new());
+    }
+
+    #[test]
+    fn validations_on_many_threads_take_turns() {
+        // without the lock in fmi_rs_problems this crashes the test binary (SIGSEGV here,
+        // the flex error in CI) within a few hundred concurrent validations
+        let xml = model_description(&sample());
+        let threads: Vec<_> = (0..4)
+            .map(|_| {
+                let xml = xml.clone();
+                std::thread::spawn(move || {
+                    for _ in 0..100 {
+                        let md =
+                            fmi_rs::model_description::fmi2::ModelDescription::from_string(&xml)
+                                .unwrap();
+                        assert!(fmi_rs_problems(&md).is_empty());
+                    }
+                })
+            })
+            .collect();
+        for thread in threads {
+            thread.join().unwrap();
+        }
+    }
+
+    /// fmi-rs's `validate` checks variable names with a non-reentrant flex scanner
+    /// (structured_variable_name.yy.c, global buffer state): two validations on two test
+    /// threads at once abort the process ("fatal flex scanner internal error--end of buffer
+    /// missed", seen in CI). Validations in this binary take turns.
+    fn fmi_rs_problems(md: &fmi_rs::model_description::fmi2::ModelDescription) -> Vec<String> {
+        static SCANNER: std::sync::Mutex<()> = std::sync::Mutex::new(());
+        let _turn = SCANNER
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
+        md.validate().into_iter().map(|p| p.message).collect()
     }
 }
