@@ -1,8 +1,11 @@
-//! The metrics of a run (SPEC sec. 4), computed from a [`Trace`].
+//! The metrics of a run (SPEC sec. 4): from a recorded [`Trace`], or accumulated sample by
+//! sample while the loop runs ([`MetricsAccumulator`], a [`Recorder`]) so that long runs
+//! need not keep their signals. Both give the same numbers, bit for bit.
 
+use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
-use crate::sim::Trace;
+use crate::sim::{Recorder, Sample, Trace};
 use crate::tension::TensionStatus;
 
 /// Metrics of one run, SI units.
@@ -36,57 +39,143 @@ pub struct Metrics {
 impl Metrics {
     /// The metrics of a trace.
     pub fn of(trace: &Trace) -> Metrics {
-        let n = trace.len();
+        let mut acc = MetricsAccumulator::new(trace.cables);
+        for k in 0..trace.len() {
+            acc.add(
+                trace.time[k],
+                &trace.error[k],
+                &trace.error_rate[k],
+                trace.tensions(k),
+                trace.status[k],
+            );
+        }
+        acc.finish()
+    }
+}
+
+/// Running sums of the metrics, fed one sample at a time in sample order; memory is one
+/// sample's tensions whatever the length of the run.
+#[derive(Debug, Clone)]
+pub struct MetricsAccumulator {
+    samples: usize,
+    first_time: f64,
+    last_time: f64,
+    sum_sq: [f64; 4],
+    max: [f64; 4],
+    /// Σ_k Σ_j |t_j,k − t_j,k−1|.
+    variation: f64,
+    previous: Vec<f64>,
+    tension_min: f64,
+    tension_max: f64,
+    solver_fallbacks: usize,
+    infeasible_steps: usize,
+}
+
+impl MetricsAccumulator {
+    /// Nothing recorded yet, for a robot with `cables` cables.
+    pub fn new(cables: usize) -> Self {
+        MetricsAccumulator {
+            samples: 0,
+            first_time: 0.0,
+            last_time: 0.0,
+            sum_sq: [0.0; 4],
+            max: [0.0; 4],
+            variation: 0.0,
+            previous: vec![0.0; cables],
+            tension_min: f64::INFINITY,
+            tension_max: f64::NEG_INFINITY,
+            solver_fallbacks: 0,
+            infeasible_steps: 0,
+        }
+    }
+
+    /// Add sample k: time, pose error, rate error, commanded tensions, solver status.
+    ///
+    /// # Panics
+    /// If `tensions` does not have the cable count given to [`MetricsAccumulator::new`].
+    pub fn add(
+        &mut self,
+        time: f64,
+        error: &Vector6<f64>,
+        error_rate: &Vector6<f64>,
+        tensions: &[f64],
+        status: TensionStatus,
+    ) {
+        assert_eq!(tensions.len(), self.previous.len(), "cable count");
+        let norm3 = |v: &Vector6<f64>, o: usize| {
+            (v[o] * v[o] + v[o + 1] * v[o + 1] + v[o + 2] * v[o + 2]).sqrt()
+        };
+        let norms = [
+            norm3(error, 0),
+            norm3(error, 3),
+            norm3(error_rate, 0),
+            norm3(error_rate, 3),
+        ];
+        for (i, v) in norms.into_iter().enumerate() {
+            self.sum_sq[i] += v.powi(2);
+            self.max[i] = self.max[i].max(v);
+        }
+        if self.samples == 0 {
+            self.first_time = time;
+        } else {
+            self.variation += self
+                .previous
+                .iter()
+                .zip(tensions)
+                .map(|(a, b)| (a - b).abs())
+                .sum::<f64>();
+        }
+        self.previous.copy_from_slice(tensions);
+        self.last_time = time;
+        for &t in tensions {
+            self.tension_min = self.tension_min.min(t);
+            self.tension_max = self.tension_max.max(t);
+        }
+        if status != TensionStatus::Exact {
+            self.solver_fallbacks += 1;
+        }
+        if matches!(
+            status,
+            TensionStatus::Infeasible | TensionStatus::SolverFailed
+        ) {
+            self.infeasible_steps += 1;
+        }
+        self.samples += 1;
+    }
+
+    /// The metrics of the samples added so far (all zero when none).
+    pub fn finish(&self) -> Metrics {
+        let n = self.samples;
         if n == 0 {
             return Metrics::default();
         }
-        let norm3 = |v: &nalgebra::Vector6<f64>, o: usize| {
-            (v[o] * v[o] + v[o + 1] * v[o + 1] + v[o + 2] * v[o + 2]).sqrt()
-        };
-        let rms = |f: &dyn Fn(usize) -> f64| {
-            ((0..n).map(|k| f(k).powi(2)).sum::<f64>() / n as f64).sqrt()
-        };
-        let max = |f: &dyn Fn(usize) -> f64| (0..n).map(f).fold(0.0, f64::max);
-        let ep = |k: usize| norm3(&trace.error[k], 0);
-        let er = |k: usize| norm3(&trace.error[k], 3);
-        let vp = |k: usize| norm3(&trace.error_rate[k], 0);
-        let vr = |k: usize| norm3(&trace.error_rate[k], 3);
-        let m = trace.cables;
-        let duration = trace.time[n - 1] - trace.time[0];
-        let mut total = 0.0;
-        for k in 1..n {
-            let (a, b) = (trace.tensions(k - 1), trace.tensions(k));
-            total += a.iter().zip(b).map(|(x, y)| (x - y).abs()).sum::<f64>();
-        }
-        let chattering = if duration > 0.0 {
-            total / m as f64 / duration
+        let rms = |i: usize| (self.sum_sq[i] / n as f64).sqrt();
+        let duration = self.last_time - self.first_time;
+        let cables = self.previous.len();
+        let chattering = if duration > 0.0 && cables > 0 {
+            self.variation / cables as f64 / duration
         } else {
             0.0
         };
         Metrics {
-            rms_e_pos: rms(&ep),
-            max_e_pos: max(&ep),
-            rms_e_rot: rms(&er),
-            max_e_rot: max(&er),
-            rms_edot_pos: rms(&vp),
-            rms_edot_rot: rms(&vr),
+            rms_e_pos: rms(0),
+            max_e_pos: self.max[0],
+            rms_e_rot: rms(1),
+            max_e_rot: self.max[1],
+            rms_edot_pos: rms(2),
+            rms_edot_rot: rms(3),
             chattering,
-            tension_min: trace.tension.iter().copied().fold(f64::INFINITY, f64::min),
-            tension_max: trace
-                .tension
-                .iter()
-                .copied()
-                .fold(f64::NEG_INFINITY, f64::max),
-            solver_fallbacks: trace
-                .status
-                .iter()
-                .filter(|s| **s != TensionStatus::Exact)
-                .count(),
-            infeasible_steps: trace
-                .status
-                .iter()
-                .filter(|s| matches!(**s, TensionStatus::Infeasible | TensionStatus::SolverFailed))
-                .count(),
+            tension_min: self.tension_min,
+            tension_max: self.tension_max,
+            solver_fallbacks: self.solver_fallbacks,
+            infeasible_steps: self.infeasible_steps,
         }
+    }
+}
+
+impl Recorder for MetricsAccumulator {
+    fn record(&mut self, x: &Sample<'_>) {
+        let c = x.command;
+        self.add(x.time, x.error, x.error_rate, &c.tension, c.tension_status);
     }
 }

@@ -193,16 +193,49 @@ impl Trace {
     pub fn tensions(&self, k: usize) -> &[f64] {
         &self.tension[k * self.cables..(k + 1) * self.cables]
     }
+}
 
-    fn push(&mut self, t: f64, r: &RefPoint, plant: &Plant, zeta: Vector6<f64>, c: &Command) {
-        self.time.push(t);
-        self.reference.push(*r);
-        self.pose.push(*plant.pose());
-        self.rates.push(*plant.rates());
-        self.measured.push(*plant.measurement());
-        self.disturbance.push(zeta);
-        self.error.push(pose_error(plant.pose(), &r.pose));
-        self.error_rate.push(plant.rates() - r.rates);
+/// What the loop hands a [`Recorder`] at each control sample k.
+#[derive(Debug, Clone, Copy)]
+pub struct Sample<'a> {
+    /// t_k [s].
+    pub time: f64,
+    /// Reference at t_k.
+    pub reference: &'a RefPoint,
+    /// True pose z1.
+    pub pose: &'a Vector6<f64>,
+    /// True rates z2.
+    pub rates: &'a Vector6<f64>,
+    /// Measurement of sample k.
+    pub measured: &'a Measurement,
+    /// External wrench ζ(t_k).
+    pub disturbance: &'a Vector6<f64>,
+    /// True tracking error z1 − z1d (angles wrapped).
+    pub error: &'a Vector6<f64>,
+    /// True rate error z2 − z2d.
+    pub error_rate: &'a Vector6<f64>,
+    /// The controller's command of sample k.
+    pub command: &'a Command,
+}
+
+/// Receives every control sample of a run: a full [`Trace`], or a running summary such as
+/// [`crate::metrics::MetricsAccumulator`] when the signals themselves are not needed.
+pub trait Recorder {
+    /// Record sample k (called for k = 0..=N in order).
+    fn record(&mut self, sample: &Sample<'_>);
+}
+
+impl Recorder for Trace {
+    fn record(&mut self, x: &Sample<'_>) {
+        let c = x.command;
+        self.time.push(x.time);
+        self.reference.push(*x.reference);
+        self.pose.push(*x.pose);
+        self.rates.push(*x.rates);
+        self.measured.push(*x.measured);
+        self.disturbance.push(*x.disturbance);
+        self.error.push(*x.error);
+        self.error_rate.push(*x.error_rate);
         self.sigma.push(c.sigma);
         self.alpha.push(c.alpha);
         self.wrench.push(c.wrench);
@@ -243,13 +276,31 @@ pub fn with_payload(base: &Inertial, p: &PayloadSpec) -> Inertial {
     }
 }
 
-/// Run the scenario's closed loop with `law`; `progress(k, n)` is called every 100 samples.
+/// Run the scenario's closed loop with `law` and return every signal of every sample;
+/// `progress(k, n)` is called every 100 samples.
 pub fn simulate(
     s: &Scenario,
     law: Law,
     options: RunOptions,
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<Trace, SimError> {
+    let mut trace = Trace::with_capacity(s.samples() + 1, s.plant.cables());
+    trace.law = Some(law);
+    trace.sample_period = s.sample_period;
+    simulate_into(s, law, options, &mut trace, progress)?;
+    Ok(trace)
+}
+
+/// Run the scenario's closed loop with `law`, handing each sample to `recorder` (the same
+/// loop as [`simulate`], which records into a [`Trace`]); `progress(k, n)` is called every
+/// 100 samples.
+pub fn simulate_into(
+    s: &Scenario,
+    law: Law,
+    options: RunOptions,
+    recorder: &mut dyn Recorder,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<(), SimError> {
     if !options.allow_infeasible {
         check_workspace(s).map_err(SimError::Workspace)?;
     }
@@ -271,9 +322,6 @@ pub fn simulate(
     let sampling = options
         .disturbance_sampling
         .unwrap_or(s.disturbance_sampling);
-    let mut trace = Trace::with_capacity(n + 1, s.plant.cables());
-    trace.law = Some(law);
-    trace.sample_period = te;
     let mut payload_done = false;
     for k in 0..=n {
         let t = k as f64 * te;
@@ -290,7 +338,17 @@ pub fn simulate(
         let cmd = ctrl
             .command(&meas, &r)
             .map_err(|e| SimError::Control { time: t, source: e })?;
-        trace.push(t, &r, &plant, zeta, cmd);
+        recorder.record(&Sample {
+            time: t,
+            reference: &r,
+            pose: plant.pose(),
+            rates: plant.rates(),
+            measured: plant.measurement(),
+            disturbance: &zeta,
+            error: &pose_error(plant.pose(), &r.pose),
+            error_rate: &(plant.rates() - r.rates),
+            command: cmd,
+        });
         if k == n {
             break;
         }
@@ -307,7 +365,7 @@ pub fn simulate(
         }
     }
     progress(n, n);
-    Ok(trace)
+    Ok(())
 }
 
 #[cfg(test)]

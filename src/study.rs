@@ -16,10 +16,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::astc::MuLaw;
 use crate::control::Law;
-use crate::metrics::Metrics;
+use crate::metrics::{Metrics, MetricsAccumulator};
 use crate::robot::{DescriptionError, Problem};
 use crate::scenario::{PayloadSpec, Scenario};
-use crate::sim::{simulate, RunOptions, SimError, Trace};
+use crate::sim::{simulate, simulate_into, RunOptions, SimError, Trace};
 
 /// What a study varies.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -336,13 +336,27 @@ impl Study {
             .par_iter()
             .map(|c| {
                 let t0 = std::time::Instant::now();
-                let r: Result<Trace, SimError> =
-                    simulate(&c.scenario, c.law, RunOptions::default(), &mut |_, _| {});
+                // only the payload figure needs the signals: the other studies accumulate
+                // the metrics as the run goes (a 1e-5 s run would otherwise hold ~0.85 GB)
+                let r: Result<(Metrics, Option<Trace>), SimError> = if keep {
+                    simulate(&c.scenario, c.law, RunOptions::default(), &mut |_, _| {})
+                        .map(|tr| (Metrics::of(&tr), Some(tr)))
+                } else {
+                    let mut acc = MetricsAccumulator::new(c.scenario.plant.cables());
+                    simulate_into(
+                        &c.scenario,
+                        c.law,
+                        RunOptions::default(),
+                        &mut acc,
+                        &mut |_, _| {},
+                    )
+                    .map(|()| (acc.finish(), None))
+                };
                 let wall = t0.elapsed().as_secs_f64();
                 let n = done.fetch_add(1, Ordering::Relaxed) + 1;
                 progress(n, total);
                 let (metrics, error, trace) = match r {
-                    Ok(tr) => (Some(Metrics::of(&tr)), None, keep.then_some(tr)),
+                    Ok((m, tr)) => (Some(m), None, tr),
                     Err(e) => (None, Some(e.to_string()), None),
                 };
                 (
