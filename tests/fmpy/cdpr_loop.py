@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import (
+    FMU2Model,
     FMU2Slave,
     fmi2CallbackAllocateMemoryTYPE,
     fmi2CallbackFreeMemoryTYPE,
@@ -18,9 +19,10 @@ from fmpy.fmi2 import (
 
 
 class Unit:
-    """One FMU instance (Co-Simulation) with its value references and a message log."""
+    """One FMU instance (Co-Simulation, or Model Exchange when `model_exchange`) with its
+    value references and a message log."""
 
-    def __init__(self, path, name, logging_on=False):
+    def __init__(self, path, name, logging_on=False, model_exchange=False):
         from fmpy import calloc, free
         from fmpy.logging import addLoggerProxy
 
@@ -39,9 +41,10 @@ class Unit:
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         addLoggerProxy(byref(cb))
         self._cb = cb
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier,
-                             instanceName=name)
+        kind, interface = (FMU2Model, self.md.modelExchange) if model_exchange else \
+            (FMU2Slave, self.md.coSimulation)
+        self.fmu = kind(guid=self.md.guid, unzipDirectory=self.dir,
+                        modelIdentifier=interface.modelIdentifier, instanceName=name)
         self.fmu.instantiate(callbacks=cb, loggingOn=logging_on)
 
     def vrs(self, group, n=None):

@@ -312,6 +312,35 @@ def test_model_exchange_derivatives_agree_with_the_derivative_variables(plant_fm
     assert {"tension[1]", "wrench_ext[6]", "pose[4]", "pose_dot[1]"} <= deriv["der(pose_dot[3])"]
 
 
+def test_model_exchange_discards_a_state_at_gimbal_lock(plant_fmu):
+    """At θ = π/2 (outside the model's domain: E(ν) is singular) fmi2GetDerivatives and the
+    der() outputs return fmi2Discard (FMI 2.0: retry a smaller step) and log why, never NaN;
+    the instance stays usable and a valid state gives derivatives again."""
+    from ctypes import c_double
+    from fmpy.fmi2 import fmi2Discard
+
+    def states(values):
+        return (c_double * 12)(*values)
+
+    p = Unit(plant_fmu, "me", logging_on=True, model_exchange=True)
+    p.init()
+    p.fmu.enterContinuousTimeMode()
+    dx = states([0.0] * 12)
+    p.fmu.setContinuousStates(states(HOME[:4] + [np.pi / 2, 0.0] + [0.0] * 6), 12)
+    with pytest.raises(FMICallException) as e:
+        p.fmu.getDerivatives(dx, 12)
+    assert e.value.status == fmi2Discard
+    with pytest.raises(FMICallException) as e:
+        p.fmu.getReal([p.vr[f"der(pose_dot[{j}])"] for j in range(1, 7)])
+    assert e.value.status == fmi2Discard
+    assert any("fmi2GetDerivatives" in m and "gimbal" in m.lower() for m in p.messages), \
+        p.messages
+    p.fmu.setContinuousStates(states(HOME[:4] + [0.01, 0.0] + [0.0] * 6), 12)
+    p.fmu.getDerivatives(dx, 12)
+    assert np.all(np.isfinite(dx)) and dx[8] < 0  # no tensions: falling
+    p.free()
+
+
 def test_controller_alone_with_simulate_fmu(controller_fmu):
     """At rest on the reference (inputs = HOME, zero rates and accelerations) the ASTC+FF
     command is the nominal model's gravity compensation at every sample: u = (0, 0, m_n g,

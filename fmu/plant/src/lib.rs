@@ -16,7 +16,7 @@
 use std::sync::OnceLock;
 
 use cdpr::nalgebra::Vector6;
-use cdpr::plant::{Noise, Plant};
+use cdpr::plant::{Noise, Plant, PlantError};
 use cdpr::robot::{Robot, RobotParams};
 use cdpr::scenario::Scenario;
 use cdpr_fmi2::{
@@ -360,7 +360,14 @@ impl PlantFmu {
             let (time, pose, rates) = (p.time(), *p.pose(), *p.rates());
             let acc = p
                 .derivative(time, &pose, &rates, &tension, &wrench)
-                .map_err(|e| ModelError::error(e.to_string()))?;
+                .map_err(|e| {
+                    // the state is outside the model's domain (gimbal lock |cos θ| < 1e-4):
+                    // fmi2Discard (FMI 2.0 sec. 2.1.3), the integrator may retry a smaller
+                    // step; nothing was changed
+                    ModelError::discard(format!(
+                        "{e}; the state is outside the model's domain, retry with a smaller step"
+                    ))
+                })?;
             // derivative() refreshed the cable scratch at the current state.
             let mut speeds = [0.0; CABLES];
             p.cable_speeds(&mut speeds);
@@ -569,7 +576,16 @@ impl Model for PlantFmu {
             Vector6::from_column_slice(&x[..6]),
             Vector6::from_column_slice(&x[6..12]),
         )
-        .map_err(|e| ModelError::error(format!("fmi2SetContinuousStates: {e}")))
+        .map_err(|e| match e {
+            // a pose outside the model's domain (gimbal lock, a degenerate cable): FMI 2.0
+            // sec. 2.1.3 asks for fmi2Discard, so the integrator can retry a smaller step
+            PlantError::Dynamics { .. } => ModelError::discard(format!(
+                "fmi2SetContinuousStates: {e}; the states are unchanged, retry with a smaller step"
+            )),
+            PlantError::Argument(_) => {
+                ModelError::rejected(format!("fmi2SetContinuousStates: {e}; nothing was set"))
+            }
+        })
     }
 
     fn get_derivatives(&mut self, dx: &mut [f64]) -> ModelResult<()> {
