@@ -503,13 +503,15 @@ pub(crate) fn unknown_keys(table: &toml::Table, allowed: &[&str], prefix: &str) 
         .collect()
 }
 
-/// Turn a toml parse error into a [`DescriptionError`] keyed by its line in `text`.
+/// Turn a toml parse error into a [`DescriptionError`] keyed by the dotted key of the value
+/// it points at (`platform.mass`, `cable[3].world_anchor`), or by its line in `text` when
+/// the text is not TOML at all.
 pub(crate) fn toml_error(source: &str, text: &str, e: &toml::de::Error) -> DescriptionError {
     let key = match e.span() {
-        Some(span) => {
+        Some(span) => key_at(text, span.start).unwrap_or_else(|| {
             let line = text[..span.start.min(text.len())].matches('\n').count() + 1;
             format!("line {line}")
-        }
+        }),
         None => "<toml>".into(),
     };
     // The toml message already says "unknown field `x`" / "missing field `y`" / type errors;
@@ -521,9 +523,57 @@ pub(crate) fn toml_error(source: &str, text: &str, e: &toml::de::Error) -> Descr
     )
 }
 
+/// The dotted key of the innermost key or value of `text` whose span holds byte `at`
+/// (arrays indexed from 1, like the problems of [`Robot::from_params`]); None when `text`
+/// does not parse as TOML or nothing holds `at`.
+fn key_at(text: &str, at: usize) -> Option<String> {
+    use toml::de::{DeTable, DeValue};
+    fn holds(span: std::ops::Range<usize>, at: usize) -> bool {
+        span.start <= at && at < span.end.max(span.start + 1)
+    }
+    // A `[table]` or `[[array]]` header's span covers the header, not its body: look inside
+    // every table first, then at the spans.
+    fn in_table(t: &DeTable<'_>, at: usize) -> Option<String> {
+        t.iter().find_map(|(k, v)| {
+            let key: &str = k.get_ref();
+            match in_value(v.get_ref(), at) {
+                Some(rest) => Some(format!("{key}{rest}")),
+                None => (holds(k.span(), at) || holds(v.span(), at)).then(|| key.to_string()),
+            }
+        })
+    }
+    fn in_value(v: &DeValue<'_>, at: usize) -> Option<String> {
+        match v {
+            DeValue::Table(t) => in_table(t, at).map(|p| format!(".{p}")),
+            DeValue::Array(a) => {
+                a.iter()
+                    .enumerate()
+                    .find_map(|(i, x)| match in_value(x.get_ref(), at) {
+                        Some(rest) => Some(format!("[{}]{rest}", i + 1)),
+                        None => holds(x.span(), at).then(|| format!("[{}]", i + 1)),
+                    })
+            }
+            _ => None,
+        }
+    }
+    in_table(DeTable::parse(text).ok()?.get_ref(), at)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn toml_errors_are_keyed_by_the_dotted_key() {
+        let text = "name = \"x\"\n[platform]\nmass = 40.0\ncom = [0.0, \"a\", 0.0]\n\n[[cable]]\nw = 1\n\n[[cable]]\nw = 2\nv = { a = 1, b = true }\n";
+        let at = |needle: &str| key_at(text, text.find(needle).unwrap());
+        assert_eq!(at("\"x\"").as_deref(), Some("name"));
+        assert_eq!(at("40.0").as_deref(), Some("platform.mass"));
+        assert_eq!(at("\"a\"").as_deref(), Some("platform.com[2]"));
+        assert_eq!(at("w = 2").as_deref(), Some("cable[2].w"));
+        assert_eq!(at("true").as_deref(), Some("cable[2].v.b"));
+        assert_eq!(key_at("a = [", 4), None);
+    }
 
     #[test]
     fn paper_robot_validates() {

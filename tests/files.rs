@@ -87,6 +87,22 @@ fn the_template_is_valid_and_is_the_paper_robot() {
 }
 
 #[test]
+fn type_errors_name_the_dotted_key() {
+    let e = expect_err(
+        &robot_toml("\"fifty\"", COM, INERTIA, "10.0", "10000.0", &CABLES),
+        "mass as a string",
+    );
+    assert_key(&e, "platform.mass", "invalid type: string \"fifty\"");
+    let mut cables = CABLES;
+    cables[2].0 = "[5.0, \"x\", 10.0]";
+    let e = expect_err(
+        &robot_toml("40.0", COM, INERTIA, "10.0", "10000.0", &cables),
+        "a string in cable 3's world anchor",
+    );
+    assert_key(&e, "cable[3].world_anchor[2]", "expected f64");
+}
+
+#[test]
 fn wrong_array_lengths_name_the_key() {
     let e = expect_err(
         &robot_toml("40.0", "[0.0, 0.0]", INERTIA, "10.0", "10000.0", &CABLES),
