@@ -1,35 +1,24 @@
 //! # cdpr: robust control of cable-driven parallel robots
 //!
-//! A library for redundant cable robots (6 DoF, m >= 6 cables) described in a TOML file:
-//! kinematics, rigid-body dynamics, tension distribution, the adaptive super-twisting
-//! controller with feedforward (ASTC+FF) of Schenk, Bülthoff and Masone (ICSTCC 2015) and
-//! its baseline, the adaptive terminal sliding-mode controller (ATSMC), a native closed-loop
-//! simulator and the metrics and report of the paper's study.
+//! The application on top of [`cdpr_core`]: the `cdpr` command line, the paper study (the
+//! claims decided from the data, the report, the figures) and the studies beyond it. The
+//! core's modules are re-exported here, so `cdpr::robot`, `cdpr::control`, … are the same
+//! items as `cdpr_core::robot`, `cdpr_core::control`, ….
 //!
-//! The physics and control know nothing of FMI: the FMUs under `fmu/` wrap these types.
-//!
-//! Modules, bottom to top: [`robot`] (description), [`kinematics`], [`dynamics`],
-//! [`tension`], [`control`], [`reference`], [`plant`], [`scenario`], [`sim`], [`metrics`],
+//! Modules: the core's [`robot`], [`kinematics`], [`dynamics`], [`tension`], [`control`],
+//! [`reference`], [`plant`], [`scenario`], [`sim`], [`metrics`]; this crate's [`claims`],
 //! [`report`], [`plot`], [`study`].
 
 #![warn(missing_docs)]
 // Parallel arrays indexed by axis or cable read clearer with an index.
 #![allow(clippy::needless_range_loop)]
 
-/// The linear-algebra crate of the public API (re-exported so that users share its version).
-pub use nalgebra;
+pub use cdpr_core::{
+    control, dynamics, kinematics, metrics, nalgebra, plant, reference, robot, scenario, sim,
+    tension,
+};
 
 pub mod claims;
-pub mod control;
-pub mod dynamics;
-pub mod kinematics;
-pub mod metrics;
-pub mod plant;
 pub mod plot;
-pub mod reference;
 pub mod report;
-pub mod robot;
-pub mod scenario;
-pub mod sim;
 pub mod study;
-pub mod tension;

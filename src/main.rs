@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use cdpr::claims;
@@ -63,63 +63,78 @@ enum SamplingArg {
 #[derive(Subcommand)]
 enum Command {
     /// Run one closed loop; writes timeseries.csv and metrics.json.
-    Simulate {
-        /// Scenario file (TOML).
-        #[arg(long, default_value = "scenarios/paper.toml")]
-        scenario: PathBuf,
-        /// Control law.
-        #[arg(long, value_enum, default_value = "astc_ff")]
-        law: LawArg,
-        /// Output folder (created).
-        #[arg(long, default_value = "out/simulate")]
-        out: PathBuf,
-        /// Override how the plant sees the external wrench between samples.
-        #[arg(long, value_enum)]
-        disturbance_sampling: Option<SamplingArg>,
-        /// Run even if the reference leaves the wrench-feasible workspace.
-        #[arg(long)]
-        allow_infeasible: bool,
-    },
+    Simulate(SimulateArgs),
     /// Reproduce the paper study: every law of the scenario; writes summary.json,
     /// summary.md, per-law timeseries and metrics, and the figures (PNG).
-    Paper {
-        /// Scenario file (TOML).
-        #[arg(long, default_value = "scenarios/paper.toml")]
-        scenario: PathBuf,
-        /// Output folder (created).
-        #[arg(long, default_value = "out/paper")]
-        out: PathBuf,
-        /// Skip the figures.
-        #[arg(long)]
-        no_figures: bool,
-        /// Skip the per-law timeseries.csv files.
-        #[arg(long)]
-        no_timeseries: bool,
-    },
+    Paper(PaperArgs),
     /// Validate a robot, scenario or study file and, for a scenario or study, check that
     /// its reference stays in the wrench-feasible workspace.
-    Check {
-        /// Robot (robots/*.toml), scenario (scenarios/*.toml) or study (studies/*.toml) file.
-        file: PathBuf,
-    },
+    Check(CheckArgs),
     /// Run a study (studies/*.toml): many runs in parallel over the cores; writes
     /// study.json, study.md and figures.
-    Study {
-        /// Study file (TOML).
-        file: PathBuf,
-        /// Output folder (created); default out/study/<name>.
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// Worker threads (default: all cores).
-        #[arg(long)]
-        threads: Option<usize>,
-    },
+    Study(StudyArgs),
     /// Build the FMU shared libraries (release) and pack fmu/*.fmu and the SSP.
-    Pack {
-        /// Output folder.
-        #[arg(long, default_value = "fmu")]
-        out: PathBuf,
-    },
+    Pack(PackArgs),
+}
+
+#[derive(Args)]
+struct SimulateArgs {
+    /// Scenario file (TOML).
+    #[arg(long, default_value = "scenarios/paper.toml")]
+    scenario: PathBuf,
+    /// Control law.
+    #[arg(long, value_enum, default_value = "astc_ff")]
+    law: LawArg,
+    /// Output folder (created).
+    #[arg(long, default_value = "out/simulate")]
+    out: PathBuf,
+    /// Override how the plant sees the external wrench between samples.
+    #[arg(long, value_enum)]
+    disturbance_sampling: Option<SamplingArg>,
+    /// Run even if the reference leaves the wrench-feasible workspace.
+    #[arg(long)]
+    allow_infeasible: bool,
+}
+
+#[derive(Args)]
+struct PaperArgs {
+    /// Scenario file (TOML).
+    #[arg(long, default_value = "scenarios/paper.toml")]
+    scenario: PathBuf,
+    /// Output folder (created).
+    #[arg(long, default_value = "out/paper")]
+    out: PathBuf,
+    /// Skip the figures.
+    #[arg(long)]
+    no_figures: bool,
+    /// Skip the per-law timeseries.csv files.
+    #[arg(long)]
+    no_timeseries: bool,
+}
+
+#[derive(Args)]
+struct CheckArgs {
+    /// Robot (robots/*.toml), scenario (scenarios/*.toml) or study (studies/*.toml) file.
+    file: PathBuf,
+}
+
+#[derive(Args)]
+struct StudyArgs {
+    /// Study file (TOML).
+    file: PathBuf,
+    /// Output folder (created); default out/study/<name>.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    threads: Option<usize>,
+}
+
+#[derive(Args)]
+struct PackArgs {
+    /// Output folder.
+    #[arg(long, default_value = "fmu")]
+    out: PathBuf,
 }
 
 /// A progress bar that appears only once a run has taken longer than a second.
@@ -185,200 +200,218 @@ fn main() -> ExitCode {
 
 fn execute(cmd: Command) -> Result<(), String> {
     match cmd {
-        Command::Simulate {
-            scenario,
-            law,
-            out,
-            disturbance_sampling,
-            allow_infeasible,
-        } => {
-            let s = Scenario::load(&scenario).map_err(|e| e.to_string())?;
-            let law: Law = law.into();
-            let options = RunOptions {
-                disturbance_sampling: disturbance_sampling.map(|d| match d {
-                    SamplingArg::Stage => DisturbanceSampling::Stage,
-                    SamplingArg::Sample => DisturbanceSampling::Sample,
-                }),
-                allow_infeasible,
-            };
-            let (trace, wall) = run(&s, law, options)?;
-            let m = Metrics::of(&trace);
-            mkdir(&out)?;
-            report::write_timeseries(&trace, &out.join("timeseries.csv"))
+        Command::Simulate(args) => simulate_cmd(args),
+        Command::Paper(args) => paper_cmd(args),
+        Command::Check(args) => check_cmd(args),
+        Command::Study(args) => study_cmd(args),
+        Command::Pack(args) => pack_cmd(args),
+    }
+}
+
+/// Write a run's metrics.json into `dir`.
+fn write_metrics(
+    s: &Scenario,
+    law: Law,
+    trace: &Trace,
+    m: Metrics,
+    dir: &Path,
+) -> Result<(), String> {
+    report::write_json(
+        &report::RunReport {
+            scenario: &s.name,
+            law: law.id(),
+            samples: trace.len(),
+            sample_period: s.sample_period,
+            metrics: m,
+        },
+        &dir.join("metrics.json"),
+    )
+    .map_err(|e| e.to_string())
+}
+
+/// `cdpr simulate`: one closed loop, its timeseries and metrics.
+fn simulate_cmd(args: SimulateArgs) -> Result<(), String> {
+    let SimulateArgs {
+        scenario,
+        law,
+        out,
+        disturbance_sampling,
+        allow_infeasible,
+    } = args;
+    let s = Scenario::load(&scenario).map_err(|e| e.to_string())?;
+    let law: Law = law.into();
+    let options = RunOptions {
+        disturbance_sampling: disturbance_sampling.map(|d| match d {
+            SamplingArg::Stage => DisturbanceSampling::Stage,
+            SamplingArg::Sample => DisturbanceSampling::Sample,
+        }),
+        allow_infeasible,
+    };
+    let (trace, wall) = run(&s, law, options)?;
+    let m = Metrics::of(&trace);
+    mkdir(&out)?;
+    report::write_timeseries(&trace, &out.join("timeseries.csv")).map_err(|e| e.to_string())?;
+    write_metrics(&s, law, &trace, m, &out)?;
+    let mut table = BTreeMap::new();
+    table.insert(law, m);
+    println!("{}", report::metrics_table(&table));
+    println!(
+        "{} samples simulated in {wall:.3} s ({:.2} µs per control step incl. plant); wrote {}/timeseries.csv and metrics.json",
+        trace.len(),
+        wall * 1e6 / trace.len() as f64,
+        out.display()
+    );
+    Ok(())
+}
+
+/// `cdpr paper`: every law of the scenario, the claims, the summary and the figures.
+fn paper_cmd(args: PaperArgs) -> Result<(), String> {
+    let PaperArgs {
+        scenario,
+        out,
+        no_figures,
+        no_timeseries,
+    } = args;
+    let s = Scenario::load(&scenario).map_err(|e| e.to_string())?;
+    mkdir(&out)?;
+    let mut metrics = BTreeMap::new();
+    let mut traces = BTreeMap::new();
+    for &law in &s.laws {
+        let (trace, wall) = run(&s, law, RunOptions::default())?;
+        let m = Metrics::of(&trace);
+        eprintln!("{:>8}: {} samples in {wall:.2} s", law.label(), trace.len());
+        let dir = out.join(law.id());
+        mkdir(&dir)?;
+        if !no_timeseries {
+            report::write_timeseries(&trace, &dir.join("timeseries.csv"))
                 .map_err(|e| e.to_string())?;
-            report::write_json(
-                &report::RunReport {
-                    scenario: &s.name,
-                    law: law.id(),
-                    samples: trace.len(),
-                    sample_period: s.sample_period,
-                    metrics: m,
-                },
-                &out.join("metrics.json"),
-            )
-            .map_err(|e| e.to_string())?;
-            let mut table = BTreeMap::new();
-            table.insert(law, m);
-            println!("{}", report::metrics_table(&table));
-            println!(
-                "{} samples simulated in {wall:.3} s ({:.2} µs per control step incl. plant); wrote {}/timeseries.csv and metrics.json",
-                trace.len(),
-                wall * 1e6 / trace.len() as f64,
-                out.display()
-            );
-            Ok(())
         }
-        Command::Paper {
-            scenario,
-            out,
-            no_figures,
-            no_timeseries,
-        } => {
-            let s = Scenario::load(&scenario).map_err(|e| e.to_string())?;
-            mkdir(&out)?;
-            let mut metrics = BTreeMap::new();
-            let mut traces = BTreeMap::new();
-            for &law in &s.laws {
-                let (trace, wall) = run(&s, law, RunOptions::default())?;
-                let m = Metrics::of(&trace);
-                eprintln!("{:>8}: {} samples in {wall:.2} s", law.label(), trace.len());
-                let dir = out.join(law.id());
-                mkdir(&dir)?;
-                if !no_timeseries {
-                    report::write_timeseries(&trace, &dir.join("timeseries.csv"))
-                        .map_err(|e| e.to_string())?;
-                }
-                report::write_json(
-                    &report::RunReport {
-                        scenario: &s.name,
-                        law: law.id(),
-                        samples: trace.len(),
-                        sample_period: s.sample_period,
-                        metrics: m,
-                    },
-                    &dir.join("metrics.json"),
-                )
-                .map_err(|e| e.to_string())?;
-                metrics.insert(law, m);
-                traces.insert(law, trace);
-            }
-            let claims = claims::decide(&s, &metrics, &traces);
-            let summary = report::Summary {
-                scenario: s.name.clone(),
-                laws: metrics
-                    .iter()
-                    .map(|(l, m)| (l.id().to_string(), *m))
-                    .collect(),
-                claims: claims.clone(),
-            };
-            report::write_json(&summary, &out.join("summary.json")).map_err(|e| e.to_string())?;
-            let md = report::summary_markdown(&s, &metrics, &claims);
-            std::fs::write(out.join("summary.md"), &md)
-                .map_err(|e| format!("{}: {e}", out.join("summary.md").display()))?;
-            if !no_figures {
-                let files = report::paper_figures(&s, &traces, &out).map_err(|e| e.to_string())?;
-                eprintln!("figures: {}", files.join(", "));
-            }
-            println!("{md}");
-            println!("wrote {}/summary.json, summary.md", out.display());
-            Ok(())
-        }
-        Command::Check { file } => {
-            let text = std::fs::read_to_string(&file)
-                .map_err(|e| format!("{}: cannot read: {e}", file.display()))?;
-            // What kind of file: its top-level keys tell.
-            let table: toml::Table =
-                toml::from_str(&text).map_err(|e| format!("{}: {e}", file.display()))?;
-            if table.contains_key("platform") || table.contains_key("cable") {
-                let r = Robot::load(&file).map_err(|e| e.to_string())?;
-                println!(
-                    "{}: robot {:?}, {} cables, mass {} kg, tensions [{}, {}] N: ok",
-                    file.display(),
-                    r.name,
-                    r.cables(),
-                    r.mass,
-                    r.tension_min,
-                    r.tension_max
-                );
-            } else if table.contains_key("kind") {
-                let st = Study::load(&file).map_err(|e| e.to_string())?;
-                check_workspace(&st.scenario).map_err(|v| format!("{}: {v}", file.display()))?;
-                println!(
-                    "{}: study {:?} of scenario {:?}, {} runs: ok",
-                    file.display(),
-                    st.name,
-                    st.scenario.name,
-                    st.cases().len()
-                );
-            } else {
-                let s = Scenario::load(&file).map_err(|e| e.to_string())?;
-                check_workspace(&s).map_err(|v| format!("{}: {v}", file.display()))?;
-                println!(
-                    "{}: scenario {:?}, {} s at Te = {} s, laws {:?}: ok, the reference stays in the wrench-feasible workspace",
-                    file.display(),
-                    s.name,
-                    s.duration,
-                    s.sample_period,
-                    s.laws.iter().map(|l| l.id()).collect::<Vec<_>>()
-                );
-            }
-            Ok(())
-        }
-        Command::Study { file, out, threads } => {
-            let study = Study::load(&file).map_err(|e| e.to_string())?;
-            if let Some(n) = threads {
-                rayon::ThreadPoolBuilder::new()
-                    .num_threads(n)
-                    .build_global()
-                    .map_err(|e| format!("--threads: {e}"))?;
-            }
-            let out = out.unwrap_or_else(|| PathBuf::from("out/study").join(&study.name));
-            mkdir(&out)?;
-            let total = study.cases().len();
-            eprintln!("study {}: {total} runs", study.name);
-            let bar = ProgressBar::new(total as u64);
-            bar.set_style(
-                ProgressStyle::with_template(
-                    "{msg} [{bar:40}] {pos}/{len} runs, {elapsed} elapsed, eta {eta}",
-                )
-                .expect("template")
-                .progress_chars("=> "),
-            );
-            bar.set_message(study.name.clone());
-            let t0 = Instant::now();
-            let (result, traces) = study.run(&|done, _| bar.set_position(done as u64));
-            bar.finish_and_clear();
-            report::write_json(&result, &out.join("study.json")).map_err(|e| e.to_string())?;
-            let md = report::study_markdown(&study, &result);
-            std::fs::write(out.join("study.md"), &md)
-                .map_err(|e| format!("{}: {e}", out.join("study.md").display()))?;
-            let files =
-                report::study_figures(&study, &result, &traces, &out).map_err(|e| e.to_string())?;
-            println!("{md}");
-            println!(
-                "{total} runs in {:.1} s; wrote {}/study.json, study.md, {}",
-                t0.elapsed().as_secs_f64(),
-                out.display(),
-                files.join(", ")
-            );
-            let failed = result.rows.iter().filter(|r| r.error.is_some()).count();
-            if failed > 0 {
-                eprintln!("warning: {failed} of {total} runs failed (see study.md)");
-            }
-            Ok(())
-        }
-        Command::Pack { out } => {
-            let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-            let status = std::process::Command::new("bash")
-                .arg(root.join("scripts/pack"))
-                .arg(&out)
-                .status()
-                .map_err(|e| format!("cannot run scripts/pack: {e}"))?;
-            if status.success() {
-                Ok(())
-            } else {
-                Err(format!("scripts/pack failed ({status})"))
-            }
-        }
+        write_metrics(&s, law, &trace, m, &dir)?;
+        metrics.insert(law, m);
+        traces.insert(law, trace);
+    }
+    let claims = claims::decide(&s, &metrics, &traces);
+    let summary = report::Summary {
+        scenario: s.name.clone(),
+        laws: metrics
+            .iter()
+            .map(|(l, m)| (l.id().to_string(), *m))
+            .collect(),
+        claims: claims.clone(),
+    };
+    report::write_json(&summary, &out.join("summary.json")).map_err(|e| e.to_string())?;
+    let md = report::summary_markdown(&s, &metrics, &claims);
+    std::fs::write(out.join("summary.md"), &md)
+        .map_err(|e| format!("{}: {e}", out.join("summary.md").display()))?;
+    if !no_figures {
+        let files = report::paper_figures(&s, &traces, &out).map_err(|e| e.to_string())?;
+        eprintln!("figures: {}", files.join(", "));
+    }
+    println!("{md}");
+    println!("wrote {}/summary.json, summary.md", out.display());
+    Ok(())
+}
+
+/// `cdpr check`: validate a robot, scenario or study file (told apart by its keys).
+fn check_cmd(args: CheckArgs) -> Result<(), String> {
+    let file = args.file;
+    let text = std::fs::read_to_string(&file)
+        .map_err(|e| format!("{}: cannot read: {e}", file.display()))?;
+    // What kind of file: its top-level keys tell.
+    let table: toml::Table =
+        toml::from_str(&text).map_err(|e| format!("{}: {e}", file.display()))?;
+    if table.contains_key("platform") || table.contains_key("cable") {
+        let r = Robot::load(&file).map_err(|e| e.to_string())?;
+        println!(
+            "{}: robot {:?}, {} cables, mass {} kg, tensions [{}, {}] N: ok",
+            file.display(),
+            r.name,
+            r.cables(),
+            r.mass,
+            r.tension_min,
+            r.tension_max
+        );
+    } else if table.contains_key("kind") {
+        let st = Study::load(&file).map_err(|e| e.to_string())?;
+        check_workspace(&st.scenario).map_err(|v| format!("{}: {v}", file.display()))?;
+        println!(
+            "{}: study {:?} of scenario {:?}, {} runs: ok",
+            file.display(),
+            st.name,
+            st.scenario.name,
+            st.cases().len()
+        );
+    } else {
+        let s = Scenario::load(&file).map_err(|e| e.to_string())?;
+        check_workspace(&s).map_err(|v| format!("{}: {v}", file.display()))?;
+        println!(
+            "{}: scenario {:?}, {} s at Te = {} s, laws {:?}: ok, the reference stays in the wrench-feasible workspace",
+            file.display(),
+            s.name,
+            s.duration,
+            s.sample_period,
+            s.laws.iter().map(|l| l.id()).collect::<Vec<_>>()
+        );
+    }
+    Ok(())
+}
+
+/// `cdpr study`: the runs of a study file in parallel, its table and figures.
+fn study_cmd(args: StudyArgs) -> Result<(), String> {
+    let StudyArgs { file, out, threads } = args;
+    let study = Study::load(&file).map_err(|e| e.to_string())?;
+    if let Some(n) = threads {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()
+            .map_err(|e| format!("--threads: {e}"))?;
+    }
+    let out = out.unwrap_or_else(|| PathBuf::from("out/study").join(&study.name));
+    mkdir(&out)?;
+    let total = study.cases().len();
+    eprintln!("study {}: {total} runs", study.name);
+    let bar = ProgressBar::new(total as u64);
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{msg} [{bar:40}] {pos}/{len} runs, {elapsed} elapsed, eta {eta}",
+        )
+        .expect("template")
+        .progress_chars("=> "),
+    );
+    bar.set_message(study.name.clone());
+    let t0 = Instant::now();
+    let (result, traces) = study.run(&|done, _| bar.set_position(done as u64));
+    bar.finish_and_clear();
+    report::write_json(&result, &out.join("study.json")).map_err(|e| e.to_string())?;
+    let md = report::study_markdown(&study, &result);
+    std::fs::write(out.join("study.md"), &md)
+        .map_err(|e| format!("{}: {e}", out.join("study.md").display()))?;
+    let files = report::study_figures(&study, &result, &traces, &out).map_err(|e| e.to_string())?;
+    println!("{md}");
+    println!(
+        "{total} runs in {:.1} s; wrote {}/study.json, study.md, {}",
+        t0.elapsed().as_secs_f64(),
+        out.display(),
+        files.join(", ")
+    );
+    let failed = result.rows.iter().filter(|r| r.error.is_some()).count();
+    if failed > 0 {
+        eprintln!("warning: {failed} of {total} runs failed (see study.md)");
+    }
+    Ok(())
+}
+
+/// `cdpr pack`: build and pack the FMUs.
+fn pack_cmd(args: PackArgs) -> Result<(), String> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let status = std::process::Command::new("bash")
+        .arg(root.join("scripts/pack"))
+        .arg(&args.out)
+        .status()
+        .map_err(|e| format!("cannot run scripts/pack: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("scripts/pack failed ({status})"))
     }
 }

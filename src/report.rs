@@ -4,7 +4,7 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
@@ -260,19 +260,35 @@ pub fn paper_figures(
     traces: &BTreeMap<Law, Trace>,
     dir: &Path,
 ) -> Result<Vec<String>, ReportError> {
-    let mut files = Vec::new();
     let Some(any) = traces.values().next() else {
-        return Ok(files);
+        return Ok(Vec::new());
     };
-    let t = "time [s]";
-    // Fig. 2: reference
+    let figures = [
+        Some(fig2_reference(scenario, any, dir)?),
+        Some(fig3_disturbance(any, dir)?),
+        fig4_sigma(traces, dir)?,
+        Some(fig5_comparison(scenario, traces, dir)?),
+        Some(fig5_tension_zoom(traces, dir)?),
+        fig6_alpha(traces, dir)?,
+    ];
+    Ok(figures
+        .into_iter()
+        .flatten()
+        .map(|f| f.display().to_string())
+        .collect())
+}
+
+const TIME: &str = "time [s]";
+
+/// Fig. 2: the reference z1,d.
+fn fig2_reference(scenario: &Scenario, any: &Trace, dir: &Path) -> Result<PathBuf, ReportError> {
     let f = dir.join("fig2_reference.png");
     figure(
         &f,
         &format!("Fig. 2 — desired trajectory z1,d ({})", scenario.name),
         &[Panel {
             title: "z1,d".into(),
-            x_label: t.into(),
+            x_label: TIME.into(),
             y_label: "[m, rad]".into(),
             series: series6(any, &|k| any.reference[k].pose, &NAMES),
             legend: true,
@@ -282,15 +298,18 @@ pub fn paper_figures(
         1000,
         500,
     )?;
-    files.push(f.display().to_string());
-    // Fig. 3: disturbance
+    Ok(f)
+}
+
+/// Fig. 3: the external disturbance ζ.
+fn fig3_disturbance(any: &Trace, dir: &Path) -> Result<PathBuf, ReportError> {
     let f = dir.join("fig3_disturbance.png");
     figure(
         &f,
         "Fig. 3 — external disturbance ζ",
         &[Panel {
             title: "ζ (force world frame, torque about O_E)".into(),
-            x_label: t.into(),
+            x_label: TIME.into(),
             y_label: "[N, N m]".into(),
             series: series6(any, &|k| any.disturbance[k], &NAMES),
             legend: true,
@@ -300,39 +319,50 @@ pub fn paper_figures(
         1000,
         500,
     )?;
-    files.push(f.display().to_string());
-    // Fig. 4: σ and σ̇ of ASTC+FF
-    if let Some(tr) = traces.get(&Law::AstcFf) {
-        let sd = sigma_dot(tr);
-        let f = dir.join("fig4_sigma.png");
-        figure(
-            &f,
-            "Fig. 4 — sliding variable with ASTC+FF",
-            &[
-                Panel {
-                    title: "(a) σ".into(),
-                    x_label: t.into(),
-                    y_label: "σ [m/s, rad/s]".into(),
-                    series: series6(tr, &|k| tr.sigma[k], &NAMES),
-                    legend: true,
-                    ..Default::default()
-                },
-                Panel {
-                    title: "(b) σ̇ (differences over Te)".into(),
-                    x_label: t.into(),
-                    y_label: "σ̇ [m/s², rad/s²]".into(),
-                    series: series6(tr, &|k| sd[k], &NAMES),
-                    legend: true,
-                    ..Default::default()
-                },
-            ],
-            1,
-            1000,
-            800,
-        )?;
-        files.push(f.display().to_string());
-    }
-    // Fig. 5: e, ė, tensions per law, side by side
+    Ok(f)
+}
+
+/// Fig. 4: σ and σ̇ of ASTC+FF (none when ASTC+FF was not run).
+fn fig4_sigma(traces: &BTreeMap<Law, Trace>, dir: &Path) -> Result<Option<PathBuf>, ReportError> {
+    let Some(tr) = traces.get(&Law::AstcFf) else {
+        return Ok(None);
+    };
+    let sd = sigma_dot(tr);
+    let f = dir.join("fig4_sigma.png");
+    figure(
+        &f,
+        "Fig. 4 — sliding variable with ASTC+FF",
+        &[
+            Panel {
+                title: "(a) σ".into(),
+                x_label: TIME.into(),
+                y_label: "σ [m/s, rad/s]".into(),
+                series: series6(tr, &|k| tr.sigma[k], &NAMES),
+                legend: true,
+                ..Default::default()
+            },
+            Panel {
+                title: "(b) σ̇ (differences over Te)".into(),
+                x_label: TIME.into(),
+                y_label: "σ̇ [m/s², rad/s²]".into(),
+                series: series6(tr, &|k| sd[k], &NAMES),
+                legend: true,
+                ..Default::default()
+            },
+        ],
+        1,
+        1000,
+        800,
+    )?;
+    Ok(Some(f))
+}
+
+/// Fig. 5: e, ė and the tensions per law, side by side on the same axes.
+fn fig5_comparison(
+    scenario: &Scenario,
+    traces: &BTreeMap<Law, Trace>,
+    dir: &Path,
+) -> Result<PathBuf, ReportError> {
     let mut panels = Vec::new();
     let (mut e_lo, mut e_hi, mut v_lo, mut v_hi) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     for tr in traces.values() {
@@ -364,7 +394,7 @@ pub fn paper_figures(
             };
             panels.push(Panel {
                 title: format!("{what} — {}", law.label()),
-                x_label: t.into(),
+                x_label: TIME.into(),
                 y_label: format!("{what} {unit}"),
                 series,
                 y_range,
@@ -381,8 +411,12 @@ pub fn paper_figures(
         520 * traces.len() as u32,
         1100,
     )?;
-    files.push(f.display().to_string());
-    // Tension zoom: one cable (the one that chatters most under the last law), same axes
+    Ok(f)
+}
+
+/// The tension of one cable (the one that chatters most under the last law) around the onset
+/// of pulse 2, per law on the same axes.
+fn fig5_tension_zoom(traces: &BTreeMap<Law, Trace>, dir: &Path) -> Result<PathBuf, ReportError> {
     let last = traces.values().last().expect("non-empty");
     let cable = (0..last.cables)
         .max_by(|&a, &b| {
@@ -410,7 +444,7 @@ pub fn paper_figures(
                 .collect();
             Panel {
                 title: format!("cable {} — {}", cable + 1, law.label()),
-                x_label: t.into(),
+                x_label: TIME.into(),
                 y_label: "t [N]".into(),
                 series: vec![Series {
                     label: format!("t{}", cable + 1),
@@ -434,34 +468,37 @@ pub fn paper_figures(
         520 * traces.len() as u32,
         450,
     )?;
-    files.push(f.display().to_string());
-    // Fig. 6: α
+    Ok(f)
+}
+
+/// Fig. 6: the adaptive gains α of the ASTC laws (none when neither was run).
+fn fig6_alpha(traces: &BTreeMap<Law, Trace>, dir: &Path) -> Result<Option<PathBuf>, ReportError> {
     let panels: Vec<Panel> = [Law::AstcFf, Law::Astc]
         .iter()
         .filter_map(|l| traces.get(l).map(|tr| (l, tr)))
         .map(|(law, tr)| Panel {
             title: format!("α — {}", law.label()),
-            x_label: t.into(),
+            x_label: TIME.into(),
             y_label: "α".into(),
             series: series6(tr, &|k| tr.alpha[k], &NAMES),
             legend: true,
             ..Default::default()
         })
         .collect();
-    if !panels.is_empty() {
-        let f = dir.join("fig6_alpha.png");
-        let n = panels.len();
-        figure(
-            &f,
-            "Fig. 6 — adaptive gain α",
-            &panels,
-            1,
-            1000,
-            450 * n as u32,
-        )?;
-        files.push(f.display().to_string());
+    if panels.is_empty() {
+        return Ok(None);
     }
-    Ok(files)
+    let f = dir.join("fig6_alpha.png");
+    let n = panels.len();
+    figure(
+        &f,
+        "Fig. 6 — adaptive gain α",
+        &panels,
+        1,
+        1000,
+        450 * n as u32,
+    )?;
+    Ok(Some(f))
 }
 
 /// `study.md`: one row per (group, value), per law the main metrics; for a Monte Carlo

@@ -464,7 +464,7 @@ fn load_paper_scenario() -> Scenario {
     Scenario::load(&root().join("scenarios/paper.toml")).expect("scenarios/paper.toml")
 }
 
-/// scenarios/paper.toml pins the SPEC numbers: every field equals Scenario::paper(), except
+/// scenarios/paper.toml pins the numbers of docs/model.md §4: every field equals Scenario::paper(), except
 /// `source` and the two free-text labels (the description, the nominal robot's name).
 #[test]
 fn shipped_scenario_has_the_paper_numbers() {

@@ -1,4 +1,4 @@
-//! The metrics of SPEC sec. 4 against hand-computed values, and the streamed metrics of a
+//! The metrics of docs/model.md §4 against hand-computed values, and the streamed metrics of a
 //! run (what `cdpr study` uses) against the metrics of its recorded trace.
 
 use std::path::PathBuf;

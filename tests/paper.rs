@@ -1,4 +1,4 @@
-//! The paper study (SPEC sec. 4) as regression bounds: ASTC+FF on scenarios/paper.toml,
+//! The paper study (docs/model.md §4) as regression bounds: ASTC+FF on scenarios/paper.toml,
 //! reproducibility bit for bit, and the wrench-feasible workspace check.
 
 use std::path::PathBuf;
@@ -149,7 +149,7 @@ fn a_large_roll_leaves_the_workspace() {
     }
 }
 
-/// SPEC sec. 4: at the home pose no wrench balances a roll beyond about 0.175 rad. Find the
+/// docs/model.md §4: at the home pose no wrench balances a roll beyond about 0.175 rad. Find the
 /// largest feasible static roll by bisection on the workspace check.
 #[test]
 fn static_roll_limit_at_home_is_about_0_175_rad() {
@@ -181,7 +181,7 @@ fn static_roll_limit_at_home_is_about_0_175_rad() {
     eprintln!("largest feasible static roll at home: {lo:.5} rad");
     assert!(
         (0.165..0.185).contains(&lo),
-        "static roll limit {lo} rad, SPEC says about 0.175"
+        "static roll limit {lo} rad, docs/model.md §4 says about 0.175"
     );
     // Symmetric in the sign of the roll (the geometry is mirror-symmetric).
     assert!(feasible(-0.95 * lo) && !feasible(-1.05 * lo));

@@ -151,7 +151,7 @@ fn home() -> Vector6<f64> {
     Vector6::new(0.0, 0.0, 5.5, 0.0, 0.0, 0.0)
 }
 
-/// A pose on the paper reference (SPEC sec. 4) at time `t`.
+/// A pose on the paper reference (docs/model.md §4) at time `t`.
 fn reference_pose(t: f64) -> Vector6<f64> {
     let w = std::f64::consts::TAU / 10.0;
     Vector6::new(

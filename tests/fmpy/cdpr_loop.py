@@ -1,5 +1,5 @@
 """Drive the cdpr FMUs step by step with fmpy's FMU2Slave: a small wrapper per unit and the
-closed loop of SPEC sec. 5 (read reference and plant, set the controller's inputs, read the
+closed loop of docs/model.md §5 (read reference and plant, set the controller's inputs, read the
 tensions, set the plant's inputs, then step all three)."""
 
 import csv

@@ -53,7 +53,7 @@ def test_validate_fmu_finds_no_problem(fmu_path, name):
 
 
 def test_variable_contract(plant_fmu, controller_fmu, reference_fmu):
-    """The names of SPEC sec. 5, with SI units and descriptions."""
+    """The names of docs/model.md §5, with SI units and descriptions."""
     def names(path):
         md = read_model_description(str(path))
         return {v.name: v for v in md.modelVariables}, md

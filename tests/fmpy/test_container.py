@@ -24,7 +24,7 @@ So the order of the connections matters for the direct-feedthrough controller:
 * The five connections into the controller (reference.pose_ref, pose_dot_ref,
   pose_ddot_ref; plant.pose_meas, pose_dot_meas) come before controller.tension ->
   plant.tension. Then the tension is read after the controller's inputs of t_k are set. That is
-  exactly the master of SPEC sec. 5, and the container reproduces the native loop to 1e-9
+  exactly the master of docs/model.md §5, and the container reproduces the native loop to 1e-9
   relative, like the FMU2Slave loop of test_closed_loop.py. Measured: pose within 1.8e-15 m /
   3.3e-16 rad, tensions within 2.0e-10 N (of about 5000 N).
 * The tension connection comes first. Then the plant receives the command computed from the
@@ -200,7 +200,7 @@ def test_container_is_an_fmi2_cs_fmu_with_the_connections_in_order(exact_contain
 
 def test_container_with_controller_inputs_first_equals_the_native_loop(exact_container, native):
     """Connections into the controller first: the tension is read after the controller's
-    inputs of t_k are set (SPEC sec. 5), so the container reproduces the native loop to 1e-9
+    inputs of t_k are set (docs/model.md §5), so the container reproduces the native loop to 1e-9
     relative (measured: pose 1.8e-15, tension 2.0e-10 N)."""
     r = simulate_container(exact_container)
     assert len(r["time"]) == len(native["time"]) == 10001

@@ -2,7 +2,7 @@
 //! as an FMI 2.0 Co-Simulation FMU sampled at `sample_period`. The variable table and the
 //! mapping of value references to [`cdpr::control::Controller`].
 //!
-//! Timing (SPEC sec. 5): after the master sets the inputs at t_k, reading an output returns
+//! Timing (docs/model.md §5): after the master sets the inputs at t_k, reading an output returns
 //! the command u_k, computed once from those inputs (direct feedthrough); fmi2DoStep(t_k, h)
 //! then advances the internal states (v, α, θ̂) to t_k + h. h must be a whole multiple n of
 //! `sample_period`; n > 1 runs n samples with the inputs held.

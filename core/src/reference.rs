@@ -70,7 +70,7 @@ pub struct Trajectory {
 }
 
 impl Trajectory {
-    /// The paper trajectory (SPEC sec. 4).
+    /// The paper trajectory (docs/model.md §4).
     pub fn paper() -> Self {
         let term = |a: f64, p: f64| Sinusoid {
             amplitude: a,
@@ -156,7 +156,7 @@ pub struct Disturbance {
 }
 
 impl Disturbance {
-    /// The paper's disturbance (SPEC sec. 4, Fig. 3).
+    /// The paper's disturbance (docs/model.md §4, Fig. 3).
     pub fn paper() -> Self {
         let p = |start: f64, wrench: [f64; 6]| Pulse {
             start,

@@ -39,7 +39,7 @@ pub enum AlphaLaw {
 }
 
 /// Gains of the adaptive super-twisting controller. Defaults are the working constants at
-/// Te = 1 ms (SPEC sec. 3).
+/// Te = 1 ms (docs/model.md §3).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct AstcGains {

@@ -218,138 +218,9 @@ impl Robot {
     /// the origin (a file path, or `<parameters>`).
     pub fn from_params(p: &RobotParams, source: &str) -> Result<Robot, DescriptionError> {
         let mut problems = Vec::new();
-        let mut bad = |key: String, message: String| problems.push(Problem { key, message });
-
-        let finite_vec = |v: &[f64]| v.iter().all(|x| x.is_finite());
-        let m = p.world_anchors.len();
-        if m < MIN_CABLES {
-            bad(
-                "cable".into(),
-                format!(
-                    "a 6-DoF platform needs at least {MIN_CABLES} cables, the description has {m}"
-                ),
-            );
-        }
-        if p.platform_anchors.len() != m {
-            bad(
-                "cable".into(),
-                format!(
-                    "{} world anchors but {} platform anchors",
-                    m,
-                    p.platform_anchors.len()
-                ),
-            );
-        }
-        for (kind, list) in [
-            ("world_anchor", &p.world_anchors),
-            ("platform_anchor", &p.platform_anchors),
-        ] {
-            for (i, a) in list.iter().enumerate() {
-                let key = format!("cable[{}].{kind}", i + 1);
-                if a.len() != 3 {
-                    bad(key, format!("needs 3 numbers [x, y, z], got {}", a.len()));
-                } else if !finite_vec(a) {
-                    bad(key, format!("must be finite, got {a:?}"));
-                }
-            }
-            for i in 0..list.len() {
-                for j in (i + 1)..list.len() {
-                    let (a, b) = (&list[i], &list[j]);
-                    if a.len() == 3
-                        && b.len() == 3
-                        && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9)
-                    {
-                        bad(
-                            format!("cable[{}].{kind}", j + 1),
-                            format!("coincides with cable[{}].{kind} at {a:?}", i + 1),
-                        );
-                    }
-                }
-            }
-        }
-        if !(p.mass.is_finite() && p.mass > 0.0) {
-            bad(
-                "platform.mass".into(),
-                format!("must be > 0 kg, got {}", p.mass),
-            );
-        }
-        if p.com.len() != 3 {
-            bad(
-                "platform.com".into(),
-                format!("needs 3 numbers [x, y, z], got {}", p.com.len()),
-            );
-        } else if !finite_vec(&p.com) {
-            bad(
-                "platform.com".into(),
-                format!("must be finite, got {:?}", p.com),
-            );
-        }
-        let mut inertia = Matrix3::zeros();
-        if p.inertia.len() != 6 {
-            bad(
-                "platform.inertia".into(),
-                format!(
-                    "needs 6 numbers [Ixx, Iyy, Izz, Ixy, Ixz, Iyz], got {}",
-                    p.inertia.len()
-                ),
-            );
-        } else if !finite_vec(&p.inertia) {
-            bad(
-                "platform.inertia".into(),
-                format!("must be finite, got {:?}", p.inertia),
-            );
-        } else {
-            let v = &p.inertia;
-            inertia = Matrix3::new(v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2]);
-            let eig = inertia.symmetric_eigenvalues();
-            let min_eig = eig.min();
-            if min_eig <= 0.0 {
-                bad(
-                    "platform.inertia".into(),
-                    format!(
-                        "must be symmetric positive definite; smallest eigenvalue is {min_eig:.6e}"
-                    ),
-                );
-            } else {
-                // Triangle inequality of principal moments (physical realisability).
-                let (a, b, c) = (eig[0], eig[1], eig[2]);
-                let tol = 1e-9 * (a + b + c);
-                if a + b < c - tol || a + c < b - tol || b + c < a - tol {
-                    bad(
-                        "platform.inertia".into(),
-                        format!(
-                            "principal moments {a:.6}, {b:.6}, {c:.6} violate the triangle inequality: no rigid body has this inertia"
-                        ),
-                    );
-                }
-            }
-        }
-        if !(p.gravity.is_finite() && p.gravity >= 0.0) {
-            bad(
-                "gravity".into(),
-                format!("must be finite and >= 0 m/s^2, got {}", p.gravity),
-            );
-        }
-        if !(p.tension_min.is_finite() && p.tension_min >= 0.0) {
-            bad(
-                "tension.min".into(),
-                format!("must be finite and >= 0 N, got {}", p.tension_min),
-            );
-        }
-        if !p.tension_max.is_finite() {
-            bad(
-                "tension.max".into(),
-                format!("must be finite, got {}", p.tension_max),
-            );
-        } else if p.tension_min.is_finite() && p.tension_min >= p.tension_max {
-            bad(
-                "tension.max".into(),
-                format!(
-                    "must be > tension.min ({} N), got {} N",
-                    p.tension_min, p.tension_max
-                ),
-            );
-        }
+        check_cables(p, &mut problems);
+        let inertia = check_platform(p, &mut problems);
+        check_limits(p, &mut problems);
         if !problems.is_empty() {
             return Err(DescriptionError {
                 source: source.to_string(),
@@ -451,7 +322,7 @@ impl Robot {
         Self::from_toml_str(&text, &source)
     }
 
-    /// The paper robot (SPEC sec. 1, Table I) with the given inertial parameters:
+    /// The paper robot (docs/model.md §1, Table I) with the given inertial parameters:
     /// mass `m` and inertia `diag(i, i, i)` about a CoM at the origin of the platform frame.
     pub fn paper(mass: f64, inertia: f64) -> Robot {
         let a = [
@@ -488,6 +359,155 @@ impl Robot {
     }
 }
 
+fn finite_vec(v: &[f64]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+/// The cables: at least [`MIN_CABLES`], as many platform as world anchors, each anchor three
+/// finite numbers, no two anchors of a kind coincident.
+fn check_cables(p: &RobotParams, problems: &mut Vec<Problem>) {
+    let mut bad = |key: String, message: String| problems.push(Problem { key, message });
+    let m = p.world_anchors.len();
+    if m < MIN_CABLES {
+        bad(
+            "cable".into(),
+            format!("a 6-DoF platform needs at least {MIN_CABLES} cables, the description has {m}"),
+        );
+    }
+    if p.platform_anchors.len() != m {
+        bad(
+            "cable".into(),
+            format!(
+                "{} world anchors but {} platform anchors",
+                m,
+                p.platform_anchors.len()
+            ),
+        );
+    }
+    for (kind, list) in [
+        ("world_anchor", &p.world_anchors),
+        ("platform_anchor", &p.platform_anchors),
+    ] {
+        for (i, a) in list.iter().enumerate() {
+            let key = format!("cable[{}].{kind}", i + 1);
+            if a.len() != 3 {
+                bad(key, format!("needs 3 numbers [x, y, z], got {}", a.len()));
+            } else if !finite_vec(a) {
+                bad(key, format!("must be finite, got {a:?}"));
+            }
+        }
+        for i in 0..list.len() {
+            for j in (i + 1)..list.len() {
+                let (a, b) = (&list[i], &list[j]);
+                if a.len() == 3
+                    && b.len() == 3
+                    && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9)
+                {
+                    bad(
+                        format!("cable[{}].{kind}", j + 1),
+                        format!("coincides with cable[{}].{kind} at {a:?}", i + 1),
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// The platform: mass, centre of mass and a realisable inertia; returns the inertia matrix
+/// (zero when it is invalid).
+fn check_platform(p: &RobotParams, problems: &mut Vec<Problem>) -> Matrix3<f64> {
+    let mut bad = |key: String, message: String| problems.push(Problem { key, message });
+    if !(p.mass.is_finite() && p.mass > 0.0) {
+        bad(
+            "platform.mass".into(),
+            format!("must be > 0 kg, got {}", p.mass),
+        );
+    }
+    if p.com.len() != 3 {
+        bad(
+            "platform.com".into(),
+            format!("needs 3 numbers [x, y, z], got {}", p.com.len()),
+        );
+    } else if !finite_vec(&p.com) {
+        bad(
+            "platform.com".into(),
+            format!("must be finite, got {:?}", p.com),
+        );
+    }
+    let mut inertia = Matrix3::zeros();
+    if p.inertia.len() != 6 {
+        bad(
+            "platform.inertia".into(),
+            format!(
+                "needs 6 numbers [Ixx, Iyy, Izz, Ixy, Ixz, Iyz], got {}",
+                p.inertia.len()
+            ),
+        );
+    } else if !finite_vec(&p.inertia) {
+        bad(
+            "platform.inertia".into(),
+            format!("must be finite, got {:?}", p.inertia),
+        );
+    } else {
+        let v = &p.inertia;
+        inertia = Matrix3::new(v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2]);
+        let eig = inertia.symmetric_eigenvalues();
+        let min_eig = eig.min();
+        if min_eig <= 0.0 {
+            bad(
+                "platform.inertia".into(),
+                format!(
+                    "must be symmetric positive definite; smallest eigenvalue is {min_eig:.6e}"
+                ),
+            );
+        } else {
+            // Triangle inequality of principal moments (physical realisability).
+            let (a, b, c) = (eig[0], eig[1], eig[2]);
+            let tol = 1e-9 * (a + b + c);
+            if a + b < c - tol || a + c < b - tol || b + c < a - tol {
+                bad(
+                    "platform.inertia".into(),
+                    format!(
+                        "principal moments {a:.6}, {b:.6}, {c:.6} violate the triangle inequality: no rigid body has this inertia"
+                    ),
+                );
+            }
+        }
+    }
+    inertia
+}
+
+/// Gravity and the tension limits.
+fn check_limits(p: &RobotParams, problems: &mut Vec<Problem>) {
+    let mut bad = |key: String, message: String| problems.push(Problem { key, message });
+    if !(p.gravity.is_finite() && p.gravity >= 0.0) {
+        bad(
+            "gravity".into(),
+            format!("must be finite and >= 0 m/s^2, got {}", p.gravity),
+        );
+    }
+    if !(p.tension_min.is_finite() && p.tension_min >= 0.0) {
+        bad(
+            "tension.min".into(),
+            format!("must be finite and >= 0 N, got {}", p.tension_min),
+        );
+    }
+    if !p.tension_max.is_finite() {
+        bad(
+            "tension.max".into(),
+            format!("must be finite, got {}", p.tension_max),
+        );
+    } else if p.tension_min.is_finite() && p.tension_min >= p.tension_max {
+        bad(
+            "tension.max".into(),
+            format!(
+                "must be > tension.min ({} N), got {} N",
+                p.tension_min, p.tension_max
+            ),
+        );
+    }
+}
+
 /// The keys of `table` that are not in `allowed`, as problems keyed `prefix` + key.
 pub(crate) fn unknown_keys(table: &toml::Table, allowed: &[&str], prefix: &str) -> Vec<Problem> {
     table
@@ -506,7 +526,7 @@ pub(crate) fn unknown_keys(table: &toml::Table, allowed: &[&str], prefix: &str) 
 /// Turn a toml parse error into a [`DescriptionError`] keyed by the dotted key of the value
 /// it points at (`platform.mass`, `cable[3].world_anchor`), or by its line in `text` when
 /// the text is not TOML at all.
-pub(crate) fn toml_error(source: &str, text: &str, e: &toml::de::Error) -> DescriptionError {
+pub fn toml_error(source: &str, text: &str, e: &toml::de::Error) -> DescriptionError {
     let key = match e.span() {
         Some(span) => key_at(text, span.start).unwrap_or_else(|| {
             let line = text[..span.start.min(text.len())].matches('\n').count() + 1;

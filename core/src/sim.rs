@@ -3,7 +3,7 @@
 //!
 //! Per sample k (t_k = k Te): read the reference at t_k and the plant's measurement of
 //! sample k, compute the command, record, advance the controller's states, integrate the
-//! plant over [t_k, t_k + Te]. The FMUs reproduce exactly this sequence (SPEC sec. 5).
+//! plant over [t_k, t_k + Te]. The FMUs reproduce exactly this sequence (docs/model.md §5).
 
 use nalgebra::Vector6;
 use serde::Serialize;

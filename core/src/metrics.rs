@@ -1,4 +1,4 @@
-//! The metrics of a run (SPEC sec. 4): from a recorded [`Trace`], or accumulated sample by
+//! The metrics of a run (docs/model.md §4): from a recorded [`Trace`], or accumulated sample by
 //! sample while the loop runs ([`MetricsAccumulator`], a [`Recorder`]) so that long runs
 //! need not keep their signals. Both give the same numbers, bit for bit.
 
