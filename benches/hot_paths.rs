@@ -6,10 +6,14 @@ use std::time::Instant;
 
 use cdpr::control::{Controller, Law};
 use cdpr::kinematics::CableState;
+use cdpr::nalgebra::Vector6;
 use cdpr::plant::{Noise, Plant};
 use cdpr::scenario::Scenario;
 use cdpr::sim::{simulate, RunOptions};
-use cdpr::tension::TensionSolver;
+use cdpr::tension::{TensionSolver, TensionStatus};
+
+#[path = "../tests/common/mod.rs"]
+mod common;
 
 fn time<F: FnMut()>(name: &str, iters: usize, mut f: F) {
     for _ in 0..iters / 10 {
@@ -23,7 +27,62 @@ fn time<F: FnMut()>(name: &str, iters: usize, mut f: F) {
         }
         best = best.min(t0.elapsed().as_secs_f64() / iters as f64);
     }
-    println!("{name:<44} {:>10.3} µs", best * 1e6);
+    println!("{name:<52} {:>10.3} µs", best * 1e6);
+}
+
+/// The active-set tension solve with bounds active on `robot` around `centre`: a set of
+/// wrenches from tensions with many cables at their bounds, solved in turn (each solve
+/// warm-starts from the previous wrench's active set), the same wrench again (the warm
+/// start is the answer), and Clarabel on the same wrenches.
+fn tension_bench(name: &str, robot: &cdpr::robot::Robot, centre: &Vector6<f64>) {
+    let m = robot.cables();
+    let mut cables = CableState::new(robot);
+    cables.update(robot, centre).unwrap();
+    let mut solver = TensionSolver::new(robot);
+    let mut rng = common::Rng::new(3);
+    let mut t = vec![0.0; m];
+    let mut wrenches = Vec::new();
+    let mut gen = vec![0.0; m];
+    while wrenches.len() < 64 {
+        for x in gen.iter_mut() {
+            let c = rng.uniform(0.0, 1.0);
+            *x = if c < 0.4 {
+                robot.tension_min
+            } else if c < 0.6 {
+                robot.tension_max
+            } else {
+                rng.uniform(robot.tension_min, robot.tension_max)
+            };
+        }
+        let u = cables.wrench(&gen);
+        if solver.solve(&cables.structure, &u, &mut t).status == TensionStatus::Qp {
+            wrenches.push(u);
+        }
+    }
+    let mut k = 0;
+    time(
+        &format!(
+            "tension solve, bounds active, exact, {name} (r = {})",
+            m - 6
+        ),
+        20_000,
+        || {
+            k = (k + 1) % wrenches.len();
+            black_box(solver.solve(&cables.structure, black_box(&wrenches[k]), &mut t, None));
+        },
+    );
+    let u = wrenches[0];
+    time(
+        &format!("  same wrench again (warm start hits), r = {}", m - 6),
+        20_000,
+        || {
+            black_box(solver.solve(&cables.structure, black_box(&u), &mut t));
+        },
+    );
+    time(&format!("  Clarabel, r = {}", m - 6), 200, || {
+        k = (k + 1) % wrenches.len();
+        black_box(solver.solve_clarabel(&cables.structure, black_box(&wrenches[k]), &mut t, None));
+    });
 }
 
 fn main() {
@@ -57,33 +116,85 @@ fn main() {
     });
     let mut solver = TensionSolver::new(&s.plant);
     let mut t = vec![0.0; 8];
-    let u = cdpr::nalgebra::Vector6::new(10.0, -20.0, 392.4, 5.0, -3.0, 1.0);
+    let u = Vector6::new(10.0, -20.0, 392.4, 5.0, -3.0, 1.0);
     time("tension solve, closed form", 100_000, || {
         black_box(solver.solve(&cables.structure, black_box(&u), &mut t));
     });
-    let u_qp = cdpr::nalgebra::Vector6::new(0.0, 0.0, 60000.0, 0.0, 0.0, 0.0);
-    time("tension solve, QP fallback (Clarabel)", 500, || {
-        black_box(solver.solve(&cables.structure, black_box(&u_qp), &mut t));
-    });
-    let tension = [5000.0; 8];
-    let zero = cdpr::nalgebra::Vector6::zeros();
-    time("plant right-hand side", 100_000, || {
-        black_box(
-            plant
-                .derivative(1.0, black_box(&r.pose), &r.rates, &tension, &zero)
-                .unwrap(),
+    let u_qp = Vector6::new(0.0, 0.0, 60000.0, 0.0, 0.0, 0.0);
+    time(
+        "tension solve, bounds active, Clarabel (before)",
+        500,
+        || {
+            black_box(solver.solve_clarabel(&cables.structure, black_box(&u_qp), &mut t, None));
+        },
+    );
+    tension_bench(
+        "paper robot",
+        &s.plant,
+        &Vector6::new(0.0, 0.0, 5.5, 0.0, 0.0, 0.0),
+    );
+    for m in [10, 12] {
+        let robot = common::synthetic_robot(m);
+        tension_bench(
+            &robot.name,
+            &robot,
+            &Vector6::new(0.0, 0.0, 5.0, 0.0, 0.0, 0.0),
         );
-    });
+    }
+    let tension = [5000.0; 8];
+    let zero = Vector6::zeros();
+    time(
+        "plant right-hand side (paper robot, 8 cables)",
+        100_000,
+        || {
+            black_box(
+                plant
+                    .derivative(1.0, black_box(&r.pose), &r.rates, &tension, &zero)
+                    .unwrap(),
+            );
+        },
+    );
+    for m in [6, 8, 12, 24] {
+        let robot = common::synthetic_robot(m);
+        let pose = Vector6::new(0.1, -0.2, 5.0, 0.02, -0.03, 0.05);
+        let rates = Vector6::new(0.1, 0.2, -0.1, 0.05, 0.02, -0.04);
+        let p = Plant::new(&robot, 0.0, pose, rates, Noise::none()).unwrap();
+        let t = vec![2000.0; m];
+        time(
+            &format!("plant step 1 ms = 40 right-hand sides, m = {m}"),
+            5_000,
+            || {
+                let mut q = p.clone();
+                q.step(1e-3, 1e-4, &t, &|_| zero).unwrap();
+                black_box(q);
+            },
+        );
+    }
     time("plant step, Te = 1 ms (10 RK4 substeps)", 2_000, || {
         let mut p = plant.clone();
         p.step(1e-3, 1e-4, &tension, &|_| zero).unwrap();
         black_box(p);
     });
+    let tr = simulate(&s, Law::AstcFf, RunOptions::default(), &mut |_, _| {}).unwrap();
+    let dir = std::env::temp_dir().join(format!("cdpr-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("timeseries.csv");
+    let t0 = Instant::now();
+    cdpr::report::write_timeseries(&tr, &csv).unwrap();
+    let wall = t0.elapsed().as_secs_f64();
+    println!(
+        "{:<52} {:>10.3} µs  ({:.1} MB in {:.1} ms)",
+        "timeseries.csv, per sample",
+        wall * 1e6 / tr.len() as f64,
+        std::fs::metadata(&csv).unwrap().len() as f64 / 1e6,
+        wall * 1e3
+    );
+    let _ = std::fs::remove_dir_all(&dir);
     let t0 = Instant::now();
     let tr = simulate(&s, Law::AstcFf, RunOptions::default(), &mut |_, _| {}).unwrap();
     let wall = t0.elapsed().as_secs_f64();
     println!(
-        "{:<44} {:>10.3} s  ({:.2} µs per sample, recording included)",
+        "{:<52} {:>10.3} s  ({:.2} µs per sample, recording included)",
         "paper scenario, ASTC+FF, 10 s",
         wall,
         wall * 1e6 / tr.len() as f64

@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::kinematics::{
-    euler_rate_map, euler_rate_map_dot, euler_rate_map_inv, rotation, skew, KinematicsError,
+    euler_rate_map, euler_rate_map_dot, euler_rate_map_inv, rotation, skew, KinematicsError, Trig,
 };
 use crate::robot::Robot;
 
@@ -93,17 +93,40 @@ pub fn terms(inertial: &Inertial, rot: &Matrix3<f64>, omega: &Vector3<f64>) -> T
 
 /// Forward dynamics: ẍ = B⁻¹ (u + g − C ẋ) for the total wrench `wrench` (cables plus
 /// external) at orientation `rot` and angular velocity `omega`.
+///
+/// Uses the structure of B = [m I, −m [c×]; m [c×], I_w − m [c×]²] (c = R c_E, I_w = R I Rᵀ):
+/// with f = u + g − C ẋ, the angular acceleration is ω̇ = I_w⁻¹ (f_ω − c × f_p) =
+/// R I⁻¹ Rᵀ (f_ω − c × f_p) and the linear one p̈ = f_p / m + c × ω̇, so the solve is a 3×3
+/// Cholesky of the body inertia, not a 6×6 one; C ẋ is formed without B.
 pub fn forward(
     inertial: &Inertial,
     rot: &Matrix3<f64>,
     omega: &Vector3<f64>,
     wrench: &Vector6<f64>,
 ) -> Result<Vector6<f64>, DynamicsError> {
-    let t = terms(inertial, rot, omega);
-    let chol = t.mass_matrix.cholesky().ok_or(DynamicsError::MassMatrix {
-        mass: inertial.mass,
-    })?;
-    Ok(chol.solve(&(wrench + t.gravity - t.velocity)))
+    let m = inertial.mass;
+    let fail = DynamicsError::MassMatrix { mass: m };
+    if !(m > 0.0 && m.is_finite()) {
+        return Err(fail);
+    }
+    let chol = inertial.inertia.cholesky().ok_or(fail)?;
+    let c = rot * inertial.com;
+    let rt = rot.transpose();
+    // C ẋ = [m ω × (ω × c); ω × (H ω)], H ω = I_w ω + m c × (ω × c).
+    let oc = omega.cross(&c);
+    let lin = m * omega.cross(&oc);
+    let h_omega = rot * (inertial.inertia * (rt * omega)) + m * c.cross(&oc);
+    let ang = omega.cross(&h_omega);
+    let g0 = inertial.gravity;
+    let fp = Vector3::new(wrench[0], wrench[1], wrench[2] - m * g0) - lin;
+    let fw = Vector3::new(
+        wrench[3] - m * c.y * g0,
+        wrench[4] + m * c.x * g0,
+        wrench[5],
+    ) - ang;
+    let aw = rot * chol.solve(&(rt * (fw - c.cross(&fp))));
+    let ap = fp / m + c.cross(&aw);
+    Ok(Vector6::new(ap.x, ap.y, ap.z, aw.x, aw.y, aw.z))
 }
 
 /// Regular-form acceleration ż2 = [p̈; ν̈] at z1 = `pose`, z2 = `rates` = [ṗ; ν̇] under the
@@ -114,14 +137,25 @@ pub fn rates_derivative(
     rates: &Vector6<f64>,
     wrench: &Vector6<f64>,
 ) -> Result<Vector6<f64>, DynamicsError> {
-    let (theta, psi) = (pose[4], pose[5]);
-    let einv = euler_rate_map_inv(theta, psi)?;
-    let e = euler_rate_map(theta, psi);
+    let trig = Trig::of(pose);
+    rates_derivative_at(inertial, &trig, &trig.rotation(), rates, wrench)
+}
+
+/// [`rates_derivative`] with the pose's sines and cosines `trig` and its rotation `rot`
+/// already computed (the plant computes them once per state).
+pub fn rates_derivative_at(
+    inertial: &Inertial,
+    trig: &Trig,
+    rot: &Matrix3<f64>,
+    rates: &Vector6<f64>,
+    wrench: &Vector6<f64>,
+) -> Result<Vector6<f64>, DynamicsError> {
+    let einv = trig.euler_rate_map_inv()?;
+    let e = trig.euler_rate_map();
     let nu_dot = Vector3::new(rates[3], rates[4], rates[5]);
     let omega = e * nu_dot;
-    let rot = rotation(pose[3], theta, psi);
-    let xdd = forward(inertial, &rot, &omega, wrench)?;
-    let edot = euler_rate_map_dot(theta, psi, rates[4], rates[5]);
+    let xdd = forward(inertial, rot, &omega, wrench)?;
+    let edot = trig.euler_rate_map_dot(rates[4], rates[5]);
     let nu_dd = einv * (Vector3::new(xdd[3], xdd[4], xdd[5]) - edot * nu_dot);
     Ok(Vector6::new(
         xdd[0], xdd[1], xdd[2], nu_dd.x, nu_dd.y, nu_dd.z,

@@ -52,27 +52,134 @@ pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
 
 /// Rotation matrix R = Rz(ψ) Ry(θ) Rx(φ) of roll-pitch-yaw angles (eq. 1).
 pub fn rotation(phi: f64, theta: f64, psi: f64) -> Matrix3<f64> {
-    let (sf, cf) = phi.sin_cos();
-    let (st, ct) = theta.sin_cos();
-    let (sp, cp) = psi.sin_cos();
-    Matrix3::new(
-        cp * ct,
-        cp * st * sf - sp * cf,
-        cp * st * cf + sp * sf,
-        sp * ct,
-        sp * st * sf + cp * cf,
-        sp * st * cf - cp * sf,
-        -st,
-        ct * sf,
-        ct * cf,
-    )
+    Trig::new(phi, theta, psi).rotation()
 }
 
 /// E(ν) with ω = E(ν) ν̇ (eq. 12). Defined everywhere; singular at θ = ±π/2.
 pub fn euler_rate_map(theta: f64, psi: f64) -> Matrix3<f64> {
-    let (st, ct) = theta.sin_cos();
-    let (sp, cp) = psi.sin_cos();
-    Matrix3::new(ct * cp, -sp, 0.0, ct * sp, cp, 0.0, -st, 0.0, 1.0)
+    Trig::pitch_yaw(theta, psi).euler_rate_map()
+}
+
+/// The sines and cosines of a pose's roll-pitch-yaw angles, computed once per state and
+/// shared by R(ν), E(ν), E(ν)⁻¹ and Ė (the functions of the angles give the same numbers).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Trig {
+    /// Pitch θ [rad] (for the gimbal-lock check and its message).
+    pub theta: f64,
+    /// sin φ.
+    pub sf: f64,
+    /// cos φ.
+    pub cf: f64,
+    /// sin θ.
+    pub st: f64,
+    /// cos θ.
+    pub ct: f64,
+    /// sin ψ.
+    pub sp: f64,
+    /// cos ψ.
+    pub cp: f64,
+}
+
+impl Trig {
+    /// Of the angles φ, θ, ψ.
+    pub fn new(phi: f64, theta: f64, psi: f64) -> Self {
+        let (sf, cf) = phi.sin_cos();
+        let (st, ct) = theta.sin_cos();
+        let (sp, cp) = psi.sin_cos();
+        Self {
+            theta,
+            sf,
+            cf,
+            st,
+            ct,
+            sp,
+            cp,
+        }
+    }
+
+    /// Of θ and ψ only (φ = 0), for the maps that do not depend on φ.
+    fn pitch_yaw(theta: f64, psi: f64) -> Self {
+        let (st, ct) = theta.sin_cos();
+        let (sp, cp) = psi.sin_cos();
+        Self {
+            theta,
+            sf: 0.0,
+            cf: 1.0,
+            st,
+            ct,
+            sp,
+            cp,
+        }
+    }
+
+    /// Of the angles of `pose` = [x, y, z, φ, θ, ψ].
+    pub fn of(pose: &Vector6<f64>) -> Self {
+        Self::new(pose[3], pose[4], pose[5])
+    }
+
+    /// R(ν) (eq. 1).
+    pub fn rotation(&self) -> Matrix3<f64> {
+        let Self {
+            sf,
+            cf,
+            st,
+            ct,
+            sp,
+            cp,
+            ..
+        } = *self;
+        Matrix3::new(
+            cp * ct,
+            cp * st * sf - sp * cf,
+            cp * st * cf + sp * sf,
+            sp * ct,
+            sp * st * sf + cp * cf,
+            sp * st * cf - cp * sf,
+            -st,
+            ct * sf,
+            ct * cf,
+        )
+    }
+
+    /// E(ν) (eq. 12).
+    pub fn euler_rate_map(&self) -> Matrix3<f64> {
+        let Self { st, ct, sp, cp, .. } = *self;
+        Matrix3::new(ct * cp, -sp, 0.0, ct * sp, cp, 0.0, -st, 0.0, 1.0)
+    }
+
+    /// E(ν)⁻¹ in closed form; errors near θ = ±π/2 (as [`euler_rate_map_inv`]).
+    pub fn euler_rate_map_inv(&self) -> Result<Matrix3<f64>, KinematicsError> {
+        check_pitch(self.theta)?;
+        let Self { st, ct, sp, cp, .. } = *self;
+        let k = 1.0 / ct;
+        Ok(Matrix3::new(
+            cp * k,
+            sp * k,
+            0.0,
+            -sp,
+            cp,
+            0.0,
+            st * cp * k,
+            st * sp * k,
+            1.0,
+        ))
+    }
+
+    /// Ė(ν, ν̇) for the rates θ̇, ψ̇ (as [`euler_rate_map_dot`]).
+    pub fn euler_rate_map_dot(&self, theta_dot: f64, psi_dot: f64) -> Matrix3<f64> {
+        let Self { st, ct, sp, cp, .. } = *self;
+        Matrix3::new(
+            -st * cp * theta_dot - ct * sp * psi_dot,
+            -cp * psi_dot,
+            0.0,
+            -st * sp * theta_dot + ct * cp * psi_dot,
+            -sp * psi_dot,
+            0.0,
+            -ct * theta_dot,
+            0.0,
+            0.0,
+        )
+    }
 }
 
 /// Check that θ is outside the gimbal-lock band.
@@ -91,38 +198,12 @@ pub fn check_pitch(theta: f64) -> Result<(), KinematicsError> {
 
 /// E(ν)⁻¹ in closed form, with ν̇ = E⁻¹ ω. Errors near θ = ±π/2.
 pub fn euler_rate_map_inv(theta: f64, psi: f64) -> Result<Matrix3<f64>, KinematicsError> {
-    check_pitch(theta)?;
-    let (st, ct) = theta.sin_cos();
-    let (sp, cp) = psi.sin_cos();
-    let k = 1.0 / ct;
-    Ok(Matrix3::new(
-        cp * k,
-        sp * k,
-        0.0,
-        -sp,
-        cp,
-        0.0,
-        st * cp * k,
-        st * sp * k,
-        1.0,
-    ))
+    Trig::pitch_yaw(theta, psi).euler_rate_map_inv()
 }
 
 /// Ė(ν, ν̇), the time derivative of E along the motion.
 pub fn euler_rate_map_dot(theta: f64, psi: f64, theta_dot: f64, psi_dot: f64) -> Matrix3<f64> {
-    let (st, ct) = theta.sin_cos();
-    let (sp, cp) = psi.sin_cos();
-    Matrix3::new(
-        -st * cp * theta_dot - ct * sp * psi_dot,
-        -cp * psi_dot,
-        0.0,
-        -st * sp * theta_dot + ct * cp * psi_dot,
-        -sp * psi_dot,
-        0.0,
-        -ct * theta_dot,
-        0.0,
-        0.0,
-    )
+    Trig::pitch_yaw(theta, psi).euler_rate_map_dot(theta_dot, psi_dot)
 }
 
 /// Wrap an angle to (−π, π].
@@ -232,6 +313,53 @@ impl CableState {
         }
         u
     }
+}
+
+/// The cable wrench u = W t = Σ t_i [n_i; (R b_i) × n_i] of the tensions `t` at position
+/// `pose[0..3]` and orientation `rot`, without forming W (the plant's right-hand side).
+/// Errors as [`CableState::update`] on a degenerate cable; the pose must be finite.
+pub fn cable_wrench(
+    robot: &Robot,
+    pose: &Vector6<f64>,
+    rot: &Matrix3<f64>,
+    t: &[f64],
+) -> Result<Vector6<f64>, KinematicsError> {
+    let p = Vector3::new(pose[0], pose[1], pose[2]);
+    let mut f = Vector3::zeros();
+    let mut moment = Vector3::zeros();
+    for (i, (a, b)) in robot
+        .world_anchors
+        .iter()
+        .zip(&robot.platform_anchors)
+        .enumerate()
+    {
+        let rb = rot * b;
+        let l = a - p - rb;
+        let rho = l.norm();
+        if rho < MIN_CABLE_LENGTH {
+            return Err(KinematicsError::DegenerateCable {
+                cable: i + 1,
+                length: rho,
+            });
+        }
+        let fi = l * (t[i] / rho);
+        f += fi;
+        moment += rb.cross(&fi);
+    }
+    Ok(Vector6::new(f.x, f.y, f.z, moment.x, moment.y, moment.z))
+}
+
+/// The first non-finite component of `pose` as an error.
+pub fn check_finite_pose(pose: &Vector6<f64>) -> Result<(), KinematicsError> {
+    for (i, v) in pose.iter().enumerate() {
+        if !v.is_finite() {
+            return Err(KinematicsError::NonFinite {
+                what: POSE_NAMES[i],
+                value: *v,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// Names of the pose components, for messages.

@@ -14,7 +14,7 @@ use cdpr::metrics::Metrics;
 use cdpr::report;
 use cdpr::robot::Robot;
 use cdpr::scenario::{DisturbanceSampling, Scenario};
-use cdpr::sim::{check_workspace, simulate, RunOptions, Trace};
+use cdpr::sim::{check_workspace, simulate, simulate_into, Decimated, RunOptions, Trace};
 use cdpr::study::Study;
 
 #[derive(Parser)]
@@ -79,6 +79,10 @@ enum Command {
         /// Run even if the reference leaves the wrench-feasible workspace.
         #[arg(long)]
         allow_infeasible: bool,
+        /// Write timeseries.csv every this many seconds (a multiple of the sampling period;
+        /// default every sample). The metrics always use every sample.
+        #[arg(long)]
+        record_period: Option<f64>,
     },
     /// Reproduce the paper study: every law of the scenario; writes summary.json,
     /// summary.md, per-law timeseries and metrics, and the figures (PNG).
@@ -191,6 +195,7 @@ fn execute(cmd: Command) -> Result<(), String> {
             out,
             disturbance_sampling,
             allow_infeasible,
+            record_period,
         } => {
             let s = Scenario::load(&scenario).map_err(|e| e.to_string())?;
             let law: Law = law.into();
@@ -201,8 +206,16 @@ fn execute(cmd: Command) -> Result<(), String> {
                 }),
                 allow_infeasible,
             };
-            let (trace, wall) = run(&s, law, options)?;
-            let m = Metrics::of(&trace);
+            let mut rec = Decimated::new(&s, law, record_period)?;
+            let mut p = Progress::new(law.id());
+            let t0 = Instant::now();
+            let r = simulate_into(&s, law, options, &mut rec, &mut |k, n| p.update(k, n));
+            p.finish();
+            r.map_err(|e| format!("{}: {law}: {e}", s.name))?;
+            let wall = t0.elapsed().as_secs_f64();
+            let m = rec.metrics.finish();
+            let samples = rec.samples();
+            let trace = rec.trace;
             mkdir(&out)?;
             report::write_timeseries(&trace, &out.join("timeseries.csv"))
                 .map_err(|e| e.to_string())?;
@@ -210,7 +223,7 @@ fn execute(cmd: Command) -> Result<(), String> {
                 &report::RunReport {
                     scenario: &s.name,
                     law: law.id(),
-                    samples: trace.len(),
+                    samples,
                     sample_period: s.sample_period,
                     metrics: m,
                 },
@@ -221,10 +234,10 @@ fn execute(cmd: Command) -> Result<(), String> {
             table.insert(law, m);
             println!("{}", report::metrics_table(&table));
             println!(
-                "{} samples simulated in {wall:.3} s ({:.2} µs per control step incl. plant); wrote {}/timeseries.csv and metrics.json",
-                trace.len(),
-                wall * 1e6 / trace.len() as f64,
-                out.display()
+                "{samples} samples simulated in {wall:.3} s ({:.2} µs per control step incl. plant); wrote {}/timeseries.csv ({} samples) and metrics.json",
+                wall * 1e6 / samples as f64,
+                out.display(),
+                trace.len()
             );
             Ok(())
         }

@@ -12,8 +12,8 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
 
 use crate::control::Measurement;
-use crate::dynamics::{rates_derivative, DynamicsError, Inertial};
-use crate::kinematics::{twist_from_rates, CableState};
+use crate::dynamics::{rates_derivative_at, DynamicsError, Inertial};
+use crate::kinematics::{cable_wrench, check_finite_pose, twist_from_rates, CableState, Trig};
 use crate::robot::Robot;
 
 /// Seeded Gaussian measurement noise: each sample draws 12 standard normals, in the order
@@ -216,12 +216,33 @@ impl Plant {
         tension: &[f64],
         external: &Vector6<f64>,
     ) -> Result<Vector6<f64>, PlantError> {
-        let err = |e: DynamicsError| PlantError::Dynamics { time, source: e };
         self.cables
             .update(&self.robot, pose)
-            .map_err(|e| err(e.into()))?;
-        let u = self.cables.wrench(tension) + external;
-        rates_derivative(&self.inertial, pose, rates, &u).map_err(err)
+            .map_err(|e| PlantError::Dynamics {
+                time,
+                source: e.into(),
+            })?;
+        self.rhs(time, pose, rates, tension, external)
+    }
+
+    /// The right-hand side f(z, t_cables, ζ) of [`Plant::derivative`] without touching the
+    /// cable scratch: the angles' sines and cosines once, the cable wrench without forming
+    /// W, the mass-matrix solve by its structure ([`crate::dynamics::forward`]).
+    fn rhs(
+        &self,
+        time: f64,
+        pose: &Vector6<f64>,
+        rates: &Vector6<f64>,
+        tension: &[f64],
+        external: &Vector6<f64>,
+    ) -> Result<Vector6<f64>, PlantError> {
+        let err = |e: DynamicsError| PlantError::Dynamics { time, source: e };
+        check_finite_pose(pose).map_err(|e| err(e.into()))?;
+        let trig = Trig::of(pose);
+        let rot = trig.rotation();
+        let u =
+            cable_wrench(&self.robot, pose, &rot, tension).map_err(|e| err(e.into()))? + external;
+        rates_derivative_at(&self.inertial, &trig, &rot, rates, &u).map_err(err)
     }
 
     /// Advance by `h` with RK4 substeps of at most `max_step`, tensions held, the external
@@ -276,14 +297,14 @@ impl Plant {
         let (mut p, mut v) = (self.pose, self.rates);
         for k in 0..n {
             let t = t0 + k as f64 * dt;
-            let a1 = self.derivative(t, &p, &v, tension, &external(t))?;
+            let a1 = self.rhs(t, &p, &v, tension, &external(t))?;
             let (p2, v2) = (p + v * (0.5 * dt), v + a1 * (0.5 * dt));
             let zm = external(t + 0.5 * dt);
-            let a2 = self.derivative(t + 0.5 * dt, &p2, &v2, tension, &zm)?;
+            let a2 = self.rhs(t + 0.5 * dt, &p2, &v2, tension, &zm)?;
             let (p3, v3) = (p + v2 * (0.5 * dt), v + a2 * (0.5 * dt));
-            let a3 = self.derivative(t + 0.5 * dt, &p3, &v3, tension, &zm)?;
+            let a3 = self.rhs(t + 0.5 * dt, &p3, &v3, tension, &zm)?;
             let (p4, v4) = (p + v3 * dt, v + a3 * dt);
-            let a4 = self.derivative(t + dt, &p4, &v4, tension, &external(t + dt))?;
+            let a4 = self.rhs(t + dt, &p4, &v4, tension, &external(t + dt))?;
             p += (v + (v2 + v3) * 2.0 + v4) * (dt / 6.0);
             v += (a1 + (a2 + a3) * 2.0 + a4) * (dt / 6.0);
         }

@@ -246,6 +246,68 @@ impl Recorder for Trace {
     }
 }
 
+/// Records the signals of every `every`-th sample (k = 0, every, 2 every, …) into a
+/// [`Trace`] and the metrics of every sample: memory bounded by what is recorded, metrics
+/// as of a full trace ([`crate::metrics::Metrics::of`]), bit for bit.
+#[derive(Debug, Clone)]
+pub struct Decimated {
+    /// The recorded samples.
+    pub trace: Trace,
+    /// The metrics of every sample.
+    pub metrics: crate::metrics::MetricsAccumulator,
+    every: usize,
+    k: usize,
+}
+
+impl Decimated {
+    /// For a run of `s` with `law`, recording every `record_period` seconds (a whole
+    /// multiple of the sampling period, within 1e-9 relative); `None`: every sample.
+    pub fn new(s: &Scenario, law: Law, record_period: Option<f64>) -> Result<Self, String> {
+        let te = s.sample_period;
+        let every = match record_period {
+            None => 1,
+            Some(p) => {
+                let q = (p / te).round();
+                if !(p.is_finite() && p > 0.0 && q >= 1.0 && (q * te - p).abs() <= 1e-9 * p) {
+                    return Err(format!(
+                        "record period {p} s is not a whole multiple of the sampling period {te} s"
+                    ));
+                }
+                q as usize
+            }
+        };
+        let mut trace = Trace::with_capacity(s.samples() / every + 1, s.plant.cables());
+        trace.law = Some(law);
+        trace.sample_period = te * every as f64;
+        Ok(Self {
+            trace,
+            metrics: crate::metrics::MetricsAccumulator::new(s.plant.cables()),
+            every,
+            k: 0,
+        })
+    }
+
+    /// Samples between recorded ones (1: every sample).
+    pub fn every(&self) -> usize {
+        self.every
+    }
+
+    /// Samples seen (recorded or not).
+    pub fn samples(&self) -> usize {
+        self.k
+    }
+}
+
+impl Recorder for Decimated {
+    fn record(&mut self, x: &Sample<'_>) {
+        self.metrics.record(x);
+        if self.k % self.every == 0 {
+            self.trace.record(x);
+        }
+        self.k += 1;
+    }
+}
+
 /// Options of a run.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct RunOptions {

@@ -6,11 +6,14 @@
 //!
 //! Fast path: the closed form t = t_m + Wᵀ (W Wᵀ)⁻¹ (u − W t_m), the exact minimiser of the
 //! equality-constrained problem; when it lies within the bounds it is also the QP's answer,
-//! and it costs one 6×6 Cholesky and no allocation. Otherwise the QP is solved with
-//! Clarabel. If no tensions within the bounds give u (the wrench is infeasible), the solver
-//! returns the nearest feasible tensions (least squares on the wrench error within the
-//! bounds, with a tiny regularisation towards t_m) and says so in the status. The result
-//! is never NaN and never outside the bounds.
+//! and it costs one 6×6 Cholesky and no allocation. Otherwise the QP is solved exactly by
+//! a dual active-set method (Goldfarb–Idnani, see [`TensionSolver::solve`]), warm-started
+//! from the previous solve's active set, also without allocation; Clarabel stays as the
+//! fallback should that method fail numerically, and as the oracle of the tests
+//! ([`TensionSolver::solve_clarabel`]). If no tensions within the bounds give u (the wrench
+//! is infeasible), the solver returns the nearest feasible tensions (least squares on the
+//! wrench error within the bounds, with a tiny regularisation towards t_m, from Clarabel)
+//! and says so in the status. The result is never NaN and never outside the bounds.
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
@@ -62,12 +65,42 @@ pub struct TensionOutcome {
 /// Relative regularisation of the nearest-feasible problem (towards t_m, scaled units).
 const NEAREST_REGULARISATION: f64 = 1e-9;
 
-/// The tension solver of one robot: limits, and scratch for the closed form.
+/// Bound violation the active-set method tolerates, in scaled units (bounds at ±1):
+/// 1e-12 of the half range (t_max − t_min)/2.
+const BOUND_TOL: f64 = 1e-12;
+
+/// Smallest 1 − w_iᵀ (W_F W_Fᵀ)⁻¹ w_i (the part of a bound's normal outside the span of the
+/// active constraints, scale-free in [0, 1]) for which the bound is added as independent.
+const INDEPENDENCE_TOL: f64 = 1e-9;
+
+/// Outcome of the active-set method.
+enum ActiveSet {
+    /// Solved exactly; the scaled tensions are in `x`.
+    Solved,
+    /// No tensions within the bounds give the wrench.
+    Infeasible,
+    /// Numerical trouble (singular reduced system, iteration limit): use Clarabel.
+    Failed,
+}
+
+/// The tension solver of one robot: limits, the warm start of the active-set method and
+/// scratch, allocated once.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TensionSolver {
     t_min: f64,
     t_max: f64,
     scratch: Vec<f64>,
+    /// Active set of the last active-set solve, per cable: 0 free, −1 at t_min, +1 at t_max.
+    side: Vec<i8>,
+    /// Scaled tensions x = (t − t_m)/s of the active-set method.
+    x: Vec<f64>,
+    /// Multipliers of the active bounds.
+    mu: Vec<f64>,
+    /// Dual step direction of the active bounds.
+    dir: Vec<f64>,
+    /// Clarabel's tolerances in [`TensionSolver::solve_clarabel`] (None: defaults).
+    #[serde(skip)]
+    tolerance: Option<f64>,
 }
 
 impl TensionSolver {
@@ -82,6 +115,11 @@ impl TensionSolver {
             t_min,
             t_max,
             scratch: vec![0.0; m],
+            side: vec![0; m],
+            x: vec![0.0; m],
+            mu: vec![0.0; m],
+            dir: vec![0.0; m],
+            tolerance: None,
         }
     }
 
@@ -95,11 +133,49 @@ impl TensionSolver {
     }
 
     /// Tensions `out` (length m) for wrench `u` under structure matrix `w` (6 × m).
+    ///
+    /// When the closed form leaves the bounds, the QP is solved in scaled variables
+    /// x = (t − t_m)/s (s = (t_max − t_min)/2, bounds ±1) by the dual active-set method of
+    /// Goldfarb and Idnani with the six equalities W x = r always active: it starts from the
+    /// closed form (the unconstrained optimum) or from the previous solve's active set when
+    /// that set is still dual feasible, adds the most violated bound, drops bounds whose
+    /// multiplier would turn negative, and stops when no bound is violated (optimal) or a
+    /// violated bound can be reached neither by a primal nor a dual step (infeasible). With
+    /// the bounds A active, the free tensions are x_F = W_Fᵀ (W_F W_Fᵀ)⁻¹ (r − W_A x_A), so
+    /// every step costs one 6×6 Cholesky whatever the redundancy m − 6, and the answer is
+    /// recomputed from the final active set in this closed form (exact to rounding).
     pub fn solve(
         &mut self,
         w: &Matrix6xX<f64>,
         u: &Vector6<f64>,
         out: &mut [f64],
+    ) -> TensionOutcome {
+        self.solve_with(w, u, out, true)
+    }
+
+    /// The same problem with Clarabel whenever the closed form leaves the bounds (the
+    /// previous implementation, the fallback of [`TensionSolver::solve`]; the oracle of the
+    /// active-set method in tests and benches). `tolerance`: Clarabel's gap and feasibility
+    /// tolerances (None: its defaults, 1e-8, as the fallback uses).
+    pub fn solve_clarabel(
+        &mut self,
+        w: &Matrix6xX<f64>,
+        u: &Vector6<f64>,
+        out: &mut [f64],
+        tolerance: Option<f64>,
+    ) -> TensionOutcome {
+        self.tolerance = tolerance;
+        let o = self.solve_with(w, u, out, false);
+        self.tolerance = None;
+        o
+    }
+
+    fn solve_with(
+        &mut self,
+        w: &Matrix6xX<f64>,
+        u: &Vector6<f64>,
+        out: &mut [f64],
+        active_set: bool,
     ) -> TensionOutcome {
         let m = w.ncols();
         debug_assert_eq!(out.len(), m);
@@ -123,7 +199,33 @@ impl TensionSolver {
             out.iter_mut().for_each(|t| *t = tm);
         }
         self.scratch.copy_from_slice(out);
-        let status = match self.qp(w, u, out, false) {
+        let exact = if closed && active_set {
+            self.active_set(w, u)
+        } else {
+            ActiveSet::Failed
+        };
+        let exact = match exact {
+            ActiveSet::Solved => {
+                let s = 0.5 * (self.t_max - self.t_min);
+                for (o, x) in out.iter_mut().zip(&self.x) {
+                    *o = (tm + s * x).clamp(self.t_min, self.t_max);
+                }
+                return TensionOutcome {
+                    status: TensionStatus::Qp,
+                    wrench_error: residual(w, out, u),
+                };
+            }
+            ActiveSet::Infeasible => Some(false),
+            ActiveSet::Failed => {
+                self.side.iter_mut().for_each(|v| *v = 0);
+                None
+            }
+        };
+        let feasible = match exact {
+            Some(f) => Some(f),
+            None => self.qp(w, u, out, false),
+        };
+        let status = match feasible {
             Some(true) => TensionStatus::Qp,
             Some(false) => match self.qp(w, u, out, true) {
                 Some(_) => TensionStatus::Infeasible,
@@ -167,6 +269,178 @@ impl TensionSolver {
         out.iter().all(|t| t.is_finite())
     }
 
+    /// The dual active-set method (see [`TensionSolver::solve`]) for wrench `u`; on
+    /// `Solved` the scaled tensions are in `self.x` and the active set in `self.side`.
+    fn active_set(&mut self, w: &Matrix6xX<f64>, u: &Vector6<f64>) -> ActiveSet {
+        let m = w.ncols();
+        let tm = 0.5 * (self.t_min + self.t_max);
+        let s = 0.5 * (self.t_max - self.t_min);
+        let mut r = *u;
+        for i in 0..m {
+            r -= w.fixed_view::<6, 1>(0, i) * tm;
+        }
+        r /= s;
+        // Start: the previous active set if it is still dual feasible, else the closed form.
+        let warm = self.side.iter().any(|&v| v != 0) && self.start(w, &r, true) == Some(true);
+        if !warm && self.start(w, &r, false).is_none() {
+            return ActiveSet::Failed;
+        }
+        let mut iterations = 0;
+        loop {
+            // The most violated bound among the free tensions.
+            let mut p = None;
+            let mut worst = BOUND_TOL;
+            for i in 0..m {
+                if self.side[i] == 0 {
+                    let v = self.x[i].abs() - 1.0;
+                    if v > worst {
+                        worst = v;
+                        p = Some(i);
+                    }
+                }
+            }
+            let Some(p) = p else {
+                break;
+            };
+            // Constraint σ x_p ≥ −1: σ = +1 for the lower bound, −1 for the upper one.
+            let sigma = if self.x[p] < 0.0 { 1.0 } else { -1.0 };
+            let wp = w.fixed_view::<6, 1>(0, p).into_owned();
+            let mut u_p = 0.0;
+            loop {
+                iterations += 1;
+                if iterations > 4 * m + 20 {
+                    return ActiveSet::Failed;
+                }
+                let Some(chol) = self.free_gram(w).cholesky() else {
+                    return ActiveSet::Failed;
+                };
+                // Primal direction z_F = σ (e_p − W_Fᵀ y), y = G_F⁻¹ w_p; dual direction of
+                // the active bounds r_j = −σ_j σ w_jᵀ y (σ_j = −side_j).
+                let y = chol.solve(&wp);
+                let zn = 1.0 - wp.dot(&y);
+                let mut t1 = f64::INFINITY;
+                let mut drop = None;
+                for j in 0..m {
+                    if self.side[j] != 0 {
+                        let sj = -f64::from(self.side[j]);
+                        let rj = -sj * sigma * w.fixed_view::<6, 1>(0, j).dot(&y);
+                        self.dir[j] = rj;
+                        if rj > 0.0 && self.mu[j] / rj < t1 {
+                            t1 = self.mu[j] / rj;
+                            drop = Some(j);
+                        }
+                    }
+                }
+                let slack = sigma * self.x[p] + 1.0;
+                let t2 = if zn > INDEPENDENCE_TOL {
+                    (-slack / zn).max(0.0)
+                } else {
+                    f64::INFINITY
+                };
+                let t = t1.min(t2);
+                if !t.is_finite() {
+                    return ActiveSet::Infeasible;
+                }
+                if t2.is_finite() {
+                    for j in 0..m {
+                        if self.side[j] == 0 {
+                            let zj =
+                                f64::from(u8::from(j == p)) - w.fixed_view::<6, 1>(0, j).dot(&y);
+                            self.x[j] += t * sigma * zj;
+                        }
+                    }
+                }
+                for j in 0..m {
+                    if self.side[j] != 0 {
+                        self.mu[j] -= t * self.dir[j];
+                    }
+                }
+                u_p += t;
+                if t2 <= t1 {
+                    // Full step: the bound becomes active.
+                    self.side[p] = if sigma > 0.0 { -1 } else { 1 };
+                    self.mu[p] = u_p;
+                    self.x[p] = -sigma;
+                    break;
+                }
+                // Partial step: drop the bound whose multiplier reached zero.
+                let Some(k) = drop else {
+                    return ActiveSet::Failed;
+                };
+                self.side[k] = 0;
+                self.mu[k] = 0.0;
+            }
+        }
+        // The exact answer of the final active set.
+        if self.start(w, &r, true).is_none() {
+            return ActiveSet::Failed;
+        }
+        // Within the bounds and producing the wrench (an ill-conditioned W_F would not).
+        let mut e = -r;
+        for (j, x) in self.x.iter_mut().enumerate() {
+            if x.abs() > 1.0 + 1e3 * BOUND_TOL {
+                return ActiveSet::Failed;
+            }
+            *x = x.clamp(-1.0, 1.0);
+            e += w.fixed_view::<6, 1>(0, j) * *x;
+        }
+        if e.norm() > 1e-10 * r.norm().max(1.0) {
+            return ActiveSet::Failed;
+        }
+        ActiveSet::Solved
+    }
+
+    /// G_F = W_F W_Fᵀ over the free tensions.
+    fn free_gram(&self, w: &Matrix6xX<f64>) -> Matrix6<f64> {
+        let mut g = Matrix6::zeros();
+        for (j, &side) in self.side.iter().enumerate() {
+            if side == 0 {
+                let c = w.fixed_view::<6, 1>(0, j);
+                g += c * c.transpose();
+            }
+        }
+        g
+    }
+
+    /// The minimiser with the bounds `self.side` active (all free when `keep` is false):
+    /// x_F = W_Fᵀ y, y = G_F⁻¹ (r − W_A x_A), and the bounds' multipliers
+    /// μ_j = −1 − σ_j w_jᵀ y. Some(whether every multiplier is ≥ 0, i.e. a dual-feasible
+    /// start); None (active set cleared) when G_F is singular or the result not finite.
+    fn start(&mut self, w: &Matrix6xX<f64>, r: &Vector6<f64>, keep: bool) -> Option<bool> {
+        if !keep {
+            self.side.iter_mut().for_each(|v| *v = 0);
+        }
+        let mut rhs = *r;
+        for (j, &side) in self.side.iter().enumerate() {
+            if side != 0 {
+                rhs -= w.fixed_view::<6, 1>(0, j) * f64::from(side);
+            }
+        }
+        let Some(chol) = self.free_gram(w).cholesky() else {
+            self.side.iter_mut().for_each(|v| *v = 0);
+            return None;
+        };
+        let y = chol.solve(&rhs);
+        let mut dual_feasible = true;
+        for j in 0..self.side.len() {
+            let wy = w.fixed_view::<6, 1>(0, j).dot(&y);
+            if self.side[j] == 0 {
+                self.x[j] = wy;
+                self.mu[j] = 0.0;
+            } else {
+                let side = f64::from(self.side[j]);
+                self.x[j] = side;
+                self.mu[j] = -1.0 + side * wy;
+                dual_feasible &= self.mu[j] >= 0.0;
+            }
+        }
+        if !self.x.iter().all(|x| x.is_finite()) {
+            self.side.iter_mut().for_each(|v| *v = 0);
+            return None;
+        }
+        Some(dual_feasible)
+    }
+
     /// Solve with Clarabel in scaled variables x = (t − t_m)/s, s = (t_max − t_min)/2, so
     /// |x| <= 1. `nearest = false`: the exact QP; returns Some(true) if solved, Some(false) if
     /// infeasible. `nearest = true`: min ½|W t − u|²/s² + ½ε|x|²; Some(true) if solved.
@@ -187,11 +461,18 @@ impl TensionSolver {
             r -= w.fixed_view::<6, 1>(0, i) * tm;
         }
         r /= s;
-        let settings = DefaultSettingsBuilder::default()
-            .verbose(false)
-            .max_iter(200)
-            .build()
-            .ok()?;
+        let mut settings = DefaultSettingsBuilder::default();
+        settings.verbose(false).max_iter(200);
+        if let Some(tol) = self.tolerance {
+            settings
+                .tol_gap_abs(tol)
+                .tol_gap_rel(tol)
+                .tol_feas(tol)
+                .tol_infeas_abs(tol)
+                .tol_infeas_rel(tol)
+                .tol_ktratio(tol);
+        }
+        let settings = settings.build().ok()?;
         // Box constraints: [I; −I] x + s = [1; 1].
         let mut rows = Vec::new();
         let mut cols = Vec::new();

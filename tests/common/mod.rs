@@ -27,3 +27,39 @@ impl Rng {
         Vector6::from_fn(|_, _| self.uniform(-s, s))
     }
 }
+
+/// A synthetic robot with `m` cables (m ≥ 6) around a 14 m × 10 m frame: world anchors on
+/// a circle of radius 7 m, alternately at z = 10 m and z = 0 m, platform anchors on a 0.5 m
+/// circle, crossed in height; 40 kg, tensions 10 N to 10 kN like the paper robot. Its
+/// workspace centre is (0, 0, 5).
+pub fn synthetic_robot(m: usize) -> cdpr::robot::Robot {
+    use nalgebra::{Matrix3, Vector3};
+    let mut world = Vec::with_capacity(m);
+    let mut platform = Vec::with_capacity(m);
+    for i in 0..m {
+        let a = std::f64::consts::TAU * i as f64 / m as f64;
+        let up = i % 2 == 0;
+        world.push(Vector3::new(
+            7.0 * a.cos(),
+            5.0 * a.sin(),
+            if up { 10.0 } else { 0.0 },
+        ));
+        let b = a + 0.4;
+        platform.push(Vector3::new(
+            0.5 * b.cos(),
+            0.5 * b.sin(),
+            if up { -0.3 } else { 0.3 },
+        ));
+    }
+    cdpr::robot::Robot {
+        name: format!("synthetic-{m}"),
+        world_anchors: world,
+        platform_anchors: platform,
+        mass: 40.0,
+        com: Vector3::new(0.01, -0.02, 0.03),
+        inertia: Matrix3::new(4.0, 0.1, 0.0, 0.1, 5.0, 0.2, 0.0, 0.2, 6.0),
+        gravity: 9.81,
+        tension_min: 10.0,
+        tension_max: 10_000.0,
+    }
+}

@@ -1,0 +1,222 @@
+//! The exact active-set tension solver against Clarabel (the previous QP path, kept as the
+//! oracle): on 100 000 random feasible wrenches with bounds active, over the robots in
+//! robots/ and synthetic robots with 8, 10 and 12 cables, the tensions agree to 1e-6
+//! relative, and on wrenches of either kind the two report infeasibility alike.
+
+use cdpr::kinematics::CableState;
+use cdpr::robot::Robot;
+use cdpr::tension::{TensionSolver, TensionStatus};
+use nalgebra::Vector6;
+
+mod common;
+use common::{synthetic_robot, Rng};
+
+/// Clarabel's tolerances as the oracle: tighter than its defaults (1e-8), which leave
+/// errors of order 1e-5 relative in ill-conditioned cases.
+const ORACLE_TOL: f64 = 1e-11;
+
+/// The robots under test and the centre of their workspace.
+fn robots() -> Vec<(Robot, Vector6<f64>)> {
+    let mut v = Vec::new();
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    for f in files {
+        let r = Robot::load(&f).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+        if r.cables() > 6 {
+            v.push((r, Vector6::new(0.0, 0.0, 5.5, 0.0, 0.0, 0.0)));
+        }
+    }
+    assert!(!v.is_empty(), "no redundant robot in robots/");
+    for m in [8, 10, 12] {
+        v.push((
+            synthetic_robot(m),
+            Vector6::new(0.0, 0.0, 5.0, 0.0, 0.0, 0.0),
+        ));
+    }
+    v
+}
+
+/// A random pose around `centre`: ±1 m, ±0.1 rad.
+fn pose(rng: &mut Rng, centre: &Vector6<f64>) -> Vector6<f64> {
+    let mut p = *centre;
+    for k in 0..6 {
+        p[k] += rng.uniform(-1.0, 1.0) * if k < 3 { 1.0 } else { 0.1 };
+    }
+    p
+}
+
+/// Tensions that push many cables to or past their bounds: each cable at t_min, at t_max
+/// or uniform in between; `spill` > 0 lets them leave [t_min, t_max] by that fraction.
+fn tensions(rng: &mut Rng, robot: &Robot, spill: f64, out: &mut [f64]) {
+    let (lo, hi) = (robot.tension_min, robot.tension_max);
+    let span = hi - lo;
+    for t in out.iter_mut() {
+        let c = rng.uniform(0.0, 1.0);
+        *t = if c < 0.35 {
+            lo + rng.uniform(0.0, 0.02) * span
+        } else if c < 0.55 {
+            hi - rng.uniform(0.0, 0.02) * span
+        } else {
+            lo + rng.uniform(0.0, 1.0) * span
+        };
+        *t += rng.uniform(-spill, spill) * span;
+    }
+}
+
+/// How far `t` is from the KKT conditions of the QP, relative to the tension range: with
+/// the multipliers λ of W t = u fitted on the free cables (least squares),
+/// t − t_m − Wᵀλ must vanish on the free cables, be ≥ 0 on cables at t_min and ≤ 0 at t_max;
+/// plus the bound violation.
+fn kkt_violation(w: &nalgebra::Matrix6xX<f64>, t: &[f64], robot: &Robot) -> f64 {
+    use nalgebra::{DMatrix, DVector};
+    let (lo, hi) = (robot.tension_min, robot.tension_max);
+    let tm = robot.tension_mid();
+    let eps = 1e-9 * hi;
+    let free: Vec<usize> = (0..t.len())
+        .filter(|&j| t[j] > lo + eps && t[j] < hi - eps)
+        .collect();
+    let wf = DMatrix::from_fn(6, free.len(), |i, k| w[(i, free[k])]);
+    let g = DVector::from_iterator(free.len(), free.iter().map(|&j| t[j] - tm));
+    let lambda = wf.transpose().svd(true, true).solve(&g, 1e-14).unwrap();
+    let mut worst: f64 = 0.0;
+    for j in 0..t.len() {
+        let res = t[j] - tm - w.column(j).dot(&lambda);
+        let v = if t[j] <= lo + eps {
+            (-res).max(0.0)
+        } else if t[j] >= hi - eps {
+            res.max(0.0)
+        } else {
+            res.abs()
+        };
+        worst = worst.max(v).max(lo - t[j]).max(t[j] - hi);
+    }
+    worst / hi
+}
+
+fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn active_set_agrees_with_clarabel_on_random_feasible_wrenches() {
+    let robots = robots();
+    let per_robot = 100_000 / robots.len() + 1;
+    let mut rng = Rng::new(10);
+    let mut total = 0;
+    for (robot, centre) in &robots {
+        let m = robot.cables();
+        let mut cables = CableState::new(robot);
+        let mut exact = TensionSolver::new(robot);
+        let mut oracle = TensionSolver::new(robot);
+        let (mut t_gen, mut t_a, mut t_c) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
+        let (mut active, mut worst, mut clarabel_inexact) = (0, 0.0f64, 0);
+        let mut k = 0;
+        while k < per_robot {
+            // A few consecutive wrenches at nearby poses, so warm starts are exercised.
+            if k % 4 == 0 {
+                let p = pose(&mut rng, centre);
+                if cables.update(robot, &p).is_err() {
+                    continue;
+                }
+            }
+            tensions(&mut rng, robot, 0.0, &mut t_gen);
+            let u = cables.wrench(&t_gen);
+            let a = exact.solve(&cables.structure, &u, &mut t_a);
+            let c = oracle.solve_clarabel(&cables.structure, &u, &mut t_c, Some(ORACLE_TOL));
+            assert_eq!(
+                a.status, c.status,
+                "{}: u = {u:?}: active set {a:?}, Clarabel {c:?}",
+                robot.name
+            );
+            assert!(
+                matches!(a.status, TensionStatus::Exact | TensionStatus::Qp),
+                "{}: feasible by construction, got {a:?}",
+                robot.name
+            );
+            if a.status == TensionStatus::Qp {
+                active += 1;
+            }
+            // Relative to the tension range; where Clarabel misses by more, the exact answer
+            // must be the better one: KKT verified and an objective no higher.
+            let d = max_abs_diff(&t_a, &t_c) / robot.tension_max;
+            worst = worst.max(d);
+            if d > 1e-6 {
+                let kkt = kkt_violation(&cables.structure, &t_a, robot);
+                assert!(
+                    kkt < 1e-9,
+                    "{}: u = {u:?}: active set {t_a:?} vs Clarabel {t_c:?} ({d:e}), KKT {kkt:e}",
+                    robot.name
+                );
+                clarabel_inexact += 1;
+            }
+            // The exact answer produces the wrench and is no worse than Clarabel's.
+            assert!(a.wrench_error <= 1e-9 * u.norm().max(1.0), "{a:?}");
+            let tm = robot.tension_mid();
+            let obj = |t: &[f64]| t.iter().map(|x| (x - tm).powi(2)).sum::<f64>();
+            assert!(obj(&t_a) <= obj(&t_c) * (1.0 + 1e-9) + 1e-9);
+            k += 1;
+        }
+        println!(
+            "{}: {per_robot} wrenches, {active} with bounds active, worst difference {worst:e} of t_max, {clarabel_inexact} where Clarabel (tolerance {ORACLE_TOL:e}) misses the KKT-verified optimum by more than 1e-6",
+            robot.name
+        );
+        assert!(clarabel_inexact * 1000 <= per_robot, "{clarabel_inexact}");
+        assert!(
+            active * 2 > per_robot,
+            "{}: only {active} of {per_robot} wrenches activate a bound",
+            robot.name
+        );
+        total += k;
+    }
+    assert!(total >= 100_000);
+}
+
+#[test]
+fn active_set_reports_infeasibility_exactly_when_clarabel_does() {
+    let mut rng = Rng::new(11);
+    let (mut infeasible, mut feasible) = (0, 0);
+    for (robot, centre) in &robots() {
+        let m = robot.cables();
+        let mut cables = CableState::new(robot);
+        let mut exact = TensionSolver::new(robot);
+        let mut oracle = TensionSolver::new(robot);
+        let (mut t_gen, mut t_a, mut t_c) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
+        for k in 0..2_000 {
+            if k % 4 == 0 {
+                let p = pose(&mut rng, centre);
+                if cables.update(robot, &p).is_err() {
+                    continue;
+                }
+            }
+            tensions(&mut rng, robot, 0.3, &mut t_gen);
+            let u = cables.wrench(&t_gen);
+            let a = exact.solve(&cables.structure, &u, &mut t_a);
+            let c = oracle.solve_clarabel(&cables.structure, &u, &mut t_c, Some(ORACLE_TOL));
+            if a.status == TensionStatus::Qp {
+                assert!(a.wrench_error <= 1e-9 * u.norm().max(1.0), "{a:?}");
+            }
+            assert_eq!(
+                a.status, c.status,
+                "{}: u = {u:?}: {t_a:?} {a:?} vs {t_c:?} {c:?}",
+                robot.name
+            );
+            match a.status {
+                TensionStatus::Infeasible => infeasible += 1,
+                _ => feasible += 1,
+            }
+        }
+    }
+    println!("{infeasible} infeasible, {feasible} feasible wrenches");
+    assert!(
+        infeasible > 500 && feasible > 500,
+        "{infeasible} / {feasible}"
+    );
+}
