@@ -327,3 +327,47 @@ fn claim_4_is_not_decided_without_disturbance() {
         );
     }
 }
+
+#[test]
+fn simulate_records_every_record_period_with_the_metrics_of_every_sample() {
+    let d = tempdir("record-period");
+    let s = short_scenario(&d, 1.0, "");
+    let run = |out: &Path, extra: &[&str]| {
+        let r = cdpr()
+            .args(["simulate", "--law", "astc_ff", "--scenario"])
+            .arg(&s)
+            .arg("--out")
+            .arg(out)
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+        let json: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap())
+                .unwrap();
+        (csv, json)
+    };
+    let (full, m_full) = run(&d.join("full"), &[]);
+    let (dec, m_dec) = run(&d.join("dec"), &["--record-period", "0.01"]);
+    // Same metrics (every sample), 1 in 10 rows, each row the full run's row, text included.
+    assert_eq!(m_full, m_dec);
+    let full: Vec<&str> = full.lines().collect();
+    let dec: Vec<&str> = dec.lines().collect();
+    assert_eq!(full.len(), 1 + 1001);
+    assert_eq!(dec.len(), 1 + 101);
+    assert_eq!(dec[0], full[0]);
+    for (k, row) in dec[1..].iter().enumerate() {
+        assert_eq!(*row, full[1 + 10 * k]);
+    }
+    let r = cdpr()
+        .args(["simulate", "--scenario"])
+        .arg(&s)
+        .arg("--out")
+        .arg(d.join("bad"))
+        .args(["--record-period", "0.0015"])
+        .output()
+        .unwrap();
+    assert!(!r.status.success());
+    assert!(String::from_utf8_lossy(&r.stderr).contains("record period"));
+}

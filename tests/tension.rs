@@ -296,17 +296,31 @@ fn qp_path_matches_enumeration_and_beats_feasible_points() {
         let ns = null_space(&w);
         let obj = objective(&t);
         let mut tried = 0;
-        for _ in 0..200 {
+        // The feasible directions at an optimum with bounds active exactly form a cone:
+        // draw until 200 moves land in it (at most 4000 draws).
+        for _ in 0..4000 {
+            if tried >= 200 {
+                break;
+            }
             let z = DVector::from_fn(ns.ncols(), |_, _| rng.uniform(-1.0, 1.0));
-            let dir = &ns * z;
-            // Largest step s with t + s dir inside the box.
-            let mut s_max = f64::INFINITY;
-            for i in 0..8 {
-                if dir[i] > 0.0 {
-                    s_max = s_max.min((T_MAX - t[i]) / dir[i]);
-                } else if dir[i] < 0.0 {
-                    s_max = s_max.min((T_MIN - t[i]) / dir[i]);
+            // Largest step s with t + s dir inside the box; the optimum has bounds active
+            // exactly, so a direction that leaves the box at once is tried reversed.
+            let step = |dir: &DVector<f64>| {
+                let mut s_max = f64::INFINITY;
+                for i in 0..8 {
+                    if dir[i] > 0.0 {
+                        s_max = s_max.min((T_MAX - t[i]) / dir[i]);
+                    } else if dir[i] < 0.0 {
+                        s_max = s_max.min((T_MIN - t[i]) / dir[i]);
+                    }
                 }
+                s_max
+            };
+            let mut dir = &ns * z;
+            let mut s_max = step(&dir);
+            if s_max <= 1e-9 {
+                dir = -dir;
+                s_max = step(&dir);
             }
             if s_max <= 1e-9 {
                 continue;
