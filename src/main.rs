@@ -14,7 +14,7 @@ use cdpr::metrics::Metrics;
 use cdpr::report;
 use cdpr::robot::Robot;
 use cdpr::scenario::{DisturbanceSampling, Scenario};
-use cdpr::sim::{check_workspace, simulate, RunOptions, Trace};
+use cdpr::sim::{check_workspace, simulate, simulate_into, Decimated, RunOptions, Trace};
 use cdpr::study::Study;
 
 #[derive(Parser)]
@@ -94,6 +94,10 @@ struct SimulateArgs {
     /// Run even if the reference leaves the wrench-feasible workspace.
     #[arg(long)]
     allow_infeasible: bool,
+    /// Write timeseries.csv every this many seconds (a multiple of the sampling period;
+    /// default every sample). The metrics always use every sample.
+    #[arg(long)]
+    record_period: Option<f64>,
 }
 
 #[derive(Args)]
@@ -208,11 +212,11 @@ fn execute(cmd: Command) -> Result<(), String> {
     }
 }
 
-/// Write a run's metrics.json into `dir`.
+/// Write the metrics.json of a run of `samples` control samples into `dir`.
 fn write_metrics(
     s: &Scenario,
     law: Law,
-    trace: &Trace,
+    samples: usize,
     m: Metrics,
     dir: &Path,
 ) -> Result<(), String> {
@@ -220,7 +224,7 @@ fn write_metrics(
         &report::RunReport {
             scenario: &s.name,
             law: law.id(),
-            samples: trace.len(),
+            samples,
             sample_period: s.sample_period,
             metrics: m,
         },
@@ -237,6 +241,7 @@ fn simulate_cmd(args: SimulateArgs) -> Result<(), String> {
         out,
         disturbance_sampling,
         allow_infeasible,
+        record_period,
     } = args;
     let s = Scenario::load(&scenario).map_err(|e| e.to_string())?;
     let law: Law = law.into();
@@ -247,19 +252,27 @@ fn simulate_cmd(args: SimulateArgs) -> Result<(), String> {
         }),
         allow_infeasible,
     };
-    let (trace, wall) = run(&s, law, options)?;
-    let m = Metrics::of(&trace);
+    let mut rec = Decimated::new(&s, law, record_period)?;
+    let mut p = Progress::new(law.id());
+    let t0 = Instant::now();
+    let r = simulate_into(&s, law, options, &mut rec, &mut |k, n| p.update(k, n));
+    p.finish();
+    r.map_err(|e| format!("{}: {law}: {e}", s.name))?;
+    let wall = t0.elapsed().as_secs_f64();
+    let m = rec.metrics.finish();
+    let samples = rec.samples();
+    let trace = rec.trace;
     mkdir(&out)?;
     report::write_timeseries(&trace, &out.join("timeseries.csv")).map_err(|e| e.to_string())?;
-    write_metrics(&s, law, &trace, m, &out)?;
+    write_metrics(&s, law, samples, m, &out)?;
     let mut table = BTreeMap::new();
     table.insert(law, m);
     println!("{}", report::metrics_table(&table));
     println!(
-        "{} samples simulated in {wall:.3} s ({:.2} µs per control step incl. plant); wrote {}/timeseries.csv and metrics.json",
-        trace.len(),
-        wall * 1e6 / trace.len() as f64,
-        out.display()
+        "{samples} samples simulated in {wall:.3} s ({:.2} µs per control step incl. plant); wrote {}/timeseries.csv ({} samples) and metrics.json",
+        wall * 1e6 / samples as f64,
+        out.display(),
+        trace.len()
     );
     Ok(())
 }
@@ -286,7 +299,7 @@ fn paper_cmd(args: PaperArgs) -> Result<(), String> {
             report::write_timeseries(&trace, &dir.join("timeseries.csv"))
                 .map_err(|e| e.to_string())?;
         }
-        write_metrics(&s, law, &trace, m, &dir)?;
+        write_metrics(&s, law, trace.len(), m, &dir)?;
         metrics.insert(law, m);
         traces.insert(law, trace);
     }
