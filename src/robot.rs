@@ -252,18 +252,28 @@ impl Robot {
                     bad(key, format!("must be finite, got {a:?}"));
                 }
             }
-            for i in 0..list.len() {
-                for j in (i + 1)..list.len() {
-                    let (a, b) = (&list[i], &list[j]);
-                    if a.len() == 3
-                        && b.len() == 3
-                        && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9)
-                    {
-                        bad(
-                            format!("cable[{}].{kind}", j + 1),
-                            format!("coincides with cable[{}].{kind} at {a:?}", i + 1),
-                        );
-                    }
+        }
+        // Two cables may share an exit point on one side (the NIST RoboCrane's three
+        // overhead points each serve two cables); two cables with both ends in common are
+        // the same cable twice.
+        let same = |a: &Vec<f64>, b: &Vec<f64>| {
+            a.len() == 3 && b.len() == 3 && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9)
+        };
+        let n = p.world_anchors.len().min(p.platform_anchors.len());
+        for i in 0..n {
+            for j in (i + 1)..n {
+                if same(&p.world_anchors[i], &p.world_anchors[j])
+                    && same(&p.platform_anchors[i], &p.platform_anchors[j])
+                {
+                    bad(
+                        format!("cable[{}]", j + 1),
+                        format!(
+                            "runs between the same anchors as cable[{}] ({:?} to {:?})",
+                            i + 1,
+                            p.world_anchors[i],
+                            p.platform_anchors[i]
+                        ),
+                    );
                 }
             }
         }

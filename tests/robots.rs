@@ -1,0 +1,192 @@
+//! The robots shipped in robots/: each CASPR-derived file holds the numbers of its source
+//! (copied here from CASPR, github darwinlau/CASPR,
+//! data/model_config/models/SCDM/spatial_manipulators/…), each nominal file is its plant
+//! with mass and inertia +25 %, and each robot's scenario loads and keeps its reference in
+//! the wrench-feasible workspace.
+
+use std::path::{Path, PathBuf};
+
+use cdpr::robot::Robot;
+use cdpr::scenario::Scenario;
+use cdpr::sim::check_workspace;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn robot(name: &str) -> Robot {
+    let p = root().join("robots").join(format!("{name}.toml"));
+    Robot::load(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+/// A robot's numbers as its source gives them.
+struct Source {
+    path: &'static str,
+    mass: f64,
+    com: [f64; 3],
+    /// Ixx, Iyy, Izz, Ixy, Ixz, Iyz.
+    inertia: [f64; 6],
+    tension_min: f64,
+    tension_max: f64,
+    /// (world anchor, platform anchor) per cable.
+    cables: &'static [([f64; 3], [f64; 3])],
+}
+
+/// The_Cable_Robot_Simulator/The_Cable_Robot_Simulator_cables.xml and _bodies.xml.
+const MPI: Source = Source {
+    path: "The_Cable_Robot_Simulator/The_Cable_Robot_Simulator_{cables,bodies}.xml",
+    mass: 100.0,
+    com: [0.0, 0.0, 0.0],
+    inertia: [10.0, 10.0, 10.0, 0.0, 0.0, 0.0],
+    tension_min: 1000.0,
+    tension_max: 14000.0,
+    cables: &[
+        ([0.8, 14.9, 7.9], [-1.4, 0.5, -0.7]),
+        ([0.8, 14.9, 0.6], [-0.8, 1.2, 0.7]),
+        ([11.3, 14.6, 7.9], [1.5, 0.4, -0.7]),
+        ([11.3, 14.6, 1.2], [1.0, 1.1, 0.7]),
+        ([11.2, 0.6, 7.9], [0.8, -1.3, -0.7]),
+        ([11.2, 0.5, 1.2], [1.4, -0.6, 0.7]),
+        ([0.42, 0.5, 8.0], [-0.9, -1.2, -0.7]),
+        ([0.42, 0.5, 0.7], [-1.4, -0.4, 0.7]),
+    ],
+};
+
+/// CoGiRo/CoGiRo_cables.xml and CoGiRo_bodies.xml.
+const COGIRO: Source = Source {
+    path: "CoGiRo/CoGiRo_{cables,bodies}.xml",
+    mass: 91.058,
+    com: [-0.034, -0.013, 0.264],
+    inertia: [36.598, 35.982, 25.439, -0.453, 3.012, -1.539],
+    tension_min: 100.0,
+    tension_max: 5000.0,
+    cables: &[
+        ([-7.1775, -5.4361, 5.3911], [0.5032, -0.4928, 0.0]),
+        ([-7.4594, -5.1504, 5.3999], [-0.5097, 0.3508, 0.9976]),
+        ([-7.3911, 5.1940, 5.3976], [-0.5032, -0.2700, 0.0]),
+        ([-7.1026, 5.4753, 5.4094], [0.4960, 0.3561, 0.9996]),
+        ([7.2398, 5.3759, 5.4093], [-0.5032, 0.4928, 0.0]),
+        ([7.5208, 5.0851, 5.4200], [0.4998, -0.3404, 0.9991]),
+        ([7.4461, -5.2539, 5.3874], [0.5021, 0.2750, -0.0007]),
+        ([7.1608, -5.5342, 5.3973], [-0.5045, -0.3463, 0.9976]),
+    ],
+};
+
+/// NIST_ROBOCRANE/NIST_RoboCrane_cables.xml and NIST_RoboCrane_bodies.xml. CASPR gives
+/// force_max 1000 N (cables 1, 3) and 5000 N (cables 2, 4, 5, 6); the file has one range
+/// and takes the tighter, 1000 N.
+const NIST: Source = Source {
+    path: "NIST_ROBOCRANE/NIST_RoboCrane_{cables,bodies}.xml",
+    mass: 1.0,
+    com: [0.0, 0.0, 0.0],
+    inertia: [1.0, 1.0, 1.0, 0.0, 0.0, 0.0],
+    tension_min: 0.0,
+    tension_max: 1000.0,
+    cables: &[
+        ([-3.0, -1.7321, 3.0], [0.0, -0.8660, 0.0]),
+        ([-3.0, -1.7321, 3.0], [-0.75, 0.4330, 0.0]),
+        ([3.0, -1.7321, 3.0], [0.0, -0.8660, 0.0]),
+        ([3.0, -1.7321, 3.0], [0.75, 0.4330, 0.0]),
+        ([0.0, 3.4642, 3.0], [-0.75, 0.4330, 0.0]),
+        ([0.0, 3.4642, 3.0], [0.75, 0.4330, 0.0]),
+    ],
+};
+
+fn check_against(file: &str, s: &Source, scale: f64) {
+    let r = robot(file);
+    let what = format!("robots/{file}.toml against CASPR {}", s.path);
+    assert_eq!(r.cables(), s.cables.len(), "{what}: cable count");
+    assert_eq!(r.mass, s.mass * scale, "{what}: mass");
+    assert_eq!(<[f64; 3]>::from(r.com), s.com, "{what}: com");
+    let i = r.inertia;
+    let got = [
+        i[(0, 0)],
+        i[(1, 1)],
+        i[(2, 2)],
+        i[(0, 1)],
+        i[(0, 2)],
+        i[(1, 2)],
+    ];
+    for (k, (g, want)) in got.iter().zip(s.inertia).enumerate() {
+        assert!(
+            (g - want * scale).abs() <= 1e-12 * want.abs().max(1.0),
+            "{what}: inertia[{k}] = {g}, source {want} x {scale}"
+        );
+    }
+    assert_eq!(r.tension_min, s.tension_min, "{what}: tension min");
+    assert_eq!(r.tension_max, s.tension_max, "{what}: tension max");
+    for (k, (a, b)) in s.cables.iter().enumerate() {
+        assert_eq!(
+            <[f64; 3]>::from(r.world_anchors[k]),
+            *a,
+            "{what}: cable {} world anchor",
+            k + 1
+        );
+        assert_eq!(
+            <[f64; 3]>::from(r.platform_anchors[k]),
+            *b,
+            "{what}: cable {} platform anchor",
+            k + 1
+        );
+    }
+}
+
+#[test]
+fn mpi_cable_robot_simulator_holds_the_numbers_of_caspr() {
+    check_against("mpi-crs", &MPI, 1.0);
+    check_against("mpi-crs-nominal", &MPI, 1.25);
+}
+
+#[test]
+fn cogiro_holds_the_numbers_of_caspr() {
+    check_against("cogiro", &COGIRO, 1.0);
+    check_against("cogiro-nominal", &COGIRO, 1.25);
+}
+
+#[test]
+fn nist_robocrane_holds_the_numbers_of_caspr() {
+    check_against("nist-robocrane", &NIST, 1.0);
+    check_against("nist-robocrane-nominal", &NIST, 1.25);
+}
+
+#[test]
+fn the_synthetic_robot_has_twelve_cables_and_a_nominal_model_25_percent_heavier() {
+    let r = robot("hall12");
+    let n = robot("hall12-nominal");
+    assert_eq!(r.cables(), 12);
+    assert_eq!(n.world_anchors, r.world_anchors);
+    assert_eq!(n.platform_anchors, r.platform_anchors);
+    assert_eq!(n.mass, 1.25 * r.mass);
+    assert!((n.inertia - 1.25 * r.inertia).norm() < 1e-12);
+}
+
+/// Every robot shipped has a scenario of the same name, whose plant and nominal model are
+/// that robot and its `-nominal` file, and whose reference stays in the wrench-feasible
+/// workspace with the disturbance included.
+#[test]
+fn every_robot_has_a_scenario_inside_its_workspace() {
+    let mut robots: Vec<String> = std::fs::read_dir(root().join("robots"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .map(|p| p.file_stem().unwrap().to_string_lossy().into_owned())
+        .filter(|n| !n.ends_with("-nominal"))
+        .collect();
+    robots.sort();
+    assert!(robots.len() >= 5, "{robots:?}");
+    for name in robots {
+        let path = root().join("scenarios").join(format!("{name}.toml"));
+        let s = Scenario::load(Path::new(&path)).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(s.plant, robot(&name), "{name}: plant");
+        assert_eq!(
+            s.nominal,
+            robot(&format!("{name}-nominal")),
+            "{name}: nominal"
+        );
+        assert!(
+            s.disturbance.scale > 0.0 && s.disturbance.pulses.len() == 4,
+            "{name}: the scenario has the four disturbance pulses"
+        );
+        check_workspace(&s).unwrap_or_else(|v| panic!("{name}: {v}"));
+    }
+}
