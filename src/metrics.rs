@@ -5,6 +5,7 @@
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
+use crate::control::GuardFlags;
 use crate::sim::{Recorder, Sample, Trace};
 use crate::tension::TensionStatus;
 
@@ -34,6 +35,18 @@ pub struct Metrics {
     /// Samples whose tensions miss the wrench: no feasible tensions give it (status 2) or
     /// the solver failed (status 3).
     pub infeasible_steps: usize,
+    /// Guard: samples with the ASTC's α at its stability bound on some axis.
+    #[serde(default)]
+    pub alpha_at_bound_steps: usize,
+    /// Guard: samples with σ oscillating at the sample rate on some axis (α backs off).
+    #[serde(default)]
+    pub oscillation_steps: usize,
+    /// Guard: longest run of consecutive infeasible samples.
+    #[serde(default)]
+    pub longest_infeasible_run: usize,
+    /// Peak of the ASTC's adaptive gain α per axis (zeros for ATSMC).
+    #[serde(default)]
+    pub alpha_peak: [f64; 6],
 }
 
 impl Metrics {
@@ -48,6 +61,9 @@ impl Metrics {
                 trace.tensions(k),
                 trace.status[k],
             );
+            if let (Some(g), Some(a)) = (trace.guard.get(k), trace.alpha.get(k)) {
+                acc.add_guard(g, a);
+            }
         }
         acc.finish()
     }
@@ -69,6 +85,11 @@ pub struct MetricsAccumulator {
     tension_max: f64,
     solver_fallbacks: usize,
     infeasible_steps: usize,
+    alpha_at_bound_steps: usize,
+    oscillation_steps: usize,
+    infeasible_run: usize,
+    longest_infeasible_run: usize,
+    alpha_peak: [f64; 6],
 }
 
 impl MetricsAccumulator {
@@ -86,6 +107,11 @@ impl MetricsAccumulator {
             tension_max: f64::NEG_INFINITY,
             solver_fallbacks: 0,
             infeasible_steps: 0,
+            alpha_at_bound_steps: 0,
+            oscillation_steps: 0,
+            infeasible_run: 0,
+            longest_infeasible_run: 0,
+            alpha_peak: [0.0; 6],
         }
     }
 
@@ -139,8 +165,21 @@ impl MetricsAccumulator {
             TensionStatus::Infeasible | TensionStatus::SolverFailed
         ) {
             self.infeasible_steps += 1;
+            self.infeasible_run += 1;
+            self.longest_infeasible_run = self.longest_infeasible_run.max(self.infeasible_run);
+        } else {
+            self.infeasible_run = 0;
         }
         self.samples += 1;
+    }
+
+    /// Add the controller's guard flags and adaptive gain α of the sample last added.
+    pub fn add_guard(&mut self, g: &GuardFlags, alpha: &Vector6<f64>) {
+        for j in 0..6 {
+            self.alpha_peak[j] = self.alpha_peak[j].max(alpha[j]);
+        }
+        self.alpha_at_bound_steps += usize::from(g.any_alpha_at_bound());
+        self.oscillation_steps += usize::from(g.any_oscillating());
     }
 
     /// The metrics of the samples added so far (all zero when none).
@@ -169,6 +208,10 @@ impl MetricsAccumulator {
             tension_max: self.tension_max,
             solver_fallbacks: self.solver_fallbacks,
             infeasible_steps: self.infeasible_steps,
+            alpha_at_bound_steps: self.alpha_at_bound_steps,
+            oscillation_steps: self.oscillation_steps,
+            longest_infeasible_run: self.longest_infeasible_run,
+            alpha_peak: self.alpha_peak,
         }
     }
 }
@@ -177,5 +220,6 @@ impl Recorder for MetricsAccumulator {
     fn record(&mut self, x: &Sample<'_>) {
         let c = x.command;
         self.add(x.time, x.error, x.error_rate, &c.tension, c.tension_status);
+        self.add_guard(&c.guard, &c.alpha);
     }
 }

@@ -151,7 +151,7 @@ pub fn metrics_table(metrics: &BTreeMap<Law, Metrics>) -> String {
     }
     s.push('\n');
     type Get = fn(&Metrics) -> String;
-    let rows: [(&str, &str, Get); 11] = [
+    let rows: [(&str, &str, Get); 14] = [
         ("RMS \\|e_pos\\|", "mm", |m| {
             format!("{:.3}", m.rms_e_pos * 1e3)
         }),
@@ -181,6 +181,15 @@ pub fn metrics_table(metrics: &BTreeMap<Law, Metrics>) -> String {
         ("infeasible steps", "steps", |m| {
             m.infeasible_steps.to_string()
         }),
+        ("longest infeasible run", "steps", |m| {
+            m.longest_infeasible_run.to_string()
+        }),
+        ("guard: α at its bound", "steps", |m| {
+            m.alpha_at_bound_steps.to_string()
+        }),
+        ("guard: sample-rate oscillation", "steps", |m| {
+            m.oscillation_steps.to_string()
+        }),
     ];
     for (name, unit, get) in rows {
         let _ = write!(s, "| {name} | {unit} |");
@@ -188,6 +197,48 @@ pub fn metrics_table(metrics: &BTreeMap<Law, Metrics>) -> String {
             let _ = write!(s, " {} |", get(m));
         }
         s.push('\n');
+    }
+    s
+}
+
+/// The guard's section of `summary.md`: for each law that reached a limit of the
+/// controller (α at its bound, σ oscillating at the sample rate, 10 or more consecutive
+/// infeasible wrenches), a warning line; one line saying none did otherwise.
+pub fn guard_markdown(metrics: &BTreeMap<Law, Metrics>) -> String {
+    let mut s = String::from("\n## Guard\n\n");
+    let mut any = false;
+    for (law, m) in metrics {
+        let mut parts = Vec::new();
+        if m.alpha_at_bound_steps > 0 {
+            parts.push(format!(
+                "α at its stability bound on {} samples",
+                m.alpha_at_bound_steps
+            ));
+        }
+        if m.oscillation_steps > 0 {
+            parts.push(format!(
+                "σ oscillating at the sample rate on {} samples",
+                m.oscillation_steps
+            ));
+        }
+        if m.longest_infeasible_run >= crate::control::INFEASIBLE_RUN_WARNING as usize {
+            parts.push(format!(
+                "{} consecutive infeasible wrenches",
+                m.longest_infeasible_run
+            ));
+        }
+        if !parts.is_empty() {
+            any = true;
+            let _ = writeln!(
+                s,
+                "- **warning**, {}: {} (see docs/divergence.md)",
+                law.label(),
+                parts.join("; ")
+            );
+        }
+    }
+    if !any {
+        s.push_str("No law reached a limit of the controller (α bound, sample-rate oscillation, a run of infeasible wrenches).\n");
     }
     s
 }
@@ -208,6 +259,7 @@ pub fn summary_markdown(
         scenario.plant.cables()
     );
     s.push_str(&metrics_table(metrics));
+    s.push_str(&guard_markdown(metrics));
     s.push_str("\n## The paper's claims\n\n| # | claim | holds | evidence |\n|---|---|---|---|\n");
     for c in claims {
         let _ = writeln!(
@@ -464,6 +516,146 @@ pub fn paper_figures(
     Ok(files)
 }
 
+/// The divergence table of a study: per law and group, how many seeds diverged (which), the
+/// median and largest RMS |e_pos|, the peak α against the stability limit.
+pub fn divergence_markdown(d: &[crate::study::DivergenceCount]) -> String {
+    if d.is_empty() {
+        return String::new();
+    }
+    let mut s = String::from(
+        "## Divergences\n\nA run diverges when it fails, commands an infeasible wrench on some sample, or its RMS |e_pos| exceeds 3x the median over the seeds. α_crit = 2 I √μ / Te is the discrete-time stability limit with the plant's true inertia I per axis (docs/divergence.md).\n\n| law | group | seeds | divergent | divergent seeds | runs with infeasible wrenches | runs with sample-rate oscillation | median RMS \\|e_pos\\| [mm] | max RMS \\|e_pos\\| [mm] | peak α / α_crit, worst axis |\n|---|---|---:|---:|---|---:|---:|---:|---:|---:|\n",
+    );
+    for c in d {
+        let (j, ratio) = (0..6)
+            .map(|j| (j, c.alpha_peak[j] / c.alpha_crit[j]))
+            .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+        let seeds: Vec<String> = c.divergent.iter().map(|x| x.to_string()).collect();
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {} | {} | {:.3} | {:.3} | {:.2} ({}: {:.0} / {:.0}) |",
+            c.law,
+            if c.group.is_empty() { "-" } else { &c.group },
+            c.seeds,
+            c.divergent.len(),
+            if seeds.is_empty() {
+                "-".into()
+            } else {
+                seeds.join(", ")
+            },
+            c.infeasible_runs,
+            c.oscillating_runs,
+            c.median_rms_e_pos * 1e3,
+            c.max_rms_e_pos * 1e3,
+            ratio,
+            NAMES[j],
+            c.alpha_peak[j],
+            c.alpha_crit[j]
+        );
+    }
+    s.push('\n');
+    s
+}
+
+/// The figure of one seed of a divergence study: α of every axis against its stability
+/// limit, for the paper's law and the bounded one (ASTC+FF), and, sample by sample around
+/// the first sample-rate oscillation of the paper's law, σ and u_SM on that axis (the
+/// period-2 signature).
+fn divergence_figure(
+    study: &crate::study::Study,
+    seed: u64,
+    runs: &[&(crate::study::Case, Trace)],
+    path: &Path,
+) -> Result<(), ReportError> {
+    use crate::control::astc::{AlphaBound, AstcGains};
+    let base = &study.scenario;
+    let crit_gains = AstcGains {
+        alpha_bound: AlphaBound::Stability,
+        alpha_bound_factor: 1.0,
+        ..base.gains.astc.clone()
+    };
+    let crit = crate::control::alpha_bound(
+        &crit_gains,
+        &crate::dynamics::Inertial::of(&base.plant),
+        base.sample_period,
+    );
+    let t = "time [s]";
+    let mut panels = Vec::new();
+    for (c, tr) in runs.iter().map(|r| (&r.0, &r.1)) {
+        if c.law != Law::AstcFf {
+            continue;
+        }
+        let mut series = series6(tr, &|k| tr.alpha[k], &NAMES);
+        for (label, j) in [("α_crit φ", 3), ("α_crit x", 0)] {
+            series.push(Series {
+                label: label.into(),
+                x: vec![0.0, base.duration],
+                y: vec![crit[j]; 2],
+            });
+        }
+        panels.push(Panel {
+            title: format!("α, {} ({}), seed {seed}", c.law.label(), c.group),
+            x_label: t.into(),
+            y_label: "α".into(),
+            series,
+            legend: true,
+            ..Default::default()
+        });
+    }
+    // the first sample-rate oscillation of the paper's law
+    let paper = runs
+        .iter()
+        .find(|r| r.0.law == Law::AstcFf && r.0.group == crate::study::PAPER_LAW);
+    if let Some((_, tr)) = paper.map(|r| (&r.0, &r.1)) {
+        let first = (0..tr.len()).find_map(|k| {
+            tr.guard[k]
+                .oscillating
+                .iter()
+                .position(|&o| o)
+                .map(|j| (k, j))
+        });
+        if let Some((k, j)) = first {
+            let (k0, k1) = (k.saturating_sub(40), (k + 60).min(tr.len() - 1));
+            let x: Vec<f64> = (k0..=k1).map(|i| tr.time[i]).collect();
+            panels.push(Panel {
+                title: format!(
+                    "σ_{} sample by sample at the first sample-rate oscillation (paper law)",
+                    NAMES[j]
+                ),
+                x_label: t.into(),
+                y_label: "σ".into(),
+                series: vec![Series {
+                    label: format!("σ_{}", NAMES[j]),
+                    x: x.clone(),
+                    y: (k0..=k1).map(|i| tr.sigma[i][j]).collect(),
+                }],
+                legend: true,
+                ..Default::default()
+            });
+            panels.push(Panel {
+                title: format!("u_SM,{} (paper law)", NAMES[j]),
+                x_label: t.into(),
+                y_label: "u_SM [N, N m]".into(),
+                series: vec![Series {
+                    label: format!("u_SM,{}", NAMES[j]),
+                    x,
+                    y: (k0..=k1).map(|i| tr.wrench_sm[i][j]).collect(),
+                }],
+                legend: true,
+                ..Default::default()
+            });
+        }
+    }
+    figure(
+        path,
+        &format!("Study {}: divergence, seed {seed}", study.name),
+        &panels,
+        2,
+        1400,
+        900,
+    )?;
+    Ok(())
+}
+
 /// `study.md`: one row per (group, value), per law the main metrics; for a Monte Carlo
 /// study, also the mean ± standard deviation of every metric.
 pub fn study_markdown(study: &crate::study::Study, result: &crate::study::StudyResult) -> String {
@@ -477,7 +669,7 @@ pub fn study_markdown(study: &crate::study::Study, result: &crate::study::StudyR
         study.scenario.sample_period
     );
     let value_name = match &study.kind {
-        StudyKind::MonteCarlo { .. } => "seed",
+        StudyKind::MonteCarlo { .. } | StudyKind::Divergence { .. } => "seed",
         StudyKind::Mismatch { .. } => "true mass [kg]",
         StudyKind::Payload { .. } => "payload",
         StudyKind::Sampling { .. } => "Te [s]",
@@ -508,6 +700,7 @@ pub fn study_markdown(study: &crate::study::Study, result: &crate::study::StudyR
         }
         s.push('\n');
     }
+    s.push_str(&divergence_markdown(&result.divergence));
     s.push_str("## Every run\n\n");
     let _ = writeln!(
         s,
@@ -592,9 +785,22 @@ pub fn study_figures(
         files.push(f.display().to_string());
         return Ok(files);
     }
+    if let StudyKind::Divergence { trace_seeds, .. } = &study.kind {
+        for &seed in trace_seeds {
+            let mine: Vec<&(crate::study::Case, Trace)> = traces
+                .iter()
+                .filter(|(c, _)| c.value as u64 == seed)
+                .collect();
+            if !mine.is_empty() {
+                let f = dir.join(format!("divergence_seed{seed}.png"));
+                divergence_figure(study, seed, &mine, &f)?;
+                files.push(f.display().to_string());
+            }
+        }
+    }
     let log_x = matches!(study.kind, StudyKind::Sampling { .. });
     let x_label = match &study.kind {
-        StudyKind::MonteCarlo { .. } => "noise seed",
+        StudyKind::MonteCarlo { .. } | StudyKind::Divergence { .. } => "noise seed",
         StudyKind::Mismatch { .. } => "true mass [kg] (nominal 50 kg)",
         StudyKind::Sampling { .. } => "log10(Te / 1 s)",
         StudyKind::Payload { .. } => "",

@@ -9,7 +9,7 @@ use nalgebra::Vector6;
 use serde::Serialize;
 use thiserror::Error;
 
-use crate::control::{Command, ControlError, Controller, Law, Measurement};
+use crate::control::{Command, ControlError, Controller, GuardFlags, Law, Measurement};
 use crate::dynamics::{inverse, Inertial};
 use crate::kinematics::{pose_error, CableState};
 use crate::plant::{Noise, Plant, PlantError};
@@ -154,6 +154,8 @@ pub struct Trace {
     pub tension: Vec<f64>,
     /// Tension-solver status per sample.
     pub status: Vec<TensionStatus>,
+    /// The controller's guard flags per sample.
+    pub guard: Vec<GuardFlags>,
 }
 
 impl Trace {
@@ -178,6 +180,7 @@ impl Trace {
             wrench_sm: Vec::with_capacity(samples),
             tension: Vec::with_capacity(samples * cables),
             status: Vec::with_capacity(samples),
+            guard: Vec::with_capacity(samples),
         }
     }
 
@@ -243,6 +246,7 @@ impl Recorder for Trace {
         self.wrench_sm.push(c.wrench_sm);
         self.tension.extend_from_slice(&c.tension);
         self.status.push(c.tension_status);
+        self.guard.push(c.guard);
     }
 }
 

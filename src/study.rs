@@ -5,7 +5,10 @@
 //! - `monte_carlo`: the same run over many noise seeds; mean and spread of every metric;
 //! - `mismatch`: the true mass swept (inertia scaled alike), the nominal model fixed;
 //! - `payload`: a payload attached to the true plant during the run (pick-and-place);
-//! - `sampling`: the sampling period swept, with both μ laws of the ASTC.
+//! - `sampling`: the sampling period swept, with both μ laws of the ASTC;
+//! - `divergence`: noise seeds × the ASTC as the paper gives it (α unbounded, no back-off)
+//!   and as shipped (α bounded below the discrete-time stability limit, back-off): how often
+//!   each diverges, and why (peak α against the limit, the period-2 signature).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -14,8 +17,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::control::astc::MuLaw;
-use crate::control::Law;
+use crate::control::astc::{AlphaBound, AstcGains, MuLaw};
+use crate::control::{alpha_bound, Law};
+use crate::dynamics::Inertial;
 use crate::metrics::{Metrics, MetricsAccumulator};
 use crate::robot::{DescriptionError, Problem};
 use crate::scenario::{PayloadSpec, Scenario};
@@ -42,6 +46,19 @@ pub enum StudyKind {
     Payload {
         /// The payload.
         payload: PayloadSpec,
+    },
+    /// Noise seeds `first_seed .. first_seed + seeds`, each ASTC law once as the paper gives
+    /// it (group `paper law`: α unbounded, no back-off) and once as shipped (group
+    /// `bounded`); ATSMC once. The signals of `trace_seeds` are kept for the figures.
+    Divergence {
+        /// Number of seeds.
+        seeds: u64,
+        /// First seed.
+        #[serde(default = "one")]
+        first_seed: u64,
+        /// Seeds whose runs are drawn (α history, the period-2 signature).
+        #[serde(default)]
+        trace_seeds: Vec<u64>,
     },
     /// Sampling periods [s] × μ laws (ASTC laws only; ATSMC runs once per period).
     Sampling {
@@ -135,6 +152,108 @@ pub struct StudyResult {
     pub rows: Vec<Row>,
     /// For Monte Carlo: per law, per metric, mean and spread.
     pub spread: BTreeMap<String, BTreeMap<String, Spread>>,
+    /// For Monte Carlo and divergence studies: per law and group, the divergent seeds.
+    pub divergence: Vec<DivergenceCount>,
+}
+
+/// Group of a divergence study: the ASTC as the paper gives it (α unbounded, no back-off).
+pub const PAPER_LAW: &str = "paper law";
+/// Group of a divergence study: the ASTC as shipped (α bounded, back-off).
+pub const BOUNDED: &str = "bounded";
+
+/// How many seeds of one law and group diverged. A run diverges when it fails, when its
+/// commanded wrench is infeasible on some sample, or when its RMS |e_pos| exceeds 3 times
+/// the median over the seeds.
+#[derive(Debug, Clone, Serialize)]
+pub struct DivergenceCount {
+    /// Law id.
+    pub law: String,
+    /// Group.
+    pub group: String,
+    /// Seeds run.
+    pub seeds: usize,
+    /// The divergent seeds.
+    pub divergent: Vec<u64>,
+    /// Seeds with at least one infeasible wrench.
+    pub infeasible_runs: usize,
+    /// Median RMS |e_pos| over the seeds [m].
+    pub median_rms_e_pos: f64,
+    /// Largest RMS |e_pos| [m].
+    pub max_rms_e_pos: f64,
+    /// Largest peak α over the seeds, per axis.
+    pub alpha_peak: [f64; 6],
+    /// The discrete-time stability limit α_crit = 2 I √μ / Te per axis, with the true
+    /// inertia of the plant (control::alpha_bound with factor 1).
+    pub alpha_crit: [f64; 6],
+    /// Seeds in which σ oscillated at the sample rate (3+ consecutive sign changes outside
+    /// the boundary layer) at least once.
+    pub oscillating_runs: usize,
+}
+
+fn divergence_of(base: &Scenario, rows: &[Row]) -> Vec<DivergenceCount> {
+    let mut keys: Vec<(String, String)> = rows
+        .iter()
+        .map(|r| (r.law.clone(), r.group.clone()))
+        .collect();
+    keys.dedup();
+    let crit_gains = AstcGains {
+        alpha_bound: AlphaBound::Stability,
+        alpha_bound_factor: 1.0,
+        ..base.gains.astc.clone()
+    };
+    let alpha_crit = alpha_bound(&crit_gains, &Inertial::of(&base.plant), base.sample_period);
+    keys.into_iter()
+        .map(|(law, group)| {
+            let mine: Vec<&Row> = rows
+                .iter()
+                .filter(|r| r.law == law && r.group == group)
+                .collect();
+            let mut rms: Vec<f64> = mine
+                .iter()
+                .filter_map(|r| r.metrics.map(|m| m.rms_e_pos))
+                .collect();
+            rms.sort_by(f64::total_cmp);
+            let median = if rms.is_empty() {
+                f64::NAN
+            } else if rms.len() % 2 == 1 {
+                rms[rms.len() / 2]
+            } else {
+                0.5 * (rms[rms.len() / 2 - 1] + rms[rms.len() / 2])
+            };
+            let divergent = mine
+                .iter()
+                .filter(|r| match &r.metrics {
+                    None => true,
+                    Some(m) => m.infeasible_steps > 0 || m.rms_e_pos > 3.0 * median,
+                })
+                .map(|r| r.value as u64)
+                .collect();
+            let mut alpha_peak = [0.0_f64; 6];
+            for m in mine.iter().filter_map(|r| r.metrics.as_ref()) {
+                for j in 0..6 {
+                    alpha_peak[j] = alpha_peak[j].max(m.alpha_peak[j]);
+                }
+            }
+            DivergenceCount {
+                seeds: mine.len(),
+                divergent,
+                infeasible_runs: mine
+                    .iter()
+                    .filter(|r| r.metrics.is_some_and(|m| m.infeasible_steps > 0))
+                    .count(),
+                median_rms_e_pos: median,
+                max_rms_e_pos: rms.last().copied().unwrap_or(f64::NAN),
+                alpha_peak,
+                alpha_crit,
+                oscillating_runs: mine
+                    .iter()
+                    .filter(|r| r.metrics.is_some_and(|m| m.oscillation_steps > 0))
+                    .count(),
+                law,
+                group,
+            }
+        })
+        .collect()
 }
 
 impl Study {
@@ -181,10 +300,14 @@ impl Study {
                 .collect(),
         };
         match &kind {
-            StudyKind::MonteCarlo { seeds, .. } if *seeds == 0 => problems.push(Problem {
-                key: "seeds".into(),
-                message: "must be >= 1".into(),
-            }),
+            StudyKind::MonteCarlo { seeds, .. } | StudyKind::Divergence { seeds, .. }
+                if *seeds == 0 =>
+            {
+                problems.push(Problem {
+                    key: "seeds".into(),
+                    message: "must be >= 1".into(),
+                })
+            }
             StudyKind::Mismatch { masses } => {
                 for (i, m) in masses.iter().enumerate() {
                     if !(m.is_finite() && *m > 0.0) {
@@ -246,6 +369,33 @@ impl Study {
                             law,
                             scenario: s,
                         });
+                    }
+                }
+                StudyKind::Divergence {
+                    seeds, first_seed, ..
+                } => {
+                    let groups: &[&str] = if law == Law::Atsmc {
+                        &[""]
+                    } else {
+                        &[PAPER_LAW, BOUNDED]
+                    };
+                    for &group in groups {
+                        for seed in *first_seed..*first_seed + *seeds {
+                            let mut s = base.clone();
+                            if let Some(n) = &mut s.noise {
+                                n.seed = seed;
+                            }
+                            if group == PAPER_LAW {
+                                s.gains.astc.alpha_bound = AlphaBound::None;
+                                s.gains.astc.backoff_samples = 0;
+                            }
+                            out.push(Case {
+                                group: group.into(),
+                                value: seed as f64,
+                                law,
+                                scenario: s,
+                            });
+                        }
                     }
                 }
                 StudyKind::Mismatch { masses } => {
@@ -331,10 +481,15 @@ impl Study {
         let cases = self.cases();
         let total = cases.len();
         let done = AtomicUsize::new(0);
-        let keep = matches!(self.kind, StudyKind::Payload { .. });
+        let keep_seeds: &[u64] = match &self.kind {
+            StudyKind::Divergence { trace_seeds, .. } => trace_seeds,
+            _ => &[],
+        };
+        let keep_all = matches!(self.kind, StudyKind::Payload { .. });
         let results: Vec<(Row, Option<Trace>)> = cases
             .par_iter()
             .map(|c| {
+                let keep = keep_all || keep_seeds.contains(&(c.value as u64));
                 let t0 = std::time::Instant::now();
                 // only the payload figure needs the signals: the other studies accumulate
                 // the metrics as the run goes (a 1e-5 s run would otherwise hold ~0.85 GB)
@@ -380,10 +535,21 @@ impl Study {
                 traces.push((c, tr));
             }
         }
-        let spread = if matches!(self.kind, StudyKind::MonteCarlo { .. }) {
+        let spread = if matches!(
+            self.kind,
+            StudyKind::MonteCarlo { .. } | StudyKind::Divergence { .. }
+        ) {
             spread_of(&rows)
         } else {
             BTreeMap::new()
+        };
+        let divergence = if matches!(
+            self.kind,
+            StudyKind::MonteCarlo { .. } | StudyKind::Divergence { .. }
+        ) {
+            divergence_of(&self.scenario, &rows)
+        } else {
+            Vec::new()
         };
         (
             StudyResult {
@@ -391,6 +557,7 @@ impl Study {
                 kind: self.kind.clone(),
                 rows,
                 spread,
+                divergence,
             },
             traces,
         )

@@ -8,6 +8,14 @@
 //! α̇_j    = ω_α √(γ/2) sign(|σ_j| − μ_j)
 //! ```
 //!
+//! Two limits keep the sampled law from running away (docs/divergence.md, docs/choices.md):
+//! - α ≤ α_max,j, a fraction `alpha_bound_factor` of the discrete-time stability limit
+//!   α_crit,j = 2 I_j √μ_j / Te ([`stability_limit`]; I_j the nominal inertia of axis j): at a
+//!   larger α the sampled loop settles into a period-2 oscillation of |σ| = (Te α / 2 I)²,
+//!   wider than μ, which makes α rise further (the runaway of issue 12);
+//! - α falls when σ_j has changed sign at `backoff_samples` consecutive samples with |σ| > μ
+//!   (the period-2 signature), instead of rising.
+//!
 //! Two choices the paper leaves open are settings here (see docs/choices.md):
 //! - the lower branch of the α law: [`AlphaLaw::Floor`] (default), α ← max(α_min, α + Te α̇),
 //!   or [`AlphaLaw::Literal`], α̇ = η when α <= α_min (eq. 24b as written), which at
@@ -36,6 +44,28 @@ pub enum AlphaLaw {
     Floor,
     /// Paper eq. 24 as written: α̇ = ω_α √(γ/2) sign(|σ| − μ) if α > α_min, else α̇ = η.
     Literal,
+}
+
+/// The upper bound on α.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AlphaBound {
+    /// α_max,j = `alpha_bound_factor` · [`stability_limit`] of axis j at the sample period.
+    Stability,
+    /// No bound (the paper's law; can run away, see docs/divergence.md).
+    None,
+}
+
+/// The discrete-time stability limit of the sampled super-twisting term on an axis of
+/// inertia `inertia` (kg or kg m²) at sample period `te`: above this α the period-2
+/// oscillation the sampled law settles into, |σ| = (Te α / 2 I)², is wider than the boundary
+/// layer μ, so the adaptation raises α further. With μ constant, α_crit = 2 I √μ / Te; with
+/// μ = k_μ α Te (eq. 26), α_crit = 4 k_μ I² / Te.
+pub fn stability_limit(g: &AstcGains, axis: usize, inertia: f64, te: f64) -> f64 {
+    match g.mu_law {
+        MuLaw::Constant => 2.0 * inertia * g.mu[axis].sqrt() / te,
+        MuLaw::Proportional => 4.0 * g.mu_factor * inertia * inertia / te,
+    }
 }
 
 /// Gains of the adaptive super-twisting controller. Defaults are the working constants at
@@ -67,6 +97,14 @@ pub struct AstcGains {
     pub alpha_law: AlphaLaw,
     /// η, the rate of α below α_min for [`AlphaLaw::Literal`].
     pub eta: f64,
+    /// Upper bound on α.
+    pub alpha_bound: AlphaBound,
+    /// α_max as a fraction of the stability limit (default 0.5: margin for a true inertia
+    /// down to half the nominal one).
+    pub alpha_bound_factor: f64,
+    /// Consecutive sign changes of σ_j with |σ_j| > μ_j after which α_j falls instead of
+    /// rising (0 = never).
+    pub backoff_samples: u32,
 }
 
 impl Default for AstcGains {
@@ -84,6 +122,9 @@ impl Default for AstcGains {
             mu_factor: 4.0,
             alpha_law: AlphaLaw::Floor,
             eta: 100.0,
+            alpha_bound: AlphaBound::Stability,
+            alpha_bound_factor: 0.5,
+            backoff_samples: 3,
         }
     }
 }
@@ -115,6 +156,7 @@ impl AstcGains {
             ("beta_factor", self.beta_factor),
             ("mu_factor", self.mu_factor),
             ("eta", self.eta),
+            ("alpha_bound_factor", self.alpha_bound_factor),
         ] {
             if !(v.is_finite() && v > 0.0) {
                 p.push((name.to_string(), format!("must be finite and > 0, got {v}")));
@@ -123,6 +165,10 @@ impl AstcGains {
         p
     }
 }
+
+/// Consecutive sign changes of σ outside the boundary layer that count as a sample-rate
+/// oscillation when the back-off is off.
+pub const OSCILLATION_SAMPLES: u32 = 3;
 
 /// sign with sign(0) = 0.
 pub fn sign(x: f64) -> f64 {
@@ -135,22 +181,57 @@ pub fn sign(x: f64) -> f64 {
     }
 }
 
-/// The internal state of the ASTC: the integral term v and the adaptive gain α.
+/// The internal state of the ASTC: the integral term v, the adaptive gain α and what the
+/// limits need (α_max, the last σ, the run of sign changes).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct AstcState {
     /// v, the integral term [N, N m].
     pub v: [f64; 6],
     /// α, the adaptive gain.
     pub alpha: [f64; 6],
+    /// α_max, the bound of α per axis (`f64::MAX` = none).
+    pub alpha_max: [f64; 6],
+    /// σ at the last sample.
+    pub sigma_last: [f64; 6],
+    /// Consecutive samples at which σ_j changed sign with |σ_j| > μ_j, here and before.
+    pub sign_changes: [u32; 6],
 }
 
 impl AstcState {
-    /// The initial state: v = 0, α = α(0).
+    /// The initial state without an upper bound on α: v = 0, α = α(0).
     pub fn initial(g: &AstcGains) -> Self {
         Self {
             v: [0.0; 6],
             alpha: g.alpha_init.unwrap_or(g.alpha_min),
+            alpha_max: [f64::MAX; 6],
+            sigma_last: [0.0; 6],
+            sign_changes: [0; 6],
         }
+    }
+
+    /// The initial state with α bounded by `alpha_max` (per axis).
+    pub fn bounded(g: &AstcGains, alpha_max: [f64; 6]) -> Self {
+        Self {
+            alpha_max,
+            ..Self::initial(g)
+        }
+    }
+
+    /// Axes whose α is at its bound.
+    pub fn at_bound(&self) -> [bool; 6] {
+        std::array::from_fn(|j| self.alpha[j] >= self.alpha_max[j])
+    }
+
+    /// Axes on which σ oscillates at the sample rate: `backoff_samples` consecutive sign
+    /// changes outside the boundary layer (the back-off is active), or
+    /// [`OSCILLATION_SAMPLES`] when the back-off is off (then only reported).
+    pub fn oscillating(&self, g: &AstcGains) -> [bool; 6] {
+        let n = if g.backoff_samples > 0 {
+            g.backoff_samples
+        } else {
+            OSCILLATION_SAMPLES
+        };
+        std::array::from_fn(|j| self.sign_changes[j] >= n)
     }
 
     /// u_SM for sliding variable `sigma` and the state after one sample period `te`.
@@ -172,8 +253,21 @@ impl AstcState {
                 MuLaw::Constant => g.mu[j],
                 MuLaw::Proportional => g.mu_factor * a * te,
             };
-            let adot = rate * sign(s.abs() - mu);
-            next.alpha[j] = match g.alpha_law {
+            let prev = self.sigma_last[j];
+            let flipped = s * prev < 0.0 && s.abs() > mu && prev.abs() > mu;
+            next.sign_changes[j] = if flipped {
+                self.sign_changes[j].saturating_add(1)
+            } else {
+                0
+            };
+            next.sigma_last[j] = s;
+            let backoff = g.backoff_samples > 0 && next.sign_changes[j] >= g.backoff_samples;
+            let adot = if backoff {
+                -rate
+            } else {
+                rate * sign(s.abs() - mu)
+            };
+            let alpha = match g.alpha_law {
                 AlphaLaw::Floor => (a + te * adot).max(g.alpha_min[j]),
                 AlphaLaw::Literal => {
                     if a > g.alpha_min[j] {
@@ -183,6 +277,7 @@ impl AstcState {
                     }
                 }
             };
+            next.alpha[j] = alpha.min(self.alpha_max[j]);
         }
         (u, next)
     }

@@ -17,12 +17,12 @@ use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::dynamics::Inertial;
+use crate::dynamics::{regular_form, Inertial};
 use crate::kinematics::{check_pitch, pose_error, CableState, KinematicsError};
 use crate::reference::RefPoint;
 use crate::robot::Robot;
 use crate::tension::{TensionOutcome, TensionSolver, TensionStatus};
-use astc::{AstcGains, AstcState};
+use astc::{stability_limit, AlphaBound, AstcGains, AstcState};
 use atsmc::{AtsmcGains, AtsmcState};
 
 /// The control law.
@@ -116,6 +116,91 @@ pub enum ControlError {
     },
 }
 
+/// Consecutive infeasible wrenches from which the guard warns (10 ms at Te = 1 ms).
+pub const INFEASIBLE_RUN_WARNING: u32 = 10;
+
+/// What the guard sees at one sample: the limits the controller is at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct GuardFlags {
+    /// Axes whose α is at its upper bound α_max (ASTC).
+    pub alpha_at_bound: [bool; 6],
+    /// Axes whose σ changes sign at every sample outside the boundary layer (the back-off
+    /// is lowering α; ASTC).
+    pub oscillating: [bool; 6],
+    /// Consecutive samples, this one included, whose wrench the tensions cannot give.
+    pub infeasible_run: u32,
+}
+
+impl GuardFlags {
+    /// Whether any axis has α at its bound.
+    pub fn any_alpha_at_bound(&self) -> bool {
+        self.alpha_at_bound.iter().any(|&b| b)
+    }
+    /// Whether any axis oscillates at the sample rate.
+    pub fn any_oscillating(&self) -> bool {
+        self.oscillating.iter().any(|&b| b)
+    }
+}
+
+/// The guard's account of an episode (since [`Controller::new`]): how often the controller
+/// was at a limit. [`GuardReport::warning`] says it in words, for a log.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct GuardReport {
+    /// Samples with α at its bound on some axis.
+    pub alpha_at_bound_samples: u64,
+    /// Samples with a sample-rate oscillation of σ on some axis.
+    pub oscillation_samples: u64,
+    /// Longest run of consecutive infeasible wrenches [samples].
+    pub longest_infeasible_run: u32,
+}
+
+impl GuardReport {
+    /// Add one committed sample.
+    pub fn add(&mut self, f: &GuardFlags) {
+        self.alpha_at_bound_samples += u64::from(f.any_alpha_at_bound());
+        self.oscillation_samples += u64::from(f.any_oscillating());
+        self.longest_infeasible_run = self.longest_infeasible_run.max(f.infeasible_run);
+    }
+
+    /// Whether a limit was reached: α at its bound, a sample-rate oscillation, or at least
+    /// [`INFEASIBLE_RUN_WARNING`] consecutive infeasible wrenches.
+    pub fn tripped(&self) -> bool {
+        self.alpha_at_bound_samples > 0
+            || self.oscillation_samples > 0
+            || self.longest_infeasible_run >= INFEASIBLE_RUN_WARNING
+    }
+
+    /// The warning for a log, when a limit was reached.
+    pub fn warning(&self) -> Option<String> {
+        if !self.tripped() {
+            return None;
+        }
+        let mut parts = Vec::new();
+        if self.alpha_at_bound_samples > 0 {
+            parts.push(format!(
+                "the adaptive gain α was at its stability bound on {} samples",
+                self.alpha_at_bound_samples
+            ));
+        }
+        if self.oscillation_samples > 0 {
+            parts.push(format!(
+                "σ oscillated at the sample rate on {} samples (α backed off)",
+                self.oscillation_samples
+            ));
+        }
+        if self.longest_infeasible_run >= INFEASIBLE_RUN_WARNING {
+            parts.push(format!(
+                "{} consecutive commanded wrenches were infeasible for the cables",
+                self.longest_infeasible_run
+            ));
+        }
+        Some(format!(
+            "controller at its limits: {}; the gains may not suit this robot (see docs/divergence.md)",
+            parts.join("; ")
+        ))
+    }
+}
+
 /// Everything a control step computes.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Command {
@@ -139,6 +224,8 @@ pub struct Command {
     pub tension_status: TensionStatus,
     /// |W t − u|: how far the tensions miss the wrench.
     pub wrench_error: f64,
+    /// The limits the controller is at.
+    pub guard: GuardFlags,
 }
 
 /// A controller: law, nominal model, gains, state.
@@ -156,6 +243,8 @@ pub struct Controller {
     cables: CableState,
     solver: TensionSolver,
     command: Command,
+    infeasible_run: u32,
+    report: GuardReport,
 }
 
 impl Controller {
@@ -191,7 +280,32 @@ impl Controller {
             });
         }
         let nominal = Inertial::of(robot);
-        let astc = AstcState::initial(&gains.astc);
+        let alpha_max = alpha_bound(&gains.astc, &nominal, te);
+        if matches!(law, Law::AstcFf | Law::Astc) {
+            let g = &gains.astc;
+            let start = g.alpha_init.unwrap_or(g.alpha_min);
+            let problems: Vec<(String, String)> = (0..6)
+                .filter(|&j| g.alpha_min[j] > alpha_max[j] || start[j] > alpha_max[j])
+                .map(|j| {
+                    (
+                        format!("astc.alpha_min[{}]", j + 1),
+                        format!(
+                            "α_min = {} and α(0) = {} must not exceed the stability bound α_max = {:.4} (alpha_bound_factor · 2 I √μ / Te for this robot's nominal inertia)",
+                            g.alpha_min[j], start[j], alpha_max[j]
+                        ),
+                    )
+                })
+                .collect();
+            if !problems.is_empty() {
+                let keys: Vec<&str> = problems.iter().map(|(k, _)| k.as_str()).collect();
+                let all: Vec<String> = problems.iter().map(|(k, m)| format!("{k}: {m}")).collect();
+                return Err(ControlError::Config {
+                    key: keys.join(", "),
+                    message: all.join("; "),
+                });
+            }
+        }
+        let astc = AstcState::bounded(&gains.astc, alpha_max);
         let atsmc = AtsmcState::initial(&nominal);
         let m = robot.cables();
         Ok(Self {
@@ -217,8 +331,17 @@ impl Controller {
                 tension: vec![robot.tension_mid(); m],
                 tension_status: TensionStatus::Exact,
                 wrench_error: 0.0,
+                guard: GuardFlags::default(),
             },
+            infeasible_run: 0,
+            report: GuardReport::default(),
         })
+    }
+
+    /// The guard's account of the episode so far (the samples committed by
+    /// [`Controller::advance`]).
+    pub fn guard(&self) -> &GuardReport {
+        &self.report
     }
 
     /// The law.
@@ -363,15 +486,52 @@ impl Controller {
             .solve(&self.cables.structure, &c.wrench, &mut c.tension);
         c.tension_status = status;
         c.wrench_error = wrench_error;
+        let infeasible = matches!(
+            status,
+            TensionStatus::Infeasible | TensionStatus::SolverFailed
+        );
+        c.guard = match astc_next {
+            Some(n) => GuardFlags {
+                alpha_at_bound: n.at_bound(),
+                oscillating: n.oscillating(&self.gains.astc),
+                infeasible_run: 0,
+            },
+            None => GuardFlags::default(),
+        };
+        c.guard.infeasible_run = if infeasible {
+            self.infeasible_run + 1
+        } else {
+            0
+        };
         Ok(&self.command)
     }
 
     /// Advance the internal states by one sample period with the inputs of the last
     /// [`Controller::command`].
     pub fn advance(&mut self) {
+        self.infeasible_run = self.command.guard.infeasible_run;
+        self.report.add(&self.command.guard);
         match self.law {
             Law::AstcFf | Law::Astc => self.astc = self.astc_next,
             Law::Atsmc => self.atsmc = self.atsmc_next.clone(),
+        }
+    }
+}
+
+/// α_max per axis for the nominal model `nominal` at sample period `te`:
+/// `alpha_bound_factor` · [`stability_limit`], with the inertia of axis j taken as
+/// 1 / (B⁻¹)_jj of the nominal mass matrix at zero orientation (mass for translations,
+/// the inertia about the platform origin, coupling included, for rotations).
+pub fn alpha_bound(g: &AstcGains, nominal: &Inertial, te: f64) -> [f64; 6] {
+    match g.alpha_bound {
+        AlphaBound::None => [f64::MAX; 6],
+        AlphaBound::Stability => {
+            let inertia: [f64; 6] =
+                match regular_form(nominal, &Vector6::zeros(), &Vector6::zeros()) {
+                    Ok((_, h)) => std::array::from_fn(|j| 1.0 / h[(j, j)]),
+                    Err(_) => [f64::MAX; 6],
+                };
+            std::array::from_fn(|j| g.alpha_bound_factor * stability_limit(g, j, inertia[j], te))
         }
     }
 }

@@ -1,0 +1,159 @@
+//! Issue 12: the ASTC cannot run away. On the MPI CableRobot Simulator with seed 1, the
+//! paper's law (α unbounded) diverges after the torque pulse at 5.5 s; the shipped law (α
+//! bounded below the discrete-time stability limit, back-off on a sample-rate oscillation)
+//! tracks, and the guard says when a limit is reached.
+
+use std::path::PathBuf;
+
+use cdpr::control::astc::{stability_limit, AlphaBound, AstcGains, AstcState};
+use cdpr::control::{alpha_bound, ControlError, Controller, Gains, GuardFlags, GuardReport, Law};
+use cdpr::dynamics::Inertial;
+use cdpr::metrics::MetricsAccumulator;
+use cdpr::robot::Robot;
+use cdpr::scenario::Scenario;
+use cdpr::sim::{simulate_into, RunOptions};
+
+const TE: f64 = 1e-3;
+
+fn mpi() -> Scenario {
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios/mpi-crs.toml");
+    Scenario::load(&p).unwrap()
+}
+
+fn run(s: &Scenario, law: Law) -> cdpr::metrics::Metrics {
+    let mut acc = MetricsAccumulator::new(s.plant.cables());
+    simulate_into(s, law, RunOptions::default(), &mut acc, &mut |_, _| {}).unwrap();
+    acc.finish()
+}
+
+#[test]
+fn seed_1_on_the_mpi_robot_tracks_with_the_bounded_law_and_diverges_with_the_paper_law() {
+    let mut s = mpi();
+    assert_eq!(s.noise.as_ref().unwrap().seed, 1);
+    let m = run(&s, Law::AstcFf);
+    assert_eq!(m.infeasible_steps, 0, "{m:?}");
+    assert!(m.rms_e_pos < 2e-3, "RMS |e_pos| = {} m", m.rms_e_pos);
+    assert!(m.chattering < 2e4, "chattering {} N/s", m.chattering);
+    // the bound was reached and the guard counted it
+    assert!(m.alpha_at_bound_steps > 0, "{m:?}");
+    // The paper's law, same seed: α runs away, the wrench becomes infeasible.
+    s.gains.astc.alpha_bound = AlphaBound::None;
+    s.gains.astc.backoff_samples = 0;
+    let p = run(&s, Law::AstcFf);
+    assert!(p.infeasible_steps > 1000, "{p:?}");
+    assert!(p.rms_e_pos > 0.1, "RMS |e_pos| = {} m", p.rms_e_pos);
+    assert!(p.oscillation_steps > 1000, "the period-2 signature: {p:?}");
+    let crit = 2.0 * 10.0 * 5e-3_f64.sqrt() / TE; // I = 10 kg m², μ = 5e-3
+    assert!(
+        p.alpha_peak[3] > 10.0 * crit,
+        "α_φ peak {}",
+        p.alpha_peak[3]
+    );
+    assert!(p.longest_infeasible_run > 1000, "{p:?}");
+}
+
+#[test]
+fn the_stability_limit_is_two_inertia_root_mu_over_te() {
+    let g = AstcGains::default();
+    let want = 2.0 * 12.5 * 5e-3_f64.sqrt() / TE;
+    assert!((stability_limit(&g, 3, 12.5, TE) - want).abs() < 1e-9 * want);
+    // per axis from the nominal model: mass for translations, inertia for rotations
+    let nominal = Robot::paper(125.0, 12.5);
+    let b = alpha_bound(&g, &Inertial::of(&nominal), TE);
+    for j in 0..6 {
+        let i = if j < 3 { 125.0 } else { 12.5 };
+        let want = 0.5 * 2.0 * i * 5e-3_f64.sqrt() / TE;
+        assert!(
+            (b[j] - want).abs() < 1e-9 * want,
+            "axis {j}: {} vs {want}",
+            b[j]
+        );
+    }
+    let none = AstcGains {
+        alpha_bound: AlphaBound::None,
+        ..g
+    };
+    assert_eq!(
+        alpha_bound(&none, &Inertial::of(&nominal), TE),
+        [f64::MAX; 6]
+    );
+}
+
+/// The period-2 orbit of the sampled term: with σ_{k+1} = σ_k − (Te α / I) √|σ_k| sign σ_k,
+/// |σ| = (Te α / 2 I)² maps to −σ. Above α_crit that orbit lies outside μ.
+#[test]
+fn the_sampled_term_has_a_period_two_orbit_of_amplitude_te_alpha_over_two_i_squared() {
+    let (i, alpha): (f64, f64) = (10.0, 3000.0);
+    let s = (TE * alpha / (2.0 * i)).powi(2);
+    let next = s - TE * alpha / i * s.sqrt();
+    assert!((next + s).abs() < 1e-15, "{s} → {next}");
+    let g = AstcGains::default();
+    assert!(alpha > stability_limit(&g, 3, i, TE) && s > g.mu[3]);
+}
+
+#[test]
+fn alpha_stops_at_its_bound_and_backs_off_when_sigma_alternates() {
+    let g = AstcGains::default();
+    let bound = [300.0; 6];
+    let mut st = AstcState::bounded(&g, bound);
+    for _ in 0..20 {
+        st = st.step(&g, &[0.1; 6], TE).1; // |σ| > μ, same sign: α rises
+    }
+    assert_eq!(st.alpha, bound);
+    assert_eq!(st.at_bound(), [true; 6]);
+    // σ alternating outside μ: after backoff_samples sign changes α falls
+    let mut sign = 1.0;
+    let mut alphas = Vec::new();
+    for _ in 0..10 {
+        sign = -sign;
+        st = st.step(&g, &[0.1 * sign; 6], TE).1;
+        alphas.push(st.alpha[0]);
+    }
+    assert!(st.oscillating(&g).iter().all(|&o| o));
+    let step = g.omega_alpha * (0.5 * g.gamma).sqrt() * TE;
+    let n = g.backoff_samples as usize;
+    assert_eq!(alphas[n - 2], 300.0, "{alphas:?}");
+    assert!((alphas[n - 1] - (300.0 - step)).abs() < 1e-9, "{alphas:?}");
+    assert!(alphas[9] < alphas[n - 1], "{alphas:?}");
+}
+
+#[test]
+fn a_floor_above_the_stability_bound_is_a_configuration_problem() {
+    let mut gains = Gains::default();
+    gains.astc.alpha_min[3] = 5000.0;
+    let robot = Robot::paper(125.0, 12.5);
+    match Controller::new(Law::AstcFf, &robot, &gains, TE) {
+        Err(ControlError::Config { key, message }) => {
+            assert_eq!(key, "astc.alpha_min[4]");
+            assert!(message.contains("stability bound"), "{message}");
+        }
+        other => panic!("{other:?}"),
+    }
+    // ATSMC does not use α
+    assert!(Controller::new(Law::Atsmc, &robot, &gains, TE).is_ok());
+}
+
+#[test]
+fn the_guard_report_warns_once_a_limit_is_reached() {
+    let mut r = GuardReport::default();
+    assert!(r.warning().is_none());
+    let mut f = GuardFlags {
+        infeasible_run: 3,
+        ..Default::default()
+    };
+    r.add(&f);
+    assert!(
+        r.warning().is_none(),
+        "3 infeasible samples in a row are no warning"
+    );
+    f.alpha_at_bound[3] = true;
+    r.add(&f);
+    let w = r.warning().unwrap();
+    assert!(
+        w.contains("α was at its stability bound on 1 samples"),
+        "{w}"
+    );
+    f.infeasible_run = 12;
+    r.add(&f);
+    assert!(r.warning().unwrap().contains("12 consecutive"), "{r:?}");
+}
