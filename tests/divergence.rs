@@ -60,14 +60,10 @@ fn the_stability_limit_is_two_inertia_root_mu_over_te() {
     // per axis from the nominal model: mass for translations, inertia for rotations
     let nominal = Robot::paper(125.0, 12.5);
     let b = alpha_bound(&g, &Inertial::of(&nominal), TE);
-    for j in 0..6 {
+    for (j, bj) in b.iter().enumerate() {
         let i = if j < 3 { 125.0 } else { 12.5 };
         let want = 0.5 * 2.0 * i * 5e-3_f64.sqrt() / TE;
-        assert!(
-            (b[j] - want).abs() < 1e-9 * want,
-            "axis {j}: {} vs {want}",
-            b[j]
-        );
+        assert!((bj - want).abs() < 1e-9 * want, "axis {j}: {bj} vs {want}");
     }
     let none = AstcGains {
         alpha_bound: AlphaBound::None,
