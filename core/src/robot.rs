@@ -364,7 +364,7 @@ fn finite_vec(v: &[f64]) -> bool {
 }
 
 /// The cables: at least [`MIN_CABLES`], as many platform as world anchors, each anchor three
-/// finite numbers, no two anchors of a kind coincident.
+/// finite numbers, no two cables between the same two anchors.
 fn check_cables(p: &RobotParams, problems: &mut Vec<Problem>) {
     let mut bad = |key: String, message: String| problems.push(Problem { key, message });
     let m = p.world_anchors.len();
@@ -396,18 +396,28 @@ fn check_cables(p: &RobotParams, problems: &mut Vec<Problem>) {
                 bad(key, format!("must be finite, got {a:?}"));
             }
         }
-        for i in 0..list.len() {
-            for j in (i + 1)..list.len() {
-                let (a, b) = (&list[i], &list[j]);
-                if a.len() == 3
-                    && b.len() == 3
-                    && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9)
-                {
-                    bad(
-                        format!("cable[{}].{kind}", j + 1),
-                        format!("coincides with cable[{}].{kind} at {a:?}", i + 1),
-                    );
-                }
+    }
+    // Two cables may share an exit point on one side (the NIST RoboCrane's three
+    // overhead points each serve two cables); two cables with both ends in common are
+    // the same cable twice.
+    let same = |a: &Vec<f64>, b: &Vec<f64>| {
+        a.len() == 3 && b.len() == 3 && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9)
+    };
+    let n = p.world_anchors.len().min(p.platform_anchors.len());
+    for i in 0..n {
+        for j in (i + 1)..n {
+            if same(&p.world_anchors[i], &p.world_anchors[j])
+                && same(&p.platform_anchors[i], &p.platform_anchors[j])
+            {
+                bad(
+                    format!("cable[{}]", j + 1),
+                    format!(
+                        "runs between the same anchors as cable[{}] ({:?} to {:?})",
+                        i + 1,
+                        p.world_anchors[i],
+                        p.platform_anchors[i]
+                    ),
+                );
             }
         }
     }
