@@ -24,7 +24,7 @@ use std::any::Any;
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
-use std::sync::{Arc, OnceLock};
+use std::sync::Arc;
 
 use fmi_rs::fmi2::types::{
     fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate,
@@ -36,16 +36,18 @@ use crate::instance::{Instance, ModelData};
 use crate::logging::{Logger, RawCallbacks, Sink};
 use crate::model::{InstanceContext, Interface, Model};
 use crate::state::Function;
+use crate::unload::UnloadCell;
 use crate::uri::resource_dir_from_uri;
 
 /// Per-model-type statics of an exported FMU: the cached [`ModelData`] and the C strings of
-/// the introspection functions. The export macro creates one `static` of this type.
+/// the introspection functions. The export macro creates one `static` of this type. They
+/// are [`UnloadCell`]s: freed when the library is unloaded ([`crate::unload`]).
 pub struct Statics {
-    data: OnceLock<Arc<ModelData>>,
-    xml: OnceLock<CString>,
-    html: OnceLock<CString>,
-    identifier: OnceLock<CString>,
-    problems: OnceLock<CString>,
+    data: UnloadCell<Arc<ModelData>>,
+    xml: UnloadCell<CString>,
+    html: UnloadCell<CString>,
+    identifier: UnloadCell<CString>,
+    problems: UnloadCell<CString>,
 }
 
 impl Statics {
@@ -53,19 +55,31 @@ impl Statics {
     #[allow(clippy::new_without_default)]
     pub const fn new() -> Self {
         Statics {
-            data: OnceLock::new(),
-            xml: OnceLock::new(),
-            html: OnceLock::new(),
-            identifier: OnceLock::new(),
-            problems: OnceLock::new(),
+            data: UnloadCell::new(),
+            xml: UnloadCell::new(),
+            html: UnloadCell::new(),
+            identifier: UnloadCell::new(),
+            problems: UnloadCell::new(),
         }
     }
 
     /// The model data of `M` (built from `M::info()` on first use).
-    pub fn data<M: Model>(&self) -> &Arc<ModelData> {
+    pub fn data<M: Model>(&'static self) -> &'static Arc<ModelData> {
         self.data
             .get_or_init(|| Arc::new(ModelData::new(M::info())))
     }
+}
+
+/// The library's destructor (run by the `.fini_array` entry of [`crate::export_fmu!`] when
+/// the library is unloaded): frees every [`UnloadCell`] of the library.
+///
+/// # Safety
+/// Only at unload: nothing of the library may run afterwards.
+pub unsafe fn unload() {
+    let _ = catch_unwind(|| {
+        // SAFETY: the caller's contract.
+        unsafe { crate::unload::release_all() }
+    });
 }
 
 fn panic_message(payload: &(dyn Any + Send)) -> String {
@@ -270,8 +284,8 @@ pub unsafe fn instantiate<M: Model>(
             ptr::null_mut()
         };
         let name = match name {
-            Some(n) if !n.is_empty() => n,
-            _ => return fail(&logger, "instanceName is NULL or empty".into()),
+            Some(n) if !n.trim().is_empty() => n,
+            _ => return fail(&logger, "instanceName is NULL or empty (or only white space)".into()),
         };
         let interface = match fmu_type {
             0 => Interface::ModelExchange,
@@ -342,6 +356,12 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
                 "fmi2FreeInstance()".into()
             });
         inst.invalidate();
+        // the FMU states the importer did not free
+        for addr in std::mem::take(inst.live_states()) {
+            // SAFETY: every address in the list came from Box::into_raw of a
+            // Snapshot<M> in `register` and was not freed (fmi2FreeFMUstate removes it).
+            drop(unsafe { Box::from_raw(addr as *mut Snapshot<M>) });
+        }
         drop(inst);
     }));
 }
@@ -664,12 +684,20 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
         let mut created = None;
         let status = inst.get_fmu_state(existing, &mut created);
         if let Some(b) = created {
-            *slot = Box::into_raw(b).cast();
+            *slot = register(inst, b);
         }
         status
     };
     // SAFETY: `c` is NULL or a live component of this model (contract of this function).
     unsafe { with::<M>(c, Function::GetFMUstate, body) }
+}
+
+/// Hand a new snapshot to the importer: remember it as a live state of `inst` (freed by
+/// fmi2FreeFMUstate, or by fmi2FreeInstance when the importer did not).
+fn register<M: Model>(inst: &mut Instance<M>, b: Box<Snapshot<M>>) -> fmi2FMUstate {
+    let p = Box::into_raw(b);
+    inst.live_states().push(p as usize);
+    p.cast()
 }
 
 /// fmi2SetFMUstate.
@@ -698,13 +726,24 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
         if slot.is_null() {
             return inst.free_fmu_state();
         }
-        // SAFETY: a non-NULL *FMUstate must be a state of this model (contract).
+        // only a live state of this instance is freed (checked before the pointer is
+        // read: a state freed already, or one of another instance, is refused)
+        let addr = *slot as usize;
+        let Some(k) = inst.live_states().iter().position(|a| *a == addr) else {
+            return inst.reject(
+                f,
+                "FMUstate is not a live FMU state of this instance (freed already, or created by another instance)",
+            );
+        };
+        // SAFETY: a live state of this instance (just checked), of this model.
         let snap: *mut Snapshot<M> = try_arg!(inst, f, unsafe { snapshot::<M>(*slot) });
         let status = inst.free_fmu_state();
         if status == fmi2Status::Ok {
             *slot = ptr::null_mut();
-            // SAFETY: the snapshot was created by Box::into_raw in get/deserialize and
-            // is freed exactly once: the master's pointer was just set to NULL.
+            inst.live_states().swap_remove(k);
+            // SAFETY: the snapshot was created by Box::into_raw in `register` and is freed
+            // exactly once: it was just removed from the live list and the master's
+            // pointer was set to NULL.
             drop(unsafe { Box::from_raw(snap) });
         }
         status
@@ -783,7 +822,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
         let mut created = None;
         let status = inst.deserialize_fmu_state(buf, existing, &mut created);
         if let Some(b) = created {
-            *slot = Box::into_raw(b).cast();
+            *slot = register(inst, b);
         }
         status
     };
@@ -1047,7 +1086,7 @@ pub unsafe fn get_string_status<M: Model>(
 
 // ------------------------------------------------------------------ introspection
 
-fn cached(cell: &'static OnceLock<CString>, make: impl FnOnce() -> String) -> *const c_char {
+fn cached(cell: &'static UnloadCell<CString>, make: impl FnOnce() -> String) -> *const c_char {
     catch_unwind(AssertUnwindSafe(|| {
         cell.get_or_init(|| CString::new(make().replace('\0', " ")).unwrap_or_default())
             .as_ptr()

@@ -23,6 +23,7 @@ use fmi_rs::fmi2::types::{fmi2EventInfo, fmi2False, fmi2Status};
 
 use crate::check::check;
 use crate::fmustate::{self, LayerState, Snapshot};
+use crate::guard;
 use crate::helpers::TypeClass;
 use crate::logging::{Logger, ModelLog, LOG_ALL, LOG_EVENTS};
 use crate::model::{
@@ -163,6 +164,9 @@ pub struct Instance<M: Model> {
     logger: Logger,
     /// The strings returned by the last fmi2GetString (valid until the next call).
     strings: Vec<CString>,
+    /// The addresses of the FMU states this instance created and the importer has not
+    /// freed yet (freed by fmi2FreeInstance, see [`crate::capi`]).
+    states: Vec<usize>,
 }
 
 impl<M: Model> Instance<M> {
@@ -206,6 +210,7 @@ impl<M: Model> Instance<M> {
                     layer: LayerState::initial(co_simulation),
                     logger,
                     strings: Vec::new(),
+                    states: Vec::new(),
                 };
                 inst.logger.log_lazy(fmi2Status::Ok, LOG_EVENTS, || {
                     format!(
@@ -247,6 +252,11 @@ impl<M: Model> Instance<M> {
         self.magic = 0;
     }
 
+    /// The addresses of the live FMU states this instance created.
+    pub(crate) fn live_states(&mut self) -> &mut Vec<usize> {
+        &mut self.states
+    }
+
     /// The state-machine state.
     pub fn state(&self) -> State {
         self.layer.state
@@ -281,14 +291,72 @@ impl<M: Model> Instance<M> {
             self.logger.log_status(fmi2Status::Error, &msg);
             return fmi2Status::Error;
         }
+        // the finiteness invariant (crate::guard): a copy to go back to
+        let backup = guard::mutates(f).then(|| (self.model.clone(), self.layer));
         match body(self) {
-            Ok(status) => status,
+            Ok(status) => match backup {
+                Some(backup) => self.check_state(f, status, backup),
+                None => status,
+            },
             Err(fail) => {
+                // a refused call (the instance stays usable) changes nothing, also when the
+                // model refused a value in the middle of an array
+                if let Some((model, _)) = backup {
+                    if fail.status == fmi2Status::Error && self.layer.state != State::Error {
+                        self.model = model;
+                    }
+                }
                 self.logger
                     .log_status(fail.status, &format!("{}: {}", f.name(), fail.message));
                 fail.status
             }
         }
+    }
+
+    /// After a successful call of `f` that may have changed the state: when the state now
+    /// holds a non-finite number, go back to `backup` and return fmi2Error naming it.
+    fn check_state(&mut self, f: Function, status: fmi2Status, backup: (M, LayerState)) -> fmi2Status {
+        let layer = [
+            ("time", self.layer.time),
+            ("startTime", self.layer.start_time),
+            ("lastSuccessfulTime", self.layer.last_successful_time),
+        ];
+        let bad = match layer.iter().find(|(_, v)| !v.is_finite()) {
+            Some((name, v)) => Some(format!("the FMU {name} = {v}")),
+            None => guard::first_non_finite(&self.model).map(|n| format!("the model's {n}")),
+        };
+        let Some(bad) = bad else { return status };
+        (self.model, self.layer) = backup;
+        self.logger.log_status(
+            fmi2Status::Error,
+            &format!(
+                "{}: refused, {bad} is not finite; the instance is back in its state before the call",
+                f.name()
+            ),
+        );
+        fmi2Status::Error
+    }
+
+    /// Values handed out must be finite: the first non-finite one gives an error naming it.
+    fn finite_out(values: &[f64], name: impl Fn(usize) -> String) -> Step<()> {
+        match values.iter().position(|v| !v.is_finite()) {
+            None => Ok(()),
+            Some(k) => Err(Fail::error(format!(
+                "{} = {} is not finite; refused",
+                name(k),
+                values[k]
+            ))),
+        }
+    }
+
+    /// The name of continuous state `k` for a log.
+    fn state_name(&self, k: usize) -> String {
+        let vr = self.data.info.states.get(k).copied().unwrap_or(ValueRef::MAX);
+        let name = self
+            .data
+            .variable(TypeClass::Real, vr)
+            .map_or("?", |v| v.name.as_str());
+        format!("state {k} '{name}'")
     }
 
     fn trace(&self, message: impl FnOnce() -> String) {
@@ -388,6 +456,13 @@ impl<M: Model> Instance<M> {
             if !start.is_finite() {
                 return Err(Fail::error(format!("startTime {start} is not finite")));
             }
+            if let Some(tol) = tolerance {
+                if !(tol.is_finite() && tol >= 0.0) {
+                    return Err(Fail::error(format!(
+                        "tolerance {tol} must be finite and >= 0 (toleranceDefined is true)"
+                    )));
+                }
+            }
             if let Some(stop) = stop {
                 if !(stop.is_finite() && stop >= start) {
                     return Err(Fail::error(format!(
@@ -476,6 +551,13 @@ impl<M: Model> Instance<M> {
                     let r = s.model.get_real(*vr);
                     s.model_result(r)?
                 };
+                if !out.is_finite() {
+                    let var = &data.info.variables[i];
+                    return Err(Fail::error(format!(
+                        "variable '{}' (vr {}) = {} is not finite; refused",
+                        var.name, var.vr, out
+                    )));
+                }
             }
             s.trace(|| format!("fmi2GetReal(vr={vrs:?}) -> {values:?}"));
             Ok(fmi2Status::Ok)
@@ -845,6 +927,7 @@ impl<M: Model> Instance<M> {
             s.check_nx(dx.len())?;
             let r = s.model.get_derivatives(dx);
             s.model_result(r)?;
+            Self::finite_out(dx, |k| format!("the derivative of {}", s.state_name(k)))?;
             s.trace(|| format!("fmi2GetDerivatives() -> {dx:?}"));
             Ok(fmi2Status::Ok)
         })
@@ -856,6 +939,7 @@ impl<M: Model> Instance<M> {
             s.check_nx(x.len())?;
             let r = s.model.get_continuous_states(x);
             s.model_result(r)?;
+            Self::finite_out(x, |k| s.state_name(k))?;
             s.trace(|| format!("fmi2GetContinuousStates() -> {x:?}"));
             Ok(fmi2Status::Ok)
         })
@@ -867,6 +951,7 @@ impl<M: Model> Instance<M> {
             s.check_nx(x.len())?;
             let r = s.model.get_nominals(x);
             s.model_result(r)?;
+            Self::finite_out(x, |k| format!("the nominal of {}", s.state_name(k)))?;
             s.trace(|| format!("fmi2GetNominalsOfContinuousStates() -> {x:?}"));
             Ok(fmi2Status::Ok)
         })
@@ -884,6 +969,7 @@ impl<M: Model> Instance<M> {
             }
             let r = s.model.get_event_indicators(z);
             s.model_result(r)?;
+            Self::finite_out(z, |k| format!("event indicator {k}"))?;
             s.trace(|| format!("fmi2GetEventIndicators() -> {z:?}"));
             Ok(fmi2Status::Ok)
         })

@@ -42,16 +42,19 @@ pub mod capi;
 pub mod check;
 pub mod docs;
 pub mod fmustate;
+pub mod guard;
 pub mod helpers;
 pub mod instance;
 pub mod introspect;
 pub mod logging;
 pub mod model;
 pub mod state;
+pub mod unload;
 pub mod uri;
 pub mod xml;
 
 pub use helpers::TypeClass;
+pub use unload::UnloadCell;
 pub use model::*;
 
 /// Re-exports used by the code that [`export_fmu!`] expands to (not a stable API).
@@ -80,6 +83,23 @@ macro_rules! export_fmu {
             use $crate::__export::capi;
             type M = $model;
             static STATICS: capi::Statics = capi::Statics::new();
+
+            /// The library's destructor: frees the layer's and the adapter's
+            /// `UnloadCell`s when the library is unloaded (`cdpr_fmi2::unload`).
+            #[cfg(all(
+                not(target_vendor = "apple"),
+                not(target_os = "windows"),
+                not(target_family = "wasm")
+            ))]
+            #[used]
+            #[unsafe(link_section = ".fini_array")]
+            static CDPR_FMI2_UNLOAD: extern "C" fn() = {
+                extern "C" fn cdpr_fmi2_unload() {
+                    // SAFETY: run from .fini_array at unload (or exit), after the last call.
+                    unsafe { capi::unload() }
+                }
+                cdpr_fmi2_unload
+            };
 
             /// fmi2GetTypesPlatform.
             #[unsafe(no_mangle)]

@@ -1,0 +1,434 @@
+//! The finiteness invariant of the layer: no entry point returns fmi2OK (or Warning) while a
+//! value it hands out or a state the instance now holds is non-finite.
+//!
+//! *Values handed out* (fmi2GetReal, fmi2GetDerivatives, fmi2GetContinuousStates,
+//! fmi2GetEventIndicators, fmi2GetNominalsOfContinuousStates) are checked by
+//! [`crate::instance::Instance`] after the model wrote them, and named by variable.
+//!
+//! *The state an instance holds* is the model value itself (`Self: Serialize`, the same
+//! value fmi2SerializeFMUstate writes) plus the layer's times. After every call that may
+//! change it ([`mutates`]) the instance walks it with [`first_non_finite`], a serde
+//! serializer that writes nothing and stops at the first non-finite `f64`/`f32`, giving its
+//! path (`plant.cables.length[3]`). When one is found the instance goes back to the copy it
+//! took before the call and returns fmi2Error with that path in the log. Fields marked
+//! `#[serde(skip)]` (caches) are not walked; values computed from them are checked when
+//! they are handed out. A new model gets all of this without writing a line.
+
+use std::fmt;
+
+use serde::ser::{self, Serialize};
+
+use crate::state::Function;
+
+/// Does `f` (potentially) change the model's state, so that the instance must keep a copy
+/// to go back to and check the state after the call?
+pub fn mutates(f: Function) -> bool {
+    matches!(
+        f,
+        Function::SetReal
+            | Function::SetInteger
+            | Function::SetBoolean
+            | Function::SetString
+            | Function::EnterInitializationMode
+            | Function::ExitInitializationMode
+            | Function::Reset
+            | Function::SetFMUstate
+            | Function::DoStep
+            | Function::SetTime
+            | Function::SetContinuousStates
+            | Function::CompletedIntegratorStep
+    )
+}
+
+/// A non-finite number found in a value: where, and what.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NonFinite {
+    /// Path of the number in the value: field names, `[index]`, enum variant names.
+    pub path: String,
+    /// The number.
+    pub value: f64,
+}
+
+impl fmt::Display for NonFinite {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} = {}", self.path, self.value)
+    }
+}
+
+/// The first non-finite `f64`/`f32` in `value`, in serialization order (`None`: all
+/// finite). Allocates only for the path of a number it found.
+pub fn first_non_finite<T: Serialize + ?Sized>(value: &T) -> Option<NonFinite> {
+    let mut w = Walker { path: Vec::new() };
+    match value.serialize(&mut w) {
+        Ok(()) => None,
+        Err(Stop::Found(n)) => Some(n),
+        // a value that cannot be serialized cannot be checked; fmi2SerializeFMUstate
+        // reports that on its own
+        Err(Stop::Custom) => None,
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+enum Seg {
+    Field(&'static str),
+    Index(usize),
+}
+
+struct Walker {
+    path: Vec<Seg>,
+}
+
+impl Walker {
+    fn found(&self, value: f64) -> Stop {
+        let mut path = String::new();
+        for seg in &self.path {
+            match seg {
+                Seg::Field(name) => {
+                    if !path.is_empty() {
+                        path.push('.');
+                    }
+                    path.push_str(name);
+                }
+                Seg::Index(i) => path.push_str(&format!("[{i}]")),
+            }
+        }
+        if path.is_empty() {
+            path.push_str("(value)");
+        }
+        Stop::Found(NonFinite { path, value })
+    }
+
+    fn number(&self, v: f64) -> Result<(), Stop> {
+        if v.is_finite() {
+            Ok(())
+        } else {
+            Err(self.found(v))
+        }
+    }
+
+    fn nested<T: Serialize + ?Sized>(&mut self, seg: Seg, value: &T) -> Result<(), Stop> {
+        self.path.push(seg);
+        let r = value.serialize(&mut *self);
+        self.path.pop();
+        r
+    }
+}
+
+#[derive(Debug)]
+enum Stop {
+    Found(NonFinite),
+    Custom,
+}
+
+impl fmt::Display for Stop {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Stop::Found(n) => write!(f, "non-finite {n}"),
+            Stop::Custom => f.write_str("not serializable"),
+        }
+    }
+}
+
+impl std::error::Error for Stop {}
+
+impl ser::Error for Stop {
+    fn custom<T: fmt::Display>(_msg: T) -> Self {
+        Stop::Custom
+    }
+}
+
+/// A sequence, tuple, map or struct being walked (counts the index of the next element).
+struct Compound<'a> {
+    w: &'a mut Walker,
+    index: usize,
+}
+
+impl Compound<'_> {
+    fn element<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), Stop> {
+        let i = self.index;
+        self.index += 1;
+        self.w.nested(Seg::Index(i), value)
+    }
+}
+
+macro_rules! ignore {
+    ($($f:ident($t:ty)),*) => {
+        $(fn $f(self, _v: $t) -> Result<(), Stop> { Ok(()) })*
+    };
+}
+
+impl<'a> ser::Serializer for &'a mut Walker {
+    type Ok = ();
+    type Error = Stop;
+    type SerializeSeq = Compound<'a>;
+    type SerializeTuple = Compound<'a>;
+    type SerializeTupleStruct = Compound<'a>;
+    type SerializeTupleVariant = Compound<'a>;
+    type SerializeMap = Compound<'a>;
+    type SerializeStruct = Compound<'a>;
+    type SerializeStructVariant = Compound<'a>;
+
+    ignore!(
+        serialize_bool(bool),
+        serialize_i8(i8),
+        serialize_i16(i16),
+        serialize_i32(i32),
+        serialize_i64(i64),
+        serialize_i128(i128),
+        serialize_u8(u8),
+        serialize_u16(u16),
+        serialize_u32(u32),
+        serialize_u64(u64),
+        serialize_u128(u128),
+        serialize_char(char),
+        serialize_str(&str),
+        serialize_bytes(&[u8]),
+        serialize_unit_struct(&'static str)
+    );
+
+    fn serialize_f32(self, v: f32) -> Result<(), Stop> {
+        self.number(f64::from(v))
+    }
+    fn serialize_f64(self, v: f64) -> Result<(), Stop> {
+        self.number(v)
+    }
+    fn serialize_none(self) -> Result<(), Stop> {
+        Ok(())
+    }
+    fn serialize_some<T: Serialize + ?Sized>(self, value: &T) -> Result<(), Stop> {
+        value.serialize(self)
+    }
+    fn serialize_unit(self) -> Result<(), Stop> {
+        Ok(())
+    }
+    fn serialize_unit_variant(self, _: &'static str, _: u32, _: &'static str) -> Result<(), Stop> {
+        Ok(())
+    }
+    fn serialize_newtype_struct<T: Serialize + ?Sized>(
+        self,
+        _: &'static str,
+        value: &T,
+    ) -> Result<(), Stop> {
+        value.serialize(self)
+    }
+    fn serialize_newtype_variant<T: Serialize + ?Sized>(
+        self,
+        _: &'static str,
+        _: u32,
+        variant: &'static str,
+        value: &T,
+    ) -> Result<(), Stop> {
+        self.nested(Seg::Field(variant), value)
+    }
+    fn serialize_seq(self, _len: Option<usize>) -> Result<Compound<'a>, Stop> {
+        Ok(Compound { w: self, index: 0 })
+    }
+    fn serialize_tuple(self, _len: usize) -> Result<Compound<'a>, Stop> {
+        Ok(Compound { w: self, index: 0 })
+    }
+    fn serialize_tuple_struct(self, _: &'static str, _: usize) -> Result<Compound<'a>, Stop> {
+        Ok(Compound { w: self, index: 0 })
+    }
+    fn serialize_tuple_variant(
+        self,
+        _: &'static str,
+        _: u32,
+        variant: &'static str,
+        _: usize,
+    ) -> Result<Compound<'a>, Stop> {
+        self.path.push(Seg::Field(variant));
+        Ok(Compound { w: self, index: 0 })
+    }
+    fn serialize_map(self, _len: Option<usize>) -> Result<Compound<'a>, Stop> {
+        Ok(Compound { w: self, index: 0 })
+    }
+    fn serialize_struct(self, _: &'static str, _: usize) -> Result<Compound<'a>, Stop> {
+        Ok(Compound { w: self, index: 0 })
+    }
+    fn serialize_struct_variant(
+        self,
+        _: &'static str,
+        _: u32,
+        variant: &'static str,
+        _: usize,
+    ) -> Result<Compound<'a>, Stop> {
+        self.path.push(Seg::Field(variant));
+        Ok(Compound { w: self, index: 0 })
+    }
+}
+
+impl ser::SerializeSeq for Compound<'_> {
+    type Ok = ();
+    type Error = Stop;
+    fn serialize_element<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), Stop> {
+        self.element(value)
+    }
+    fn end(self) -> Result<(), Stop> {
+        Ok(())
+    }
+}
+
+impl ser::SerializeTuple for Compound<'_> {
+    type Ok = ();
+    type Error = Stop;
+    fn serialize_element<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), Stop> {
+        self.element(value)
+    }
+    fn end(self) -> Result<(), Stop> {
+        Ok(())
+    }
+}
+
+impl ser::SerializeTupleStruct for Compound<'_> {
+    type Ok = ();
+    type Error = Stop;
+    fn serialize_field<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), Stop> {
+        self.element(value)
+    }
+    fn end(self) -> Result<(), Stop> {
+        Ok(())
+    }
+}
+
+impl ser::SerializeTupleVariant for Compound<'_> {
+    type Ok = ();
+    type Error = Stop;
+    fn serialize_field<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), Stop> {
+        self.element(value)
+    }
+    fn end(self) -> Result<(), Stop> {
+        self.w.path.pop();
+        Ok(())
+    }
+}
+
+impl ser::SerializeMap for Compound<'_> {
+    type Ok = ();
+    type Error = Stop;
+    fn serialize_key<T: Serialize + ?Sized>(&mut self, key: &T) -> Result<(), Stop> {
+        // keys are checked too (a NaN key is as bad), under the index of their entry
+        self.w.nested(Seg::Index(self.index), key)
+    }
+    fn serialize_value<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), Stop> {
+        self.element(value)
+    }
+    fn end(self) -> Result<(), Stop> {
+        Ok(())
+    }
+}
+
+impl ser::SerializeStruct for Compound<'_> {
+    type Ok = ();
+    type Error = Stop;
+    fn serialize_field<T: Serialize + ?Sized>(
+        &mut self,
+        key: &'static str,
+        value: &T,
+    ) -> Result<(), Stop> {
+        self.w.nested(Seg::Field(key), value)
+    }
+    fn end(self) -> Result<(), Stop> {
+        Ok(())
+    }
+}
+
+impl ser::SerializeStructVariant for Compound<'_> {
+    type Ok = ();
+    type Error = Stop;
+    fn serialize_field<T: Serialize + ?Sized>(
+        &mut self,
+        key: &'static str,
+        value: &T,
+    ) -> Result<(), Stop> {
+        self.w.nested(Seg::Field(key), value)
+    }
+    fn end(self) -> Result<(), Stop> {
+        self.w.path.pop();
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde::Serialize;
+
+    #[derive(Serialize)]
+    struct Inner {
+        v: Vec<f64>,
+        o: Option<f32>,
+    }
+
+    #[derive(Serialize)]
+    enum E {
+        A(f64),
+        B { x: [f64; 2] },
+    }
+
+    #[derive(Serialize)]
+    struct Outer {
+        n: u64,
+        name: String,
+        inner: Inner,
+        e: E,
+        t: (f64, f64),
+    }
+
+    fn sample() -> Outer {
+        Outer {
+            n: 3,
+            name: "x".into(),
+            inner: Inner {
+                v: vec![1.0, 2.0, 3.0],
+                o: Some(1.5),
+            },
+            e: E::B { x: [0.0, -0.0] },
+            t: (f64::MAX, f64::MIN_POSITIVE),
+        }
+    }
+
+    #[test]
+    fn finite_values_pass() {
+        assert_eq!(first_non_finite(&sample()), None);
+        assert_eq!(first_non_finite(&1.0f64), None);
+    }
+
+    #[test]
+    fn the_first_non_finite_number_is_named_by_its_path() {
+        let mut s = sample();
+        s.inner.v[2] = f64::NAN;
+        let n = first_non_finite(&s).unwrap();
+        assert_eq!(n.path, "inner.v[2]");
+        assert!(n.value.is_nan());
+
+        let mut s = sample();
+        s.inner.o = Some(f32::NEG_INFINITY);
+        assert_eq!(first_non_finite(&s).unwrap().to_string(), "inner.o = -inf");
+
+        let mut s = sample();
+        s.e = E::B {
+            x: [0.0, f64::INFINITY],
+        };
+        assert_eq!(first_non_finite(&s).unwrap().path, "e.B.x[1]");
+
+        let mut s = sample();
+        s.e = E::A(f64::NAN);
+        assert_eq!(first_non_finite(&s).unwrap().path, "e.A");
+
+        let mut s = sample();
+        s.t.1 = f64::INFINITY;
+        assert_eq!(first_non_finite(&s).unwrap().path, "t[1]");
+
+        assert_eq!(first_non_finite(&f64::NAN).unwrap().path, "(value)");
+    }
+
+    #[test]
+    fn the_state_changing_functions_are_the_ones_guarded() {
+        assert!(mutates(Function::DoStep));
+        assert!(mutates(Function::SetFMUstate));
+        assert!(mutates(Function::SetReal));
+        assert!(!mutates(Function::GetReal));
+        assert!(!mutates(Function::GetFMUstate));
+        assert!(!mutates(Function::FreeFMUstate));
+    }
+}
