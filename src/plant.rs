@@ -279,13 +279,18 @@ impl Plant {
             let a1 = self.derivative(t, &p, &v, tension, &external(t))?;
             let (p2, v2) = (p + v * (0.5 * dt), v + a1 * (0.5 * dt));
             let zm = external(t + 0.5 * dt);
+            stays_in_domain(&self.robot, t, &p, &p2)?;
             let a2 = self.derivative(t + 0.5 * dt, &p2, &v2, tension, &zm)?;
             let (p3, v3) = (p + v2 * (0.5 * dt), v + a2 * (0.5 * dt));
+            stays_in_domain(&self.robot, t, &p, &p3)?;
             let a3 = self.derivative(t + 0.5 * dt, &p3, &v3, tension, &zm)?;
             let (p4, v4) = (p + v3 * dt, v + a3 * dt);
+            stays_in_domain(&self.robot, t, &p, &p4)?;
             let a4 = self.derivative(t + dt, &p4, &v4, tension, &external(t + dt))?;
+            let p_old = p;
             p += (v + (v2 + v3) * 2.0 + v4) * (dt / 6.0);
             v += (a1 + (a2 + a3) * 2.0 + a4) * (dt / 6.0);
+            stays_in_domain(&self.robot, t, &p_old, &p)?;
         }
         if let Some(x) = p.iter().chain(v.iter()).find(|x| !x.is_finite()) {
             return Err(PlantError::Argument(format!(
@@ -301,4 +306,52 @@ impl Plant {
             })?;
         Ok((p, v))
     }
+}
+
+/// The domain check between two poses of one RK4 substep (from its start to a stage or
+/// its end), so that a step cannot jump over the part of the state space the model
+/// excludes: on the straight path from `a` to `b`, the pitch must not enter the gimbal band
+/// |cos θ| < [`GIMBAL_LOCK_COS`](crate::kinematics::GIMBAL_LOCK_COS) and no cable vector
+/// a_i − p − R b_i (interpolated linearly) may come closer to zero length than
+/// [`MIN_CABLE_LENGTH`](crate::kinematics::MIN_CABLE_LENGTH). The poses themselves are
+/// checked by [`CableState::update`] in [`Plant::derivative`].
+fn stays_in_domain(
+    robot: &Robot,
+    time: f64,
+    a: &Vector6<f64>,
+    b: &Vector6<f64>,
+) -> Result<(), PlantError> {
+    use crate::kinematics::{check_pitch, rotation, KinematicsError, MIN_CABLE_LENGTH};
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let err = |e: KinematicsError| PlantError::Dynamics {
+        time,
+        source: e.into(),
+    };
+    let (lo, hi) = (a[4].min(b[4]), a[4].max(b[4]));
+    check_pitch(lo).map_err(err)?;
+    check_pitch(hi).map_err(err)?;
+    // the first θ = π/2 + kπ at or above lo
+    let centre = FRAC_PI_2 + ((lo - FRAC_PI_2) / PI).ceil() * PI;
+    if centre <= hi {
+        return Err(err(KinematicsError::GimbalLock { theta: centre }));
+    }
+    let (ra, rb) = (rotation(a[3], a[4], a[5]), rotation(b[3], b[4], b[5]));
+    let (pa, pb) = (a.fixed_rows::<3>(0), b.fixed_rows::<3>(0));
+    for i in 0..robot.cables() {
+        let la = robot.world_anchors[i] - pa - ra * robot.platform_anchors[i];
+        let d = robot.world_anchors[i] - pb - rb * robot.platform_anchors[i] - la;
+        let s = if d.norm_squared() > 0.0 {
+            (-la.dot(&d) / d.norm_squared()).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let closest = (la + d * s).norm();
+        if closest < MIN_CABLE_LENGTH {
+            return Err(err(KinematicsError::DegenerateCable {
+                cable: i + 1,
+                length: closest,
+            }));
+        }
+    }
+    Ok(())
 }

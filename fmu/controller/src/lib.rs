@@ -11,7 +11,6 @@
 // Parallel arrays indexed by axis or cable read clearer with an index.
 #![allow(clippy::needless_range_loop)]
 
-use std::sync::OnceLock;
 
 use cdpr::control::astc::{AlphaLaw, AstcGains, MuLaw};
 use cdpr::control::atsmc::{AtsmcGains, N_PARAMS};
@@ -109,7 +108,7 @@ pub enum Key {
 
 /// The variable table, built once.
 pub fn table() -> &'static Table<Key> {
-    static T: OnceLock<Table<Key>> = OnceLock::new();
+    static T: cdpr_fmi2::UnloadCell<Table<Key>> = cdpr_fmi2::UnloadCell::new();
     T.get_or_init(build_table)
 }
 

@@ -13,7 +13,6 @@
 // Parallel arrays indexed by axis or cable read clearer with an index.
 #![allow(clippy::needless_range_loop)]
 
-use std::sync::OnceLock;
 
 use cdpr::nalgebra::Vector6;
 use cdpr::plant::{Noise, Plant, PlantError};
@@ -70,7 +69,7 @@ pub enum Key {
 
 /// The variable table, built once.
 pub fn table() -> &'static Table<Key> {
-    static T: OnceLock<Table<Key>> = OnceLock::new();
+    static T: cdpr_fmi2::UnloadCell<Table<Key>> = cdpr_fmi2::UnloadCell::new();
     T.get_or_init(build_table)
 }
 
@@ -461,6 +460,13 @@ impl Model for PlantFmu {
             .ok_or_else(|| ModelError::error(format!("no Real {vr}")))?;
         match key {
             Key::Tension(i) => {
+                if value < 0.0 {
+                    // a cable can only pull (docs/choices.md: refused, not clamped)
+                    return Err(ModelError::rejected(format!(
+                        "tension[{}] = {value} N is negative, a cable can only pull; the value was not set",
+                        i + 1
+                    )));
+                }
                 self.tension[i] = value;
                 self.derived = None;
             }

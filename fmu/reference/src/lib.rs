@@ -10,7 +10,6 @@
 // Parallel arrays indexed by axis or cable read clearer with an index.
 #![allow(clippy::needless_range_loop)]
 
-use std::sync::OnceLock;
 
 use cdpr::reference::{Disturbance, Pulse, RefPoint, Sinusoid, Trajectory};
 use cdpr_fmi2::{
@@ -60,7 +59,7 @@ pub enum Key {
 
 /// The variable table, built once.
 pub fn table() -> &'static Table<Key> {
-    static T: OnceLock<Table<Key>> = OnceLock::new();
+    static T: cdpr_fmi2::UnloadCell<Table<Key>> = cdpr_fmi2::UnloadCell::new();
     T.get_or_init(build_table)
 }
 

@@ -1,6 +1,8 @@
 //! Test harness: build the example FMU library, load it, drive it through the C API.
 #![allow(dead_code, non_snake_case)]
 
+pub mod fmu;
+
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::path::PathBuf;
 use std::process::Command;
@@ -146,6 +148,111 @@ macro_rules! load {
     }};
 }
 
+/// Build the cdylib of workspace package `package` (library file stem `stem`, e.g.
+/// `cdpr_fmu_plant`) in the profile of this test binary and return its path.
+pub fn workspace_library(package: &str, stem: &str) -> PathBuf {
+    let exe = std::env::current_exe().expect("current_exe");
+    let profile_dir = exe
+        .parent()
+        .and_then(|d| d.parent())
+        .expect("target/<profile>");
+    let release = profile_dir.file_name().is_some_and(|n| n == "release");
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut cmd = Command::new(cargo);
+    cmd.args(["build", "-p", package, "--lib"]);
+    if release {
+        cmd.arg("--release");
+    } else {
+        cmd.args(["--profile", "test"]);
+    }
+    let status = cmd.status().expect("run cargo build");
+    assert!(status.success(), "cargo build -p {package} failed");
+    let lib = profile_dir.join(format!(
+        "{}{stem}{}",
+        std::env::consts::DLL_PREFIX,
+        std::env::consts::DLL_SUFFIX
+    ));
+    assert!(lib.is_file(), "{} missing", lib.display());
+    lib
+}
+
+/// Load the FMU library at `path` (a fresh `dlopen`; dropping the `Api` unloads it).
+pub fn load_api(path: &std::path::Path) -> Api {
+    // SAFETY: an FMU library of this workspace.
+    let lib = unsafe { libloading::Library::new(path) }.expect("load FMU library");
+    load!(lib;
+        fmi2GetTypesPlatform, fmi2GetVersion, fmi2SetDebugLogging, fmi2Instantiate,
+        fmi2FreeInstance, fmi2SetupExperiment, fmi2EnterInitializationMode,
+        fmi2ExitInitializationMode, fmi2Terminate, fmi2Reset, fmi2GetReal, fmi2GetInteger,
+        fmi2GetBoolean, fmi2GetString, fmi2SetReal, fmi2SetInteger, fmi2SetBoolean,
+        fmi2SetString, fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate,
+        fmi2SerializedFMUstateSize, fmi2SerializeFMUstate, fmi2DeSerializeFMUstate,
+        fmi2GetDirectionalDerivative, fmi2EnterEventMode, fmi2NewDiscreteStates,
+        fmi2EnterContinuousTimeMode, fmi2CompletedIntegratorStep, fmi2SetTime,
+        fmi2SetContinuousStates, fmi2GetDerivatives, fmi2GetEventIndicators,
+        fmi2GetContinuousStates, fmi2GetNominalsOfContinuousStates,
+        fmi2SetRealInputDerivatives, fmi2GetRealOutputDerivatives, fmi2DoStep,
+        fmi2CancelStep, fmi2GetStatus, fmi2GetRealStatus, fmi2GetIntegerStatus,
+        fmi2GetBooleanStatus, fmi2GetStringStatus)
+}
+
+/// The model description of a loaded FMU library (its introspection symbol).
+pub fn model_description(api: &Api) -> String {
+    // SAFETY: the export macro's introspection symbol: a static NUL-terminated string.
+    unsafe {
+        let f = api
+            .lib
+            .get::<unsafe extern "C" fn() -> *const c_char>(b"cdpr_fmi2_model_description\0")
+            .expect("cdpr_fmi2_model_description");
+        CStr::from_ptr(f()).to_string_lossy().into_owned()
+    }
+}
+
+/// One variable of a model description: name, value reference, type element, causality.
+#[derive(Debug, Clone)]
+pub struct VarDesc {
+    pub name: String,
+    pub vr: u32,
+    pub ty: String,
+    pub causality: String,
+}
+
+/// The variables of a modelDescription.xml (a plain scan, enough for the generated files).
+pub fn variables(xml: &str) -> Vec<VarDesc> {
+    let attr = |el: &str, key: &str| -> Option<String> {
+        let pat = format!(" {key}=\"");
+        let i = el.find(&pat)? + pat.len();
+        let j = el[i..].find('"')? + i;
+        Some(el[i..j].to_string())
+    };
+    let mut out = Vec::new();
+    for chunk in xml.split("<ScalarVariable").skip(1) {
+        let end = chunk.find("</ScalarVariable>").unwrap_or(chunk.len());
+        let el = &chunk[..end];
+        let head = &el[..el.find('>').unwrap_or(el.len())];
+        let ty = ["Real", "Integer", "Boolean", "String", "Enumeration"]
+            .into_iter()
+            .find(|t| el.contains(&format!("<{t}")))
+            .unwrap_or("?");
+        if let (Some(name), Some(vr)) = (attr(head, "name"), attr(head, "valueReference")) {
+            out.push(VarDesc {
+                name: name.replace("&quot;", "\""),
+                vr: vr.parse().expect("valueReference"),
+                ty: ty.to_string(),
+                causality: attr(head, "causality").unwrap_or_else(|| "local".into()),
+            });
+        }
+    }
+    out
+}
+
+/// The GUID of a modelDescription.xml.
+pub fn guid(xml: &str) -> String {
+    let i = xml.find("guid=\"").expect("guid") + 6;
+    let j = xml[i..].find('"').expect("guid end") + i;
+    xml[i..j].to_string()
+}
+
 /// Load the example library once per test process.
 pub fn api() -> &'static Api {
     static API: OnceLock<Api> = OnceLock::new();
@@ -189,7 +296,7 @@ unsafe extern "C" {
 }
 
 /// Called by the proxy with the formatted message.
-extern "C" fn collect(
+pub extern "C" fn collect(
     env: fmi2ComponentEnvironment,
     instance: fmi2String,
     status: fmi2Status,
@@ -227,12 +334,17 @@ pub fn callbacks() -> (Box<fmi2CallbackFunctions>, &'static Log) {
         stepFinished: None,
         componentEnvironment: log as *const Log as *mut c_void,
     });
+    proxy(&mut cb);
+    (cb, log)
+}
+
+/// Put fmi-rs's variadic C logger proxy in front of `cb.logger`.
+pub fn proxy(cb: &mut fmi2CallbackFunctions) {
     static PROXY: Mutex<()> = Mutex::new(());
     let _guard = PROXY.lock().unwrap();
     // SAFETY: cb is a valid, exclusively borrowed fmi2CallbackFunctions; the proxy's global
     // is only written under the lock, always with the same function.
-    unsafe { add_logger_proxy(&mut *cb) };
-    (cb, log)
+    unsafe { add_logger_proxy(cb) };
 }
 
 pub fn messages(log: &Log) -> Vec<String> {

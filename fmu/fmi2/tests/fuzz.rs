@@ -1,0 +1,560 @@
+//! Issue 11.7: a bounded, seeded fuzzer of the C API. It loads the example FMU and the three
+//! cdpr adapters like an importer (dlopen) and drives each with random call sequences
+//! (every fmi2 function, in and out of the allowed order), random and unknown value
+//! references, values from a pool of hostile numbers (NaN, ±Inf, ±huge, ±tiny, 0, -0,
+//! ordinary ones) and FMU states that are serialized, bit-flipped, deserialized and set.
+//!
+//! Asserted after every call:
+//! * the status is one of the five fmi2Status values;
+//! * no fmi2Fatal and no "panic in" log, except by design (the example's `panic_on_step`);
+//! * no fmi2OK / fmi2Warning with a non-finite value handed out (fmi2GetReal, derivatives,
+//!   states, nominals, event indicators, fmi2GetRealStatus);
+//! * no hang: a watchdog aborts the process when one call runs longer than 30 s.
+//!
+//! Bounded by a case count and a time budget (`CDPR_FUZZ_SECONDS`, default 40 s over the four
+//! libraries); the seed is `CDPR_FUZZ_SEED` (default fixed, so CI is reproducible) and is
+//! printed with the counts. Run with `--nocapture` to see them.
+//!
+//! Known limits, tolerated on purpose until the library rules of issue 11.2 / 11.4 (another
+//! branch) are merged, and only these:
+//! * the parameters that set a number of substeps or samples (`max_step`, `sample_period`)
+//!   are drawn from [1e-4, 1] s and communication steps h from [1e-4, 1] s: smaller step
+//!   parameters or larger h make one fmi2DoStep run for hours (issue 11.2); with
+//!   `CDPR_FUZZ_ALL=1` they are drawn from the whole pool like every other value;
+//! * after fmi2SetFMUstate of a bit-flipped state was accepted, the instance is not stepped
+//!   any more (a restored step parameter of 1e-300 hangs, issue 11.4), and a Fatal with a
+//!   panic in such an instance is counted as `restored_fatal`, not failed (a restored
+//!   tension_max < tension_min panics in the tension solver, issue 11.4).
+
+mod common;
+
+use std::ptr;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use common::fmu::{Comp, Fmu};
+use common::*;
+use fmi_rs::fmi2::types::*;
+
+/// SplitMix64: small, seeded, no dependency.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+    fn chance(&mut self, p: f64) -> bool {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64 <= p
+    }
+    fn unit(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    /// A value from the hostile pool.
+    fn value(&mut self) -> f64 {
+        const POOL: [f64; 16] = [
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::MAX,
+            -f64::MAX,
+            1e300,
+            -1e300,
+            1e200,
+            5e-324,
+            -5e-324,
+            1e-300,
+            f64::MIN_POSITIVE,
+            0.0,
+            -0.0,
+            1e-308,
+            1e308,
+        ];
+        match self.below(3) {
+            0 => POOL[self.below(POOL.len())],
+            1 => (self.unit() - 0.5) * 20.0,
+            _ => (self.unit() - 0.5) * 10f64.powi(self.below(40) as i32 - 20),
+        }
+    }
+    /// A step-like value: bounded (see the module documentation) unless `all`.
+    fn bounded(&mut self, all: bool) -> f64 {
+        if all {
+            self.value()
+        } else {
+            10f64.powf(-4.0 + 4.0 * self.unit())
+        }
+    }
+}
+
+#[derive(Default, Debug)]
+struct Counts {
+    sequences: u64,
+    calls: u64,
+    ok: u64,
+    warning: u64,
+    discard: u64,
+    error: u64,
+    fatal_by_design: u64,
+    restored_fatal: u64,
+    states_flipped: u64,
+    flipped_accepted: u64,
+}
+
+/// The watchdog: the start time (ms since `origin`) of the call running now, 0 = none.
+struct Watchdog {
+    origin: Instant,
+    started: Arc<AtomicU64>,
+    what: Arc<std::sync::Mutex<String>>,
+}
+
+impl Watchdog {
+    fn start(limit: Duration) -> Watchdog {
+        let origin = Instant::now();
+        let started = Arc::new(AtomicU64::new(0));
+        let what = Arc::new(std::sync::Mutex::new(String::new()));
+        let (s, w) = (started.clone(), what.clone());
+        std::thread::spawn(move || loop {
+            std::thread::sleep(Duration::from_millis(200));
+            let t = s.load(Ordering::SeqCst);
+            if t != 0 && origin.elapsed().as_millis() as u64 - t > limit.as_millis() as u64 {
+                eprintln!(
+                    "FUZZ FAILURE: a call did not return within {limit:?}: {}",
+                    w.lock().map(|g| g.clone()).unwrap_or_default()
+                );
+                std::process::abort();
+            }
+        });
+        Watchdog {
+            origin,
+            started,
+            what,
+        }
+    }
+    fn enter(&self, what: impl FnOnce() -> String) {
+        if let Ok(mut g) = self.what.lock() {
+            *g = what();
+        }
+        let now = self.origin.elapsed().as_millis() as u64;
+        self.started.store(now.max(1), Ordering::SeqCst);
+    }
+    fn leave(&self) {
+        self.started.store(0, Ordering::SeqCst);
+    }
+}
+
+struct Fuzzer<'a> {
+    rng: Rng,
+    counts: Counts,
+    dog: &'a Watchdog,
+    all: bool,
+    failures: Vec<String>,
+}
+
+/// What the instance under test is in: used to apply the documented tolerances.
+struct Case<'a, 'b> {
+    comp: &'b Comp<'a>,
+    time: f64,
+    panic_armed: bool,
+    restored_flipped: bool,
+    states: Vec<fmi2FMUstate>,
+    seq: u64,
+}
+
+impl Fuzzer<'_> {
+    fn vr(&mut self, fmu: &Fmu, ty: &str) -> u32 {
+        let of_type: Vec<u32> = fmu.vars.iter().filter(|v| v.ty == ty).map(|v| v.vr).collect();
+        if of_type.is_empty() || self.rng.chance(0.05) {
+            self.rng.next() as u32 % 2000
+        } else {
+            of_type[self.rng.below(of_type.len())]
+        }
+    }
+
+    fn real_value(&mut self, fmu: &Fmu, vr: u32) -> f64 {
+        let name = fmu
+            .vars
+            .iter()
+            .find(|v| v.vr == vr && v.ty == "Real")
+            .map(|v| v.name.as_str())
+            .unwrap_or("");
+        if name == "max_step" || name == "sample_period" {
+            self.rng.bounded(self.all)
+        } else {
+            self.rng.value()
+        }
+    }
+
+    /// Check a status and the values handed out with it.
+    fn check(&mut self, case: &mut Case, f: &str, s: fmi2Status, out: &[f64]) {
+        self.counts.calls += 1;
+        match s {
+            fmi2Status::Ok => self.counts.ok += 1,
+            fmi2Status::Warning => self.counts.warning += 1,
+            fmi2Status::Discard => self.counts.discard += 1,
+            fmi2Status::Error => self.counts.error += 1,
+            fmi2Status::Fatal => {
+                let panicked = case.comp.has("panic in");
+                if case.panic_armed && case.comp.fmu.name.contains("oscillator") {
+                    self.counts.fatal_by_design += 1;
+                } else if case.restored_flipped && panicked {
+                    self.counts.restored_fatal += 1;
+                } else {
+                    self.failures.push(format!(
+                        "{} seq {}: {f} returned fmi2Fatal: {}",
+                        case.comp.fmu.name,
+                        case.seq,
+                        case.comp.text()
+                    ));
+                }
+            }
+            _ => self.failures.push(format!(
+                "{} seq {}: {f} returned the invalid status {}",
+                case.comp.fmu.name, case.seq, s as i32
+            )),
+        }
+        if s <= fmi2Status::Warning {
+            if let Some(x) = out.iter().find(|x| !x.is_finite()) {
+                self.failures.push(format!(
+                    "{} seq {}: {f} returned {s:?} with the non-finite value {x}",
+                    case.comp.fmu.name, case.seq
+                ));
+            }
+        }
+        if case.comp.has("panic in")
+            && !(case.panic_armed && case.comp.fmu.name.contains("oscillator"))
+            && !case.restored_flipped
+        {
+            self.failures.push(format!(
+                "{} seq {}: a panic after {f}: {}",
+                case.comp.fmu.name,
+                case.seq,
+                case.comp.text()
+            ));
+            case.comp.clear();
+        }
+    }
+
+    /// One random call on `case`.
+    fn call(&mut self, case: &mut Case) {
+        let fmu = case.comp.fmu;
+        let api = &fmu.api;
+        let c = case.comp.c;
+        let nx = fmu
+            .vars
+            .iter()
+            .filter(|v| v.name.starts_with("der("))
+            .count();
+        let pick = self.rng.below(24);
+        let name = format!("call {pick}");
+        self.dog.enter(|| format!("{} seq {}: {name}", fmu.name, case.seq));
+        // SAFETY (whole match): every pointer passed points to a live buffer of the length
+        // passed with it; `c` is the live instance of `api`; states are ones this instance
+        // returned and has not freed.
+        let (f, s, out): (&str, fmi2Status, Vec<f64>) = unsafe {
+            match pick {
+                0 => {
+                    let tol = self.rng.value();
+                    let start = if self.rng.chance(0.8) { 0.0 } else { self.rng.value() };
+                    let s = (api.fmi2SetupExperiment)(
+                        c,
+                        self.rng.chance(0.5) as i32,
+                        tol,
+                        start,
+                        self.rng.chance(0.3) as i32,
+                        self.rng.value(),
+                    );
+                    if s == fmi2Status::Ok {
+                        case.time = start;
+                    }
+                    ("fmi2SetupExperiment", s, vec![])
+                }
+                1 => ("fmi2EnterInitializationMode", (api.fmi2EnterInitializationMode)(c), vec![]),
+                2 => ("fmi2ExitInitializationMode", (api.fmi2ExitInitializationMode)(c), vec![]),
+                3 | 4 | 5 => {
+                    let n = 1 + self.rng.below(4);
+                    let vrs: Vec<u32> = (0..n).map(|_| self.vr(fmu, "Real")).collect();
+                    let vals: Vec<f64> = vrs.iter().map(|vr| self.real_value(fmu, *vr)).collect();
+                    ("fmi2SetReal", (api.fmi2SetReal)(c, vrs.as_ptr(), n, vals.as_ptr()), vec![])
+                }
+                6 | 7 => {
+                    let n = 1 + self.rng.below(8);
+                    let vrs: Vec<u32> = (0..n).map(|_| self.vr(fmu, "Real")).collect();
+                    let mut v = vec![0.0; n];
+                    let s = (api.fmi2GetReal)(c, vrs.as_ptr(), n, v.as_mut_ptr());
+                    ("fmi2GetReal", s, v)
+                }
+                8 => {
+                    let ty = if self.rng.chance(0.5) { "Integer" } else { "Enumeration" };
+                    let vr = self.vr(fmu, ty);
+                    let v = match self.rng.below(4) {
+                        0 => i32::MIN,
+                        1 => i32::MAX,
+                        2 => -1,
+                        _ => self.rng.below(5) as i32,
+                    };
+                    ("fmi2SetInteger", (api.fmi2SetInteger)(c, &vr, 1, &v), vec![])
+                }
+                9 => {
+                    let vr = self.vr(fmu, "Boolean");
+                    let v = self.rng.next() as i32;
+                    let v = if fmu.name.contains("oscillator") { 0 } else { v };
+                    ("fmi2SetBoolean", (api.fmi2SetBoolean)(c, &vr, 1, &v), vec![])
+                }
+                10 => {
+                    let (vr, mut v, mut b) = (self.vr(fmu, "Integer"), 0, 0);
+                    let s1 = (api.fmi2GetInteger)(c, &vr, 1, &mut v);
+                    let vr = self.vr(fmu, "Boolean");
+                    let s2 = (api.fmi2GetBoolean)(c, &vr, 1, &mut b);
+                    ("fmi2GetInteger/Boolean", s1.max(s2), vec![])
+                }
+                11 | 12 | 13 => {
+                    if case.restored_flipped {
+                        ("(no step after a flipped state)", fmi2Status::Ok, vec![])
+                    } else {
+                        let h = if self.rng.chance(0.1) {
+                            self.rng.value()
+                        } else {
+                            self.rng.bounded(self.all)
+                        };
+                        let t = if self.rng.chance(0.9) { case.time } else { self.rng.value() };
+                        let s = (api.fmi2DoStep)(c, t, h, fmi2True);
+                        if s == fmi2Status::Ok {
+                            case.time = t + h;
+                        }
+                        ("fmi2DoStep", s, vec![])
+                    }
+                }
+                14 => {
+                    let mut v = 0.0;
+                    let s = (api.fmi2GetRealStatus)(c, self.rng.below(5) as i32 - 1, &mut v);
+                    ("fmi2GetRealStatus", s, vec![v])
+                }
+                15 => {
+                    let n = if self.rng.chance(0.9) { nx } else { self.rng.below(20) };
+                    let mut v = vec![0.0; n];
+                    let s = match self.rng.below(4) {
+                        0 => (api.fmi2GetDerivatives)(c, v.as_mut_ptr(), n),
+                        1 => (api.fmi2GetContinuousStates)(c, v.as_mut_ptr(), n),
+                        2 => (api.fmi2GetNominalsOfContinuousStates)(c, v.as_mut_ptr(), n),
+                        _ => (api.fmi2GetEventIndicators)(c, v.as_mut_ptr(), 0),
+                    };
+                    ("fmi2Get<vector>", s, v)
+                }
+                16 => {
+                    let n = if self.rng.chance(0.9) { nx } else { self.rng.below(20) };
+                    let v: Vec<f64> = (0..n).map(|_| self.rng.value()).collect();
+                    ("fmi2SetContinuousStates", (api.fmi2SetContinuousStates)(c, v.as_ptr(), n), vec![])
+                }
+                17 => {
+                    let t = self.rng.value();
+                    ("fmi2SetTime", (api.fmi2SetTime)(c, t), vec![])
+                }
+                18 => {
+                    let s = match self.rng.below(4) {
+                        0 => (api.fmi2EnterEventMode)(c),
+                        1 => (api.fmi2EnterContinuousTimeMode)(c),
+                        2 => {
+                            let mut info = std::mem::zeroed::<fmi2EventInfo>();
+                            (api.fmi2NewDiscreteStates)(c, &mut info)
+                        }
+                        _ => {
+                            let (mut e, mut t) = (0, 0);
+                            (api.fmi2CompletedIntegratorStep)(c, fmi2True, &mut e, &mut t)
+                        }
+                    };
+                    ("ME mode function", s, vec![])
+                }
+                19 => {
+                    let mut st: fmi2FMUstate = ptr::null_mut();
+                    let s = (api.fmi2GetFMUstate)(c, &mut st);
+                    if s == fmi2Status::Ok && !st.is_null() {
+                        case.states.push(st);
+                    }
+                    ("fmi2GetFMUstate", s, vec![])
+                }
+                20 => {
+                    if case.states.is_empty() {
+                        ("(no state)", fmi2Status::Ok, vec![])
+                    } else {
+                        let st = case.states[self.rng.below(case.states.len())];
+                        ("fmi2SetFMUstate", (api.fmi2SetFMUstate)(c, st), vec![])
+                    }
+                }
+                21 => {
+                    // serialize, flip bits (or not), deserialize, set
+                    if case.states.is_empty() {
+                        ("(no state)", fmi2Status::Ok, vec![])
+                    } else {
+                        let st = case.states[self.rng.below(case.states.len())];
+                        let mut size = 0usize;
+                        let s = (api.fmi2SerializedFMUstateSize)(c, st, &mut size);
+                        if s != fmi2Status::Ok {
+                            ("fmi2SerializedFMUstateSize", s, vec![])
+                        } else {
+                            let mut bytes = vec![0u8; size];
+                            let s = (api.fmi2SerializeFMUstate)(c, st, bytes.as_mut_ptr(), size);
+                            let flip = self.rng.chance(0.7) && size > 0;
+                            if flip {
+                                self.counts.states_flipped += 1;
+                                for _ in 0..1 + self.rng.below(4) {
+                                    let bit = self.rng.below(size * 8);
+                                    bytes[bit / 8] ^= 1 << (bit % 8);
+                                }
+                            }
+                            let len = if self.rng.chance(0.1) { self.rng.below(size + 1) } else { size };
+                            let mut new: fmi2FMUstate = ptr::null_mut();
+                            let s2 = (api.fmi2DeSerializeFMUstate)(c, bytes.as_ptr(), len, &mut new);
+                            let mut s3 = fmi2Status::Ok;
+                            if s2 == fmi2Status::Ok && !new.is_null() {
+                                case.states.push(new);
+                                s3 = (api.fmi2SetFMUstate)(c, new);
+                                if s3 == fmi2Status::Ok && flip {
+                                    self.counts.flipped_accepted += 1;
+                                    case.restored_flipped = true;
+                                }
+                            }
+                            ("fmi2(De)SerializeFMUstate+Set", s.max(s2).max(s3), vec![])
+                        }
+                    }
+                }
+                22 => {
+                    if case.states.is_empty() {
+                        ("(no state)", fmi2Status::Ok, vec![])
+                    } else {
+                        let k = self.rng.below(case.states.len());
+                        let mut st = case.states[k];
+                        let s = (api.fmi2FreeFMUstate)(c, &mut st);
+                        if s == fmi2Status::Ok {
+                            case.states.swap_remove(k);
+                        }
+                        ("fmi2FreeFMUstate", s, vec![])
+                    }
+                }
+                _ => {
+                    let s = match self.rng.below(3) {
+                        0 => (api.fmi2Terminate)(c),
+                        1 => {
+                            let s = (api.fmi2Reset)(c);
+                            if s == fmi2Status::Ok {
+                                case.time = 0.0;
+                                case.restored_flipped = false;
+                                case.panic_armed = false;
+                            }
+                            s
+                        }
+                        _ => (api.fmi2CancelStep)(c),
+                    };
+                    ("fmi2Terminate/Reset/CancelStep", s, vec![])
+                }
+            }
+        };
+        self.dog.leave();
+        self.check(case, f, s, &out);
+    }
+
+    fn sequence(&mut self, fmu: &Fmu, seq: u64, calls: usize) {
+        self.counts.sequences += 1;
+        let ty = if self.rng.chance(0.5) { 1 } else { 0 };
+        self.dog.enter(|| format!("{} seq {seq}: fmi2Instantiate", fmu.name));
+        let comp = fmu.instantiate("fuzz", ty);
+        self.dog.leave();
+        let Some(comp) = comp else {
+            return; // an adapter without ME
+        };
+        let mut case = Case {
+            comp: &comp,
+            time: 0.0,
+            panic_armed: false,
+            restored_flipped: false,
+            states: Vec::new(),
+            seq,
+        };
+        // half the sequences start from a proper initialization
+        if self.rng.chance(0.5) {
+            let s = comp.init();
+            self.check(&mut case, "initialization", s, &[]);
+        }
+        for _ in 0..calls {
+            self.call(&mut case);
+        }
+        // half the states are left to fmi2FreeInstance
+        for st in case.states.iter_mut() {
+            if self.rng.chance(0.5) {
+                // SAFETY: a live state of this instance
+                unsafe { (fmu.api.fmi2FreeFMUstate)(comp.c, st) };
+            }
+        }
+        self.dog.enter(|| format!("{} seq {seq}: fmi2FreeInstance", fmu.name));
+        drop(comp);
+        self.dog.leave();
+    }
+}
+
+#[test]
+fn fuzz_the_c_api_of_the_example_and_the_three_fmus() {
+    let seed = std::env::var("CDPR_FUZZ_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0x11_c0ff_ee_u64);
+    let budget: f64 = std::env::var("CDPR_FUZZ_SECONDS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(40.0);
+    let max_sequences: u64 = std::env::var("CDPR_FUZZ_SEQUENCES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(2000);
+    let all = std::env::var_os("CDPR_FUZZ_ALL").is_some();
+    let libs = [
+        example_library(),
+        workspace_library("cdpr-fmu-plant", "cdpr_fmu_plant"),
+        workspace_library("cdpr-fmu-controller", "cdpr_fmu_controller"),
+        workspace_library("cdpr-fmu-reference", "cdpr_fmu_reference"),
+    ];
+    let dog = Watchdog::start(Duration::from_secs(30));
+    let mut fuzzer = Fuzzer {
+        rng: Rng(seed),
+        counts: Counts::default(),
+        dog: &dog,
+        all,
+        failures: Vec::new(),
+    };
+    println!("fuzz: seed {seed} (CDPR_FUZZ_SEED), budget {budget} s, all values: {all}");
+    for lib in &libs {
+        let fmu = Fmu::load(lib);
+        let before = fuzzer.counts.calls;
+        let t0 = Instant::now();
+        let mut seq = 0;
+        while seq < max_sequences / libs.len() as u64
+            && t0.elapsed().as_secs_f64() < budget / libs.len() as f64
+        {
+            let calls = 5 + fuzzer.rng.below(40);
+            fuzzer.sequence(&fmu, seq, calls);
+            seq += 1;
+            if fuzzer.failures.len() > 20 {
+                break;
+            }
+        }
+        println!(
+            "fuzz: {}: {seq} sequences, {} calls in {:.1} s",
+            fmu.name,
+            fuzzer.counts.calls - before,
+            t0.elapsed().as_secs_f64()
+        );
+    }
+    println!("fuzz: seed {seed}: {:?}", fuzzer.counts);
+    assert!(fuzzer.counts.ok > 0 && fuzzer.counts.error > 0, "the fuzzer must reach both outcomes");
+    assert!(
+        fuzzer.failures.is_empty(),
+        "fuzz seed {seed}: {} failures, first ones:\n{}",
+        fuzzer.failures.len(),
+        fuzzer.failures[..fuzzer.failures.len().min(5)].join("\n\n")
+    );
+}
