@@ -86,15 +86,15 @@ class Unit:
 
 
 def closed_loop(plant_fmu, controller_fmu, reference_fmu, duration=10.0, te=1e-3,
-                law=1, progress=None):
+                law=1, progress=None, sample_period=None):
     """The three FMUs connected by equal names, stepped at te; returns a dict of arrays
     with the columns of `cdpr simulate`'s timeseries.csv (time, pose_*, pose_dot_*,
-    pose_meas_*, tension_i, ...)."""
+    pose_meas_*, tension_i, ...). The controller samples at `sample_period` (default te)."""
     plant = Unit(plant_fmu, "plant")
     ctrl = Unit(controller_fmu, "controller")
     ref = Unit(reference_fmu, "reference")
     plant.init()
-    ctrl.init({"law": law, "sample_period": te})
+    ctrl.init({"law": law, "sample_period": sample_period or te})
     ref.init()
     n = int(round(duration / te))
     cols = {k: [] for k in ["time", "pose", "pose_dot", "pose_meas", "pose_dot_meas",

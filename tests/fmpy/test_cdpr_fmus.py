@@ -87,7 +87,16 @@ def test_variable_contract(plant_fmu, controller_fmu, reference_fmu):
         for i in range(1, n + 1):
             assert ctrl[f"{group}[{i}]"].causality == "output"
     assert ctrl["tension_status"].type == "Integer"
-    assert ctrl["law"].type == "Enumeration"
+    # Integer codes, not Enumerations (libcosim and Ecos drop those): min, max and every code
+    # in the description
+    for name, codes in [("law", ["1 = astc_ff", "2 = astc", "3 = atsmc"]),
+                        ("astc_mu_law", ["1 = constant", "2 = proportional"]),
+                        ("astc_alpha_law", ["1 = floor", "2 = literal"])]:
+        v = ctrl[name]
+        assert v.type == "Integer" and v.causality == "parameter", name
+        assert (int(v.min), int(v.max), int(v.start)) == (1, len(codes), 1), name
+        assert all(c in v.description for c in codes), v.description
+    assert not md.typeDefinitions
     for name in ["sample_period", "mass", "tension_min", "tension_max", "astc_lambda[1]",
                  "astc_omega_alpha", "atsmc_k1[1]", "atsmc_adaptation[10]"]:
         assert ctrl[name].causality == "parameter", name
@@ -210,8 +219,13 @@ def test_controller_parameters_are_independent_of_their_order(controller_fmu):
     c = Unit(controller_fmu, "controller")
     c.fmu.setReal([c.vr["astc_alpha_min[1]"]], [20.0])
     c.fmu.setReal([c.vr["astc_alpha_init[2]"]], [30.0])
-    with pytest.raises(FMICallException):
-        c.fmu.setInteger([c.vr["law"]], [7])
+    for name, value, valid in [("law", 7, "1 = astc_ff, 2 = astc, 3 = atsmc"),
+                               ("astc_mu_law", 0, "1 = constant, 2 = proportional"),
+                               ("astc_alpha_law", 3, "1 = floor, 2 = literal")]:
+        with pytest.raises(FMICallException):
+            c.fmu.setInteger([c.vr[name]], [value])
+        assert any(f"{name} = {value} is not a valid code (valid: {valid})" in m
+                   for m in c.messages), c.messages
     c.fmu.setupExperiment(startTime=0.0)
     c.fmu.enterInitializationMode()
     assert c.fmu.getReal([c.vr["astc_alpha_init[1]"], c.vr["astc_alpha_min[1]"]]) == [10.0, 20.0]

@@ -20,8 +20,8 @@ use cdpr::nalgebra::Vector6;
 use cdpr::reference::RefPoint;
 use cdpr::robot::{Robot, RobotParams};
 use cdpr_fmi2::{
-    Causality, Enumeration, InstanceContext, Log, Model, ModelError, ModelInfo, ModelResult, Start,
-    ValueRef, Variability, Variable,
+    Causality, InstanceContext, Log, Model, ModelError, ModelInfo, ModelResult, Start, ValueRef,
+    Variability, Variable,
 };
 use cdpr_fmu_common::{
     accel_unit, build_robot, cdpr_model_info, declare_robot, discrete_output, get_robot, pose_unit,
@@ -93,11 +93,11 @@ pub enum Key {
     Alpha(usize),
     /// Output: tension-solver status (Integer).
     TensionStatus,
-    /// Parameter: the law (Enumeration).
+    /// Parameter: the law (Integer code, [`LAW_CODES`]).
     Law,
-    /// Parameter: the ASTC μ law (Enumeration).
+    /// Parameter: the ASTC μ law (Integer code, [`MU_LAW_CODES`]).
     MuLaw,
-    /// Parameter: the ASTC α law (Enumeration).
+    /// Parameter: the ASTC α law (Integer code, [`ALPHA_LAW_CODES`]).
     AlphaLaw,
     /// Parameter: sampling period.
     SamplePeriod,
@@ -121,31 +121,62 @@ fn law_code(l: Law) -> i32 {
     }
 }
 
-fn enumerations() -> Vec<Enumeration> {
-    vec![
-        Enumeration::new(
-            "Law",
-            &[
-                ("astc_ff", 1, "adaptive super-twisting + feedforward dynamic inversion (the paper's controller)"),
-                ("astc", 2, "adaptive super-twisting alone"),
-                ("atsmc", 3, "adaptive terminal sliding mode (the paper's baseline, ref. [2])"),
-            ],
-        ),
-        Enumeration::new(
-            "MuLaw",
-            &[
-                ("constant", 1, "μ = astc_mu (default; works at Te = 1 ms)"),
-                ("proportional", 2, "μ = astc_mu_factor · α · Te (paper eq. 26; for fast sampling)"),
-            ],
-        ),
-        Enumeration::new(
-            "AlphaLaw",
-            &[
-                ("floor", 1, "α ← max(α_min, α + Te α̇) (default)"),
-                ("literal", 2, "paper eq. 24b: α̇ = η while α <= α_min (overshoots below zero at Te = 1 ms)"),
-            ],
-        ),
-    ]
+/// The codes of `law` (an Integer parameter: masters such as libcosim and Ecos drop FMI 2.0
+/// Enumerations), with what each selects.
+pub const LAW_CODES: &[(i32, &str, &str)] = &[
+    (
+        1,
+        "astc_ff",
+        "adaptive super-twisting + feedforward dynamic inversion (the paper's controller)",
+    ),
+    (2, "astc", "adaptive super-twisting alone"),
+    (
+        3,
+        "atsmc",
+        "adaptive terminal sliding mode (the paper's baseline, ref. [2])",
+    ),
+];
+
+/// The codes of `astc_mu_law`.
+pub const MU_LAW_CODES: &[(i32, &str, &str)] = &[
+    (1, "constant", "μ = astc_mu (default; works at Te = 1 ms)"),
+    (
+        2,
+        "proportional",
+        "μ = astc_mu_factor · α · Te (paper eq. 26; for fast sampling)",
+    ),
+];
+
+/// The codes of `astc_alpha_law`.
+pub const ALPHA_LAW_CODES: &[(i32, &str, &str)] = &[
+    (1, "floor", "α ← max(α_min, α + Te α̇) (default)"),
+    (
+        2,
+        "literal",
+        "paper eq. 24b: α̇ = η while α <= α_min (overshoots below zero at Te = 1 ms)",
+    ),
+];
+
+/// "1 = astc_ff, 2 = astc, 3 = atsmc".
+fn code_list(codes: &[(i32, &str, &str)]) -> String {
+    codes
+        .iter()
+        .map(|(c, n, _)| format!("{c} = {n}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// An Integer parameter selecting one of `codes` (min and max declared, every code spelled
+/// out in the description).
+fn code_parameter(name: &str, vr: ValueRef, codes: &[(i32, &str, &str)], what: &str) -> Variable {
+    let items: Vec<String> = codes
+        .iter()
+        .map(|(c, n, d)| format!("{c} = {n}: {d}"))
+        .collect();
+    Variable::integer(name, vr, Causality::Parameter, Variability::Fixed)
+        .with_min_max(codes[0].0, codes[codes.len() - 1].0)
+        .with_start(Start::Integer(codes[0].0))
+        .describe(format!("{what} (Integer code): {}", items.join("; ")))
 }
 
 fn build_table() -> Table<Key> {
@@ -257,9 +288,7 @@ fn build_table() -> Table<Key> {
             .describe("tension solver: 0 = exact closed form, 1 = QP within bounds, 2 = infeasible wrench (nearest feasible tensions), 3 = solver failure (closed form clamped)")
     });
     t.integer(Key::Law, |vr| {
-        Variable::enumeration("law", vr, "Law", Causality::Parameter, Variability::Fixed)
-            .with_start(Start::Integer(law_code(Law::AstcFf)))
-            .describe("control law")
+        code_parameter("law", vr, LAW_CODES, "control law")
     });
     t.real(Key::SamplePeriod, |vr| {
         Variable::parameter("sample_period", vr, 1e-3, Some("s"))
@@ -343,15 +372,7 @@ fn build_table() -> Table<Key> {
         "ASTC k_β in β = k_β α (eq. 25: 2)",
     );
     t.integer(Key::MuLaw, |vr| {
-        Variable::enumeration(
-            "astc_mu_law",
-            vr,
-            "MuLaw",
-            Causality::Parameter,
-            Variability::Fixed,
-        )
-        .with_start(Start::Integer(1))
-        .describe("ASTC boundary-layer law")
+        code_parameter("astc_mu_law", vr, MU_LAW_CODES, "ASTC boundary-layer law")
     });
     arr(
         &mut t,
@@ -370,15 +391,12 @@ fn build_table() -> Table<Key> {
         "ASTC k_μ for the proportional law (eq. 26: 4)",
     );
     t.integer(Key::AlphaLaw, |vr| {
-        Variable::enumeration(
+        code_parameter(
             "astc_alpha_law",
             vr,
-            "AlphaLaw",
-            Causality::Parameter,
-            Variability::Fixed,
+            ALPHA_LAW_CODES,
+            "ASTC lower branch of the gain adaptation",
         )
-        .with_start(Start::Integer(1))
-        .describe("ASTC lower branch of the gain adaptation")
     });
     scalar(
         &mut t,
@@ -452,7 +470,20 @@ pub struct ControllerFmu {
     controller: Option<Controller>,
     /// The inputs changed since the last command.
     dirty: bool,
+    /// The warning about a communication step longer than [`LONGEST_TRACKING_STEP`] was
+    /// logged (once per instance).
+    #[serde(default)]
+    long_step_warned: bool,
 }
+
+/// The longest communication step (s) at which the paper loop still tracks (RMS |e_pos|
+/// < 1 mm over the 10 s scenario) in a Jacobi master such as libcosim; an exact master
+/// (docs/fmu.md order) tracks up to [`LONGEST_EXACT_STEP`]. Measured by
+/// tests/fmpy/test_masters.py::test_largest_tracking_step, stated in docs/fmu.md.
+pub const LONGEST_TRACKING_STEP: f64 = 1e-3;
+
+/// The longest communication step (s) at which the paper loop tracks in an exact master.
+pub const LONGEST_EXACT_STEP: f64 = 3e-3;
 
 fn get_gain(g: &Gains, k: Gain) -> f64 {
     let (a, b) = (&g.astc, &g.atsmc);
@@ -545,12 +576,31 @@ impl ControllerFmu {
     }
 }
 
-fn check_enum(name: &str, v: i32, max: i32) -> ModelResult<()> {
-    if (1..=max).contains(&v) {
+impl ControllerFmu {
+    /// Log once per instance that a communication step above [`LONGEST_TRACKING_STEP`]
+    /// is too long for the paper loop to track.
+    fn warn_long_step(&mut self, h: f64, log: &mut dyn Log) {
+        if h > LONGEST_TRACKING_STEP * (1.0 + 1e-9) && !self.long_step_warned {
+            self.long_step_warned = true;
+            log.log(
+                true,
+                "logStatusWarning",
+                &format!(
+                    "communication step {h} s is longer than {} s, the longest at which the paper loop tracks (RMS position error < 1 mm) in a Jacobi master ({} s in the exact order of docs/fmu.md): the inputs are held over the whole step; expect large errors or divergence (logged once)",
+                    LONGEST_TRACKING_STEP, LONGEST_EXACT_STEP
+                ),
+            );
+        }
+    }
+}
+
+fn check_code(name: &str, v: i32, codes: &[(i32, &str, &str)]) -> ModelResult<()> {
+    if codes.iter().any(|(c, _, _)| *c == v) {
         Ok(())
     } else {
         Err(ModelError::rejected(format!(
-            "{name} = {v} is not one of its items 1..={max}; the value was not set"
+            "{name} = {v} is not a valid code (valid: {}); the value was not set",
+            code_list(codes)
         )))
     }
 }
@@ -563,7 +613,7 @@ impl Model for ControllerFmu {
             "Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)",
             t.vars.clone(),
             vec![],
-            enumerations(),
+            vec![],
         )
     }
 
@@ -582,6 +632,7 @@ impl Model for ControllerFmu {
             reference,
             controller: None,
             dirty: true,
+            long_step_warned: false,
         })
     }
 
@@ -657,16 +708,16 @@ impl Model for ControllerFmu {
     fn set_integer(&mut self, vr: ValueRef, value: i32) -> ModelResult<()> {
         match table().integer_key(vr) {
             Some(Key::Law) => {
-                check_enum("law", value, 3)?;
+                check_code("law", value, LAW_CODES)?;
                 self.law = [Law::AstcFf, Law::Astc, Law::Atsmc][(value - 1) as usize];
             }
             Some(Key::MuLaw) => {
-                check_enum("astc_mu_law", value, 2)?;
+                check_code("astc_mu_law", value, MU_LAW_CODES)?;
                 self.gains.astc.mu_law =
                     [MuLaw::Constant, MuLaw::Proportional][(value - 1) as usize];
             }
             Some(Key::AlphaLaw) => {
-                check_enum("astc_alpha_law", value, 2)?;
+                check_code("astc_alpha_law", value, ALPHA_LAW_CODES)?;
                 self.gains.astc.alpha_law =
                     [AlphaLaw::Floor, AlphaLaw::Literal][(value - 1) as usize];
             }
@@ -680,7 +731,8 @@ impl Model for ControllerFmu {
         self.controller().map(|_| ())
     }
 
-    fn do_step(&mut self, _t: f64, h: f64, _log: &mut dyn Log) -> ModelResult<()> {
+    fn do_step(&mut self, _t: f64, h: f64, log: &mut dyn Log) -> ModelResult<()> {
+        self.warn_long_step(h, log);
         let te = self.sample_period;
         let n = (h / te).round();
         if n < 1.0 || (n * te - h).abs() > 1e-9 * h {

@@ -165,6 +165,7 @@ impl Variable {
             },
             start: None,
             dependencies: None,
+            min_max: None,
         }
     }
 
@@ -274,6 +275,12 @@ impl Variable {
     /// Set the start value.
     pub fn with_start(mut self, start: Start) -> Self {
         self.start = Some(start);
+        self
+    }
+
+    /// Declare the `min` and `max` of an Integer variable.
+    pub fn with_min_max(mut self, min: i32, max: i32) -> Self {
+        self.min_max = Some((min, max));
         self
     }
 

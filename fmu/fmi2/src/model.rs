@@ -116,6 +116,9 @@ pub struct Variable {
     /// (parameters, exact states), so list parameter value references too if the initial value
     /// depends on them. A value reference is looked up among those candidates, Real first.
     pub dependencies: Option<Vec<ValueRef>>,
+    /// Integer only: the declared `min` and `max` (written to modelDescription.xml; the
+    /// model refuses values outside them itself).
+    pub min_max: Option<(i32, i32)>,
 }
 
 /// A unit definition: name and SI base-unit exponents.

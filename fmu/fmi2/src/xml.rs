@@ -349,6 +349,13 @@ fn write_variable(w: &mut Writer<Vec<u8>>, info: &ModelInfo, v: &Variable) -> io
                     }
                 }
             }
+            VarType::Integer => {
+                if let Some((min, max)) = v.min_max {
+                    el = el
+                        .with_attribute(("min", min.to_string().as_str()))
+                        .with_attribute(("max", max.to_string().as_str()));
+                }
+            }
             _ => {}
         }
         if let Some(s) = &start {
@@ -435,6 +442,21 @@ mod tests {
         assert!(a.contains("<Category name=\"logStatusError\""));
         assert!(a.contains("<Category name=\"logModel\" description=\"model messages\"/>"));
         assert!(a.contains("numberOfEventIndicators=\"0\""));
+    }
+
+    #[test]
+    fn integer_min_max() {
+        let mut info = sample();
+        info.variables.push(
+            Variable::integer("code", 1, Causality::Parameter, Variability::Fixed)
+                .with_min_max(1, 3)
+                .with_start(Start::Integer(2)),
+        );
+        let a = model_description(&info);
+        assert!(
+            a.contains("<Integer min=\"1\" max=\"3\" start=\"2\"/>"),
+            "{a}"
+        );
     }
 
     #[test]

@@ -6,7 +6,9 @@
 //! * [`pack_fmu_from_library`] does the same with the description read from the library
 //!   itself ([`cdpr_fmi2::introspect`]), so the packer needs no link to the adapter crates;
 //! * [`write_ssp`] writes an SSP 1.0 archive (`SystemStructure.ssd` + `resources/*.fmu`);
-//!   [`connect_by_name`] derives the connections "equal names connect".
+//!   [`connect_by_name`] derives the connections "equal names connect"; the system's
+//!   DefaultExperiment (with the OSP fixed-step annotation libcosim reads) is the one the FMUs
+//!   agree on ([`ssp_default_experiment`]).
 //!
 //! Archives are deterministic: fixed entry order and timestamps (1980-01-01), so packing the
 //! same inputs twice gives the same bytes.
@@ -295,6 +297,41 @@ fn ports(fmu: &Path) -> Result<HashMap<String, Port>> {
         .collect())
 }
 
+/// A DefaultExperiment as written in the XML: start time, stop time, step size (strings
+/// kept as the FMUs spell them).
+pub type Experiment = (String, String, String);
+
+/// The DefaultExperiment of an SSP over these FMUs: the one every FMU that declares a
+/// `stepSize` agrees on (start, stop and step equal as numbers); `None` when no FMU declares
+/// one or two disagree (the master must then be given the step).
+pub fn ssp_default_experiment(fmus: &[(&str, &Path)]) -> Result<Option<Experiment>> {
+    let mut found: Option<(Experiment, [f64; 3])> = None;
+    for (_, fmu) in fmus {
+        let xml = read_model_description(fmu)?;
+        let md = ModelDescription::from_string(&xml)
+            .ctx(|| format!("modelDescription.xml of {}", fmu.display()))?;
+        let Some(d) = md.defaultExperiment else {
+            continue;
+        };
+        let Some(step) = d.stepSize else { continue };
+        let start = d.startTime.unwrap_or_else(|| "0".into());
+        let Some(stop) = d.stopTime else { continue };
+        let num = |s: &str| s.trim().parse::<f64>().ok();
+        let (Some(a), Some(b), Some(h)) = (num(&start), num(&stop), num(&step)) else {
+            return err(format!(
+                "{}: DefaultExperiment with a value that is not a number",
+                fmu.display()
+            ));
+        };
+        match &found {
+            None => found = Some(((start, stop, step), [a, b, h])),
+            Some((_, v)) if *v == [a, b, h] => {}
+            Some(_) => return Ok(None),
+        }
+    }
+    Ok(found.map(|(e, _)| e))
+}
+
 /// The connections "equal names connect": for every input of a component, the output of the
 /// same name of another component. An input with no such output stays unconnected; an input
 /// that two components could feed is an error. Sorted by target component and variable.
@@ -346,7 +383,9 @@ pub fn connect_by_name(fmus: &[(&str, &Path)]) -> Result<Vec<(String, String, St
 /// connected variables, and the Connections `(from_comp, from_var, to_comp, to_var)`) and the
 /// FMUs under `resources/` (stored, not compressed again). The system is named after the file stem of `out`. Each connection
 /// is checked against the FMUs' modelDescription.xml: the start is an output, the end an
-/// input of the same type, and no input is fed twice.
+/// input of the same type, and no input is fed twice. The `ssd:DefaultExperiment` is
+/// [`ssp_default_experiment`] (when there is one), with its step also in the OSP annotation
+/// `osp:FixedStepAlgorithm baseStepSize`, so libcosim's `from_ssp_file` needs no step.
 pub fn write_ssp(
     out: &Path,
     fmus: &[(&str, &Path)],
@@ -433,8 +472,9 @@ pub fn write_ssp(
             .insert(to.index, (tv, "input", to.ty));
     }
 
-    let ssd =
-        ssd_xml(&name, &comps, &connectors, connections).ctx(|| "SystemStructure.ssd".into())?;
+    let experiment = ssp_default_experiment(fmus)?;
+    let ssd = ssd_xml(&name, &comps, &connectors, connections, experiment.as_ref())
+        .ctx(|| "SystemStructure.ssd".into())?;
     let mut entries = vec![(
         "SystemStructure.ssd".to_string(),
         ssd.into_bytes(),
@@ -454,6 +494,9 @@ pub fn write_ssp(
     write_zip(out, &entries)
 }
 
+/// The XML namespace of the Open Simulation Platform's SSP annotations.
+const OSP_NAMESPACE: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
+
 type Connectors<'a> = HashMap<&'a str, BTreeMap<usize, (&'a str, &'static str, &'static str)>>;
 
 fn ssd_xml(
@@ -461,6 +504,7 @@ fn ssd_xml(
     comps: &[(&str, HashMap<String, Port>, String)],
     connectors: &Connectors<'_>,
     connections: &[(&str, &str, &str, &str)],
+    experiment: Option<&Experiment>,
 ) -> std::io::Result<String> {
     let mut w = quick_xml::Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
@@ -476,6 +520,7 @@ fn ssd_xml(
         .with_attribute(("version", "1.0"))
         .with_attribute(("name", name))
         .with_attribute(("generationTool", "cdpr-pack"))
+        .with_attributes(experiment.map(|_| ("xmlns:osp", OSP_NAMESPACE)))
         .write_inner_content(|w| {
             w.create_element("ssd:System")
                 .with_attribute(("name", name))
@@ -531,6 +576,31 @@ fn ssd_xml(
                     }
                     Ok(())
                 })?;
+            if let Some((start, stop, step)) = experiment {
+                w.create_element("ssd:DefaultExperiment")
+                    .with_attribute(("startTime", start.as_str()))
+                    .with_attribute(("stopTime", stop.as_str()))
+                    .write_inner_content(|w| {
+                        w.create_element("ssd:Annotations")
+                            .write_inner_content(|w| {
+                                w.create_element("ssc:Annotation")
+                                    .with_attribute(("type", "com.opensimulationplatform"))
+                                    .write_inner_content(|w| {
+                                        w.create_element("osp:Algorithm").write_inner_content(
+                                            |w| {
+                                                w.create_element("osp:FixedStepAlgorithm")
+                                                    .with_attribute(("baseStepSize", step.as_str()))
+                                                    .write_empty()?;
+                                                Ok(())
+                                            },
+                                        )?;
+                                        Ok(())
+                                    })?;
+                                Ok(())
+                            })?;
+                        Ok(())
+                    })?;
+            }
             Ok(())
         })?;
     let mut s = String::from_utf8(w.into_inner()).map_err(std::io::Error::other)?;

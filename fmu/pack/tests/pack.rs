@@ -7,8 +7,8 @@ use std::sync::OnceLock;
 
 use cdpr_fmi2::{Causality, ModelInfo, UnitDef, Variability, Variable};
 use cdpr_pack::{
-    connect_by_name, pack_fmu, pack_fmu_from_library, read_model_description, strip_debug_copy,
-    write_ssp, zip_entries,
+    connect_by_name, pack_fmu, pack_fmu_from_library, read_model_description,
+    ssp_default_experiment, strip_debug_copy, write_ssp, zip_entries,
 };
 use fmi_rs::fmi2::builder::FMU2Builder;
 use fmi_rs::fmi2::types::{fmi2Status, fmi2True};
@@ -208,6 +208,14 @@ fn ssp_connects_components_and_checks_connections() {
     );
     assert!(ssd.contains("<ssd:Connector name=\"F\" kind=\"output\">"));
     assert!(ssd.contains("<ssd:Connection startElement=\"src\" startConnector=\"F\" endElement=\"osc\" endConnector=\"F\"/>"));
+    // the step the FMUs declare (Oscillator: 0.01 s; Source: none) is the system's, also as
+    // the OSP annotation libcosim reads
+    assert!(ssd.contains("xmlns:osp=\"http://opensimulationplatform.com/SSP/OSPAnnotations\""));
+    assert!(
+        ssd.contains("<ssd:DefaultExperiment startTime=\"0.0\" stopTime=\"10.0\">\n    <ssd:Annotations>\n      <ssc:Annotation type=\"com.opensimulationplatform\">\n        <osp:Algorithm>\n          <osp:FixedStepAlgorithm baseStepSize=\"0.01\"/>"),
+        "{ssd}"
+    );
+    assert!(ssd.find("</ssd:System>") < ssd.find("<ssd:DefaultExperiment"));
     // the packed FMU inside is the same file
     let mut inner = Vec::new();
     std::io::Read::read_to_end(
@@ -216,6 +224,18 @@ fn ssp_connects_components_and_checks_connections() {
     )
     .unwrap();
     assert_eq!(inner, std::fs::read(&osc).unwrap());
+
+    // FMUs that disagree on the step: no DefaultExperiment
+    let fast = tmp("fast/Source.fmu");
+    let mut info_fast = source_info("F");
+    info_fast.default_experiment = Some((0.0, 10.0, 1e-3));
+    pack_fmu(&info_fast, &example_library(), &fast).unwrap();
+    let disagree: [(&str, &Path); 2] = [("osc", &osc), ("src", &fast)];
+    assert_eq!(ssp_default_experiment(&disagree).unwrap(), None);
+    assert_eq!(
+        ssp_default_experiment(&fmus).unwrap(),
+        Some(("0.0".into(), "10.0".into(), "0.01".into()))
+    );
 
     // two instances of one FMU share the resource
     let twice: [(&str, &Path); 2] = [("a", &osc), ("b", &osc)];
