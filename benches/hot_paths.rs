@@ -68,7 +68,7 @@ fn tension_bench(name: &str, robot: &cdpr::robot::Robot, centre: &Vector6<f64>) 
         20_000,
         || {
             k = (k + 1) % wrenches.len();
-            black_box(solver.solve(&cables.structure, black_box(&wrenches[k]), &mut t, None));
+            black_box(solver.solve(&cables.structure, black_box(&wrenches[k]), &mut t));
         },
     );
     let u = wrenches[0];

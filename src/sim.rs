@@ -301,7 +301,7 @@ impl Decimated {
 impl Recorder for Decimated {
     fn record(&mut self, x: &Sample<'_>) {
         self.metrics.record(x);
-        if self.k % self.every == 0 {
+        if self.k.is_multiple_of(self.every) {
             self.trace.record(x);
         }
         self.k += 1;

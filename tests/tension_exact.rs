@@ -84,16 +84,16 @@ fn kkt_violation(w: &nalgebra::Matrix6xX<f64>, t: &[f64], robot: &Robot) -> f64 
     let g = DVector::from_iterator(free.len(), free.iter().map(|&j| t[j] - tm));
     let lambda = wf.transpose().svd(true, true).solve(&g, 1e-14).unwrap();
     let mut worst: f64 = 0.0;
-    for j in 0..t.len() {
-        let res = t[j] - tm - w.column(j).dot(&lambda);
-        let v = if t[j] <= lo + eps {
+    for (j, &tj) in t.iter().enumerate() {
+        let res = tj - tm - w.column(j).dot(&lambda);
+        let v = if tj <= lo + eps {
             (-res).max(0.0)
-        } else if t[j] >= hi - eps {
+        } else if tj >= hi - eps {
             res.max(0.0)
         } else {
             res.abs()
         };
-        worst = worst.max(v).max(lo - t[j]).max(t[j] - hi);
+        worst = worst.max(v).max(lo - tj).max(tj - hi);
     }
     worst / hi
 }
