@@ -161,7 +161,14 @@ fn main() {
         let p = Plant::new(&robot, 0.0, pose, rates, Noise::none()).unwrap();
         let t = vec![2000.0; m];
         time(
-            &format!("plant step 1 ms = 40 right-hand sides, m = {m}"),
+            &format!("plant right-hand side (RK4 stage), m = {m}"),
+            200_000,
+            || {
+                black_box(p.rhs(0.0, black_box(&pose), &rates, &t, &zero).unwrap());
+            },
+        );
+        time(
+            &format!("  plant step 1 ms = 40 stages, m = {m}"),
             5_000,
             || {
                 let mut q = p.clone();

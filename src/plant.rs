@@ -226,9 +226,10 @@ impl Plant {
     }
 
     /// The right-hand side f(z, t_cables, ζ) of [`Plant::derivative`] without touching the
-    /// cable scratch: the angles' sines and cosines once, the cable wrench without forming
-    /// W, the mass-matrix solve by its structure ([`crate::dynamics::forward`]).
-    fn rhs(
+    /// cable scratch (what the RK4 stages evaluate): the angles' sines and cosines once, the
+    /// cable wrench without forming W, the mass-matrix solve by its structure
+    /// ([`crate::dynamics::forward`]).
+    pub fn rhs(
         &self,
         time: f64,
         pose: &Vector6<f64>,

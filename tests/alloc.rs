@@ -71,3 +71,44 @@ fn control_and_plant_steps_allocate_nothing() {
         }
     }
 }
+
+#[test]
+fn the_tension_solve_with_bounds_active_allocates_nothing() {
+    use cdpr::kinematics::CableState;
+    use cdpr::tension::{TensionSolver, TensionStatus};
+    let s = Scenario::paper();
+    let robot = &s.plant;
+    let mut cables = CableState::new(robot);
+    let pose = cdpr::nalgebra::Vector6::new(0.3, -0.2, 5.5, 0.02, 0.01, -0.03);
+    cables.update(robot, &pose).unwrap();
+    let mut solver = TensionSolver::new(robot);
+    let mut t = vec![0.0; robot.cables()];
+    // Wrenches of tensions with cables at their bounds: the closed form leaves the box.
+    let wrenches: Vec<_> = (0..16)
+        .map(|k| {
+            let g: Vec<f64> = (0..robot.cables())
+                .map(|i| match (i + k) % 4 {
+                    0 => robot.tension_min,
+                    1 => robot.tension_max,
+                    _ => 1000.0 + 300.0 * (i * k) as f64,
+                })
+                .collect();
+            cables.wrench(&g)
+        })
+        .collect();
+    let mut active = 0;
+    for pass in 0..2 {
+        let before = ALLOCS.load(Ordering::Relaxed);
+        for u in &wrenches {
+            let o = solver.solve(&cables.structure, u, &mut t);
+            if pass == 1 && o.status == TensionStatus::Qp {
+                active += 1;
+            }
+        }
+        let allocs = ALLOCS.load(Ordering::Relaxed) - before;
+        if pass == 1 {
+            assert_eq!(allocs, 0, "{allocs} allocations in 16 tension solves");
+        }
+    }
+    assert!(active >= 8, "only {active} of 16 solves had bounds active");
+}
