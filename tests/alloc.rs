@@ -1,20 +1,30 @@
-//! The hot paths allocate nothing: a control step (every law), a plant step and a
-//! closed-form tension solve, counted with a global allocator.
+//! The hot paths allocate nothing: a control step (every law), a plant step, a
+//! closed-form tension solve and one with bounds active (the active-set method), counted
+//! with a global allocator.
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 use cdpr::control::{Controller, Law};
 use cdpr::plant::{Noise, Plant};
 use cdpr::scenario::Scenario;
 
 struct Counting;
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    /// Allocations of this thread (the test harness's own threads allocate meanwhile).
+    static LOCAL: Cell<usize> = const { Cell::new(0) };
+}
+
+/// Allocations so far on the calling thread.
+fn allocs() -> usize {
+    LOCAL.with(Cell::get)
+}
 
 // SAFETY: forwards to the system allocator; only counts.
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        let _ = LOCAL.try_with(|c| c.set(c.get() + 1));
         // SAFETY: same contract as the caller's.
         unsafe { System.alloc(layout) }
     }
@@ -48,7 +58,7 @@ fn control_and_plant_steps_allocate_nothing() {
     let zeta = |t: f64| s.disturbance.eval(t);
     // Warm up (first calls may initialise lazily), then count.
     for pass in 0..2 {
-        let before = ALLOCS.load(Ordering::Relaxed);
+        let before = allocs();
         for k in 0..200 {
             let t = k as f64 * s.sample_period;
             let r = s.reference.eval(t);
@@ -62,7 +72,7 @@ fn control_and_plant_steps_allocate_nothing() {
                 .step(s.sample_period, s.plant_step, &tension, &zeta)
                 .unwrap();
         }
-        let allocs = ALLOCS.load(Ordering::Relaxed) - before;
+        let allocs = allocs() - before;
         if pass == 1 {
             assert_eq!(
                 allocs, 0,
@@ -70,9 +80,11 @@ fn control_and_plant_steps_allocate_nothing() {
             );
         }
     }
+    the_tension_solve_with_bounds_active_allocates_nothing();
 }
 
-#[test]
+/// Part of the one test above (the allocation counter is global: tests running in
+/// parallel would count each other's allocations).
 fn the_tension_solve_with_bounds_active_allocates_nothing() {
     use cdpr::kinematics::CableState;
     use cdpr::tension::{TensionSolver, TensionStatus};
@@ -90,7 +102,7 @@ fn the_tension_solve_with_bounds_active_allocates_nothing() {
                 .map(|i| match (i + k) % 4 {
                     0 => robot.tension_min,
                     1 => robot.tension_max,
-                    _ => 1000.0 + 300.0 * (i * k) as f64,
+                    _ => (1000.0 + 300.0 * (i * k) as f64).min(9000.0),
                 })
                 .collect();
             cables.wrench(&g)
@@ -98,14 +110,15 @@ fn the_tension_solve_with_bounds_active_allocates_nothing() {
         .collect();
     let mut active = 0;
     for pass in 0..2 {
-        let before = ALLOCS.load(Ordering::Relaxed);
+        let before = allocs();
         for u in &wrenches {
             let o = solver.solve(&cables.structure, u, &mut t);
+            assert!(matches!(o.status, TensionStatus::Exact | TensionStatus::Qp));
             if pass == 1 && o.status == TensionStatus::Qp {
                 active += 1;
             }
         }
-        let allocs = ALLOCS.load(Ordering::Relaxed) - before;
+        let allocs = allocs() - before;
         if pass == 1 {
             assert_eq!(allocs, 0, "{allocs} allocations in 16 tension solves");
         }
