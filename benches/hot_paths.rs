@@ -144,7 +144,7 @@ fn main() {
     let tension = [5000.0; 8];
     let zero = Vector6::zeros();
     time(
-        "plant right-hand side (paper robot, 8 cables)",
+        "Plant::derivative (ME: cable state refreshed too)",
         100_000,
         || {
             black_box(
