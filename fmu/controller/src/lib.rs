@@ -680,7 +680,7 @@ impl Model for ControllerFmu {
         self.controller().map(|_| ())
     }
 
-    fn do_step(&mut self, _t: f64, h: f64, _log: &mut dyn Log) -> ModelResult<()> {
+    fn do_step(&mut self, _t: f64, h: f64, log: &mut dyn Log) -> ModelResult<()> {
         let te = self.sample_period;
         let n = (h / te).round();
         if n < 1.0 || (n * te - h).abs() > 1e-9 * h {
@@ -698,7 +698,13 @@ impl Model for ControllerFmu {
                 }
                 return Err(e);
             }
-            self.controller()?.advance();
+            let c = self.controller()?;
+            let tripped = c.guard().tripped();
+            c.advance();
+            // the guard speaks once per episode: when a limit is first reached
+            if let (false, Some(w)) = (tripped, c.guard().warning()) {
+                log.log(true, "logStatusWarning", &w);
+            }
             self.dirty = true;
         }
         Ok(())
