@@ -749,7 +749,13 @@ impl Model for ControllerFmu {
                 }
                 return Err(e);
             }
-            self.controller()?.advance();
+            let c = self.controller()?;
+            let tripped = c.guard().tripped();
+            c.advance();
+            // the guard speaks once per episode: when a limit is first reached
+            if let (false, Some(w)) = (tripped, c.guard().warning()) {
+                log.log(true, "logStatusWarning", &w);
+            }
             self.dirty = true;
         }
         Ok(())
