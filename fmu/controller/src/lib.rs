@@ -11,7 +11,6 @@
 // Parallel arrays indexed by axis or cable read clearer with an index.
 #![allow(clippy::needless_range_loop)]
 
-
 use cdpr::control::astc::{AlphaLaw, AstcGains, MuLaw};
 use cdpr::control::atsmc::{AtsmcGains, N_PARAMS};
 use cdpr::control::{Controller, Gains, Law, Measurement};

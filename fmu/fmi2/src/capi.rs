@@ -285,7 +285,12 @@ pub unsafe fn instantiate<M: Model>(
         };
         let name = match name {
             Some(n) if !n.trim().is_empty() => n,
-            _ => return fail(&logger, "instanceName is NULL or empty (or only white space)".into()),
+            _ => {
+                return fail(
+                    &logger,
+                    "instanceName is NULL or empty (or only white space)".into(),
+                )
+            }
         };
         let interface = match fmu_type {
             0 => Interface::ModelExchange,

@@ -315,7 +315,12 @@ impl<M: Model> Instance<M> {
 
     /// After a successful call of `f` that may have changed the state: when the state now
     /// holds a non-finite number, go back to `backup` and return fmi2Error naming it.
-    fn check_state(&mut self, f: Function, status: fmi2Status, backup: (M, LayerState)) -> fmi2Status {
+    fn check_state(
+        &mut self,
+        f: Function,
+        status: fmi2Status,
+        backup: (M, LayerState),
+    ) -> fmi2Status {
         let layer = [
             ("time", self.layer.time),
             ("startTime", self.layer.start_time),
@@ -351,7 +356,13 @@ impl<M: Model> Instance<M> {
 
     /// The name of continuous state `k` for a log.
     fn state_name(&self, k: usize) -> String {
-        let vr = self.data.info.states.get(k).copied().unwrap_or(ValueRef::MAX);
+        let vr = self
+            .data
+            .info
+            .states
+            .get(k)
+            .copied()
+            .unwrap_or(ValueRef::MAX);
         let name = self
             .data
             .variable(TypeClass::Real, vr)

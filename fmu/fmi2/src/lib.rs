@@ -54,8 +54,8 @@ pub mod uri;
 pub mod xml;
 
 pub use helpers::TypeClass;
-pub use unload::UnloadCell;
 pub use model::*;
+pub use unload::UnloadCell;
 
 /// Re-exports used by the code that [`export_fmu!`] expands to (not a stable API).
 #[doc(hidden)]

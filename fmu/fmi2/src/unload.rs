@@ -97,10 +97,7 @@ impl<T: Send + Sync + 'static> UnloadCell<T> {
         }
         let p = Box::into_raw(Box::new(make()));
         register_atexit();
-        FILLED
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .push(self);
+        FILLED.lock().unwrap_or_else(|e| e.into_inner()).push(self);
         self.value.store(p, Ordering::Release);
         // SAFETY: just created, valid until `release`.
         unsafe { &*p }

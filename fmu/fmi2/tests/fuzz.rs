@@ -169,7 +169,12 @@ struct Case<'a, 'b> {
 
 impl Fuzzer<'_> {
     fn vr(&mut self, fmu: &Fmu, ty: &str) -> u32 {
-        let of_type: Vec<u32> = fmu.vars.iter().filter(|v| v.ty == ty).map(|v| v.vr).collect();
+        let of_type: Vec<u32> = fmu
+            .vars
+            .iter()
+            .filter(|v| v.ty == ty)
+            .map(|v| v.vr)
+            .collect();
         if of_type.is_empty() || self.rng.chance(0.05) {
             self.rng.next() as u32 % 2000
         } else {
@@ -253,7 +258,8 @@ impl Fuzzer<'_> {
             .count();
         let pick = self.rng.below(24);
         let name = format!("call {pick}");
-        self.dog.enter(|| format!("{} seq {}: {name}", fmu.name, case.seq));
+        self.dog
+            .enter(|| format!("{} seq {}: {name}", fmu.name, case.seq));
         // SAFETY (whole match): every pointer passed points to a live buffer of the length
         // passed with it; `c` is the live instance of `api`; states are ones this instance
         // returned and has not freed.
@@ -261,7 +267,11 @@ impl Fuzzer<'_> {
             match pick {
                 0 => {
                     let tol = self.rng.value();
-                    let start = if self.rng.chance(0.8) { 0.0 } else { self.rng.value() };
+                    let start = if self.rng.chance(0.8) {
+                        0.0
+                    } else {
+                        self.rng.value()
+                    };
                     let s = (api.fmi2SetupExperiment)(
                         c,
                         self.rng.chance(0.5) as i32,
@@ -275,13 +285,25 @@ impl Fuzzer<'_> {
                     }
                     ("fmi2SetupExperiment", s, vec![])
                 }
-                1 => ("fmi2EnterInitializationMode", (api.fmi2EnterInitializationMode)(c), vec![]),
-                2 => ("fmi2ExitInitializationMode", (api.fmi2ExitInitializationMode)(c), vec![]),
+                1 => (
+                    "fmi2EnterInitializationMode",
+                    (api.fmi2EnterInitializationMode)(c),
+                    vec![],
+                ),
+                2 => (
+                    "fmi2ExitInitializationMode",
+                    (api.fmi2ExitInitializationMode)(c),
+                    vec![],
+                ),
                 3 | 4 | 5 => {
                     let n = 1 + self.rng.below(4);
                     let vrs: Vec<u32> = (0..n).map(|_| self.vr(fmu, "Real")).collect();
                     let vals: Vec<f64> = vrs.iter().map(|vr| self.real_value(fmu, *vr)).collect();
-                    ("fmi2SetReal", (api.fmi2SetReal)(c, vrs.as_ptr(), n, vals.as_ptr()), vec![])
+                    (
+                        "fmi2SetReal",
+                        (api.fmi2SetReal)(c, vrs.as_ptr(), n, vals.as_ptr()),
+                        vec![],
+                    )
                 }
                 6 | 7 => {
                     let n = 1 + self.rng.below(8);
@@ -291,7 +313,11 @@ impl Fuzzer<'_> {
                     ("fmi2GetReal", s, v)
                 }
                 8 => {
-                    let ty = if self.rng.chance(0.5) { "Integer" } else { "Enumeration" };
+                    let ty = if self.rng.chance(0.5) {
+                        "Integer"
+                    } else {
+                        "Enumeration"
+                    };
                     let vr = self.vr(fmu, ty);
                     let v = match self.rng.below(4) {
                         0 => i32::MIN,
@@ -299,13 +325,25 @@ impl Fuzzer<'_> {
                         2 => -1,
                         _ => self.rng.below(5) as i32,
                     };
-                    ("fmi2SetInteger", (api.fmi2SetInteger)(c, &vr, 1, &v), vec![])
+                    (
+                        "fmi2SetInteger",
+                        (api.fmi2SetInteger)(c, &vr, 1, &v),
+                        vec![],
+                    )
                 }
                 9 => {
                     let vr = self.vr(fmu, "Boolean");
                     let v = self.rng.next() as i32;
-                    let v = if fmu.name.contains("oscillator") { 0 } else { v };
-                    ("fmi2SetBoolean", (api.fmi2SetBoolean)(c, &vr, 1, &v), vec![])
+                    let v = if fmu.name.contains("oscillator") {
+                        0
+                    } else {
+                        v
+                    };
+                    (
+                        "fmi2SetBoolean",
+                        (api.fmi2SetBoolean)(c, &vr, 1, &v),
+                        vec![],
+                    )
                 }
                 10 => {
                     let (vr, mut v, mut b) = (self.vr(fmu, "Integer"), 0, 0);
@@ -318,12 +356,18 @@ impl Fuzzer<'_> {
                     if case.restored_flipped {
                         ("(no step after a flipped state)", fmi2Status::Ok, vec![])
                     } else {
+                        const REFUSED: [f64; 6] =
+                            [0.0, -0.0, -1e-3, f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
                         let h = if self.rng.chance(0.1) {
-                            self.rng.value()
+                            REFUSED[self.rng.below(REFUSED.len())]
                         } else {
                             self.rng.bounded(self.all)
                         };
-                        let t = if self.rng.chance(0.9) { case.time } else { self.rng.value() };
+                        let t = if self.rng.chance(0.9) {
+                            case.time
+                        } else {
+                            self.rng.value()
+                        };
                         let s = (api.fmi2DoStep)(c, t, h, fmi2True);
                         if s == fmi2Status::Ok {
                             case.time = t + h;
@@ -337,7 +381,11 @@ impl Fuzzer<'_> {
                     ("fmi2GetRealStatus", s, vec![v])
                 }
                 15 => {
-                    let n = if self.rng.chance(0.9) { nx } else { self.rng.below(20) };
+                    let n = if self.rng.chance(0.9) {
+                        nx
+                    } else {
+                        self.rng.below(20)
+                    };
                     let mut v = vec![0.0; n];
                     let s = match self.rng.below(4) {
                         0 => (api.fmi2GetDerivatives)(c, v.as_mut_ptr(), n),
@@ -348,9 +396,17 @@ impl Fuzzer<'_> {
                     ("fmi2Get<vector>", s, v)
                 }
                 16 => {
-                    let n = if self.rng.chance(0.9) { nx } else { self.rng.below(20) };
+                    let n = if self.rng.chance(0.9) {
+                        nx
+                    } else {
+                        self.rng.below(20)
+                    };
                     let v: Vec<f64> = (0..n).map(|_| self.rng.value()).collect();
-                    ("fmi2SetContinuousStates", (api.fmi2SetContinuousStates)(c, v.as_ptr(), n), vec![])
+                    (
+                        "fmi2SetContinuousStates",
+                        (api.fmi2SetContinuousStates)(c, v.as_ptr(), n),
+                        vec![],
+                    )
                 }
                 17 => {
                     let t = self.rng.value();
@@ -408,9 +464,14 @@ impl Fuzzer<'_> {
                                     bytes[bit / 8] ^= 1 << (bit % 8);
                                 }
                             }
-                            let len = if self.rng.chance(0.1) { self.rng.below(size + 1) } else { size };
+                            let len = if self.rng.chance(0.1) {
+                                self.rng.below(size + 1)
+                            } else {
+                                size
+                            };
                             let mut new: fmi2FMUstate = ptr::null_mut();
-                            let s2 = (api.fmi2DeSerializeFMUstate)(c, bytes.as_ptr(), len, &mut new);
+                            let s2 =
+                                (api.fmi2DeSerializeFMUstate)(c, bytes.as_ptr(), len, &mut new);
                             let mut s3 = fmi2Status::Ok;
                             if s2 == fmi2Status::Ok && !new.is_null() {
                                 case.states.push(new);
@@ -462,7 +523,8 @@ impl Fuzzer<'_> {
     fn sequence(&mut self, fmu: &Fmu, seq: u64, calls: usize) {
         self.counts.sequences += 1;
         let ty = if self.rng.chance(0.5) { 1 } else { 0 };
-        self.dog.enter(|| format!("{} seq {seq}: fmi2Instantiate", fmu.name));
+        self.dog
+            .enter(|| format!("{} seq {seq}: fmi2Instantiate", fmu.name));
         let comp = fmu.instantiate("fuzz", ty);
         self.dog.leave();
         let Some(comp) = comp else {
@@ -491,7 +553,8 @@ impl Fuzzer<'_> {
                 unsafe { (fmu.api.fmi2FreeFMUstate)(comp.c, st) };
             }
         }
-        self.dog.enter(|| format!("{} seq {seq}: fmi2FreeInstance", fmu.name));
+        self.dog
+            .enter(|| format!("{} seq {seq}: fmi2FreeInstance", fmu.name));
         drop(comp);
         self.dog.leave();
     }
@@ -510,7 +573,7 @@ fn fuzz_the_c_api_of_the_example_and_the_three_fmus() {
     let max_sequences: u64 = std::env::var("CDPR_FUZZ_SEQUENCES")
         .ok()
         .and_then(|s| s.parse().ok())
-        .unwrap_or(2000);
+        .unwrap_or(8000);
     let all = std::env::var_os("CDPR_FUZZ_ALL").is_some();
     let libs = [
         example_library(),
@@ -550,7 +613,10 @@ fn fuzz_the_c_api_of_the_example_and_the_three_fmus() {
         );
     }
     println!("fuzz: seed {seed}: {:?}", fuzzer.counts);
-    assert!(fuzzer.counts.ok > 0 && fuzzer.counts.error > 0, "the fuzzer must reach both outcomes");
+    assert!(
+        fuzzer.counts.ok > 0 && fuzzer.counts.error > 0,
+        "the fuzzer must reach both outcomes"
+    );
     assert!(
         fuzzer.failures.is_empty(),
         "fuzz seed {seed}: {} failures, first ones:\n{}",

@@ -40,7 +40,10 @@ fn a_step_into_non_finite_states_is_refused_and_the_instance_keeps_its_state() {
     assert_eq!(i.do_step(0.0, 0.01), ERROR);
     assert!(
         has(i.log, "fmi2DoStep: refused, the model's x = ")
-            && has(i.log, "is not finite; the instance is back in its state before the call"),
+            && has(
+                i.log,
+                "is not finite; the instance is back in its state before the call"
+            ),
         "{:?}",
         messages(i.log)
     );
@@ -51,10 +54,7 @@ fn a_step_into_non_finite_states_is_refused_and_the_instance_keeps_its_state() {
     assert_eq!(i.get_integer(STEPS), (OK, 0));
     let mut last = f64::NAN;
     // SAFETY: live instance, one f64
-    assert_eq!(
-        unsafe { (api().fmi2GetRealStatus)(i.c, 2, &mut last) },
-        OK
-    );
+    assert_eq!(unsafe { (api().fmi2GetRealStatus)(i.c, 2, &mut last) }, OK);
     assert_eq!(last, 0.0);
 }
 
@@ -126,7 +126,10 @@ fn a_restored_state_holding_nan_is_refused() {
         assert_eq!((api().fmi2SetFMUstate)(i.c, bad), ERROR);
     }
     assert!(
-        has(i.log, "fmi2SetFMUstate: refused, the model's x = NaN is not finite"),
+        has(
+            i.log,
+            "fmi2SetFMUstate: refused, the model's x = NaN is not finite"
+        ),
         "{:?}",
         messages(i.log)
     );
@@ -152,7 +155,10 @@ fn setup_experiment_refuses_a_bad_tolerance() {
         // SAFETY: live instance
         let s = unsafe { (api().fmi2SetupExperiment)(i.c, fmi2True, tol, 0.0, fmi2False, 0.0) };
         assert_eq!(s, ERROR, "tolerance {tol}");
-        assert!(has(i.log, &format!("tolerance {tol} must be finite and >= 0")));
+        assert!(has(
+            i.log,
+            &format!("tolerance {tol} must be finite and >= 0")
+        ));
     }
     // not defined: the value is ignored
     // SAFETY: live instance
@@ -168,7 +174,10 @@ fn a_white_space_instance_name_is_refused() {
     for name in [" ", "\t", "  \n "] {
         let (inst, log) = try_instantiate(name, CS, GUID, None, false);
         assert!(inst.is_none(), "{name:?}");
-        assert!(has(log, "instanceName is NULL or empty (or only white space)"));
+        assert!(has(
+            log,
+            "instanceName is NULL or empty (or only white space)"
+        ));
     }
     assert!(try_instantiate(" a ", CS, GUID, None, false).0.is_some());
 }
@@ -180,7 +189,10 @@ fn plant() -> Fmu {
 }
 
 fn reference() -> Fmu {
-    Fmu::load(&workspace_library("cdpr-fmu-reference", "cdpr_fmu_reference"))
+    Fmu::load(&workspace_library(
+        "cdpr-fmu-reference",
+        "cdpr_fmu_reference",
+    ))
 }
 
 /// A CS plant with `set` applied before initialization; the status of initialization.
@@ -268,7 +280,10 @@ fn huge_finite_parameters_give_an_error_not_non_finite_outputs() {
             step != OK || s != OK || v.iter().all(|x| x.is_finite()),
             "fmi2OK with {v:?}"
         );
-        assert!(step != OK || s != OK, "the reference accepted period 1e-308");
+        assert!(
+            step != OK || s != OK,
+            "the reference accepted period 1e-308"
+        );
     }
 }
 

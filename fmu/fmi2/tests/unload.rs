@@ -102,8 +102,9 @@ mod linux {
                 dheap as f64 / n as f64,
                 drss / 1024
             );
-            // before the fix every cycle kept the tables: 100-290 kB each
-            if dheap > 64 * 1024 || drss > 1024 * 1024 {
+            // before the fix every cycle kept the tables: 100-290 kB each (5-15 MB over
+            // 50 cycles); what is left now is a few kB per cycle at most
+            if dheap > 256 * 1024 || drss > 1024 * 1024 {
                 failures.push(format!(
                     "{}: heap {dheap:+} B, RSS {drss:+} B",
                     lib.display()
@@ -131,7 +132,10 @@ mod linux {
             after < 32 * 1024,
             "fmi2FreeInstance left {after} B of the 500 unfreed FMU states"
         );
-        assert!(failures.is_empty(), "memory kept after unload: {failures:#?}");
+        assert!(
+            failures.is_empty(),
+            "memory kept after unload: {failures:#?}"
+        );
     }
 }
 

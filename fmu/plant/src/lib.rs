@@ -13,7 +13,6 @@
 // Parallel arrays indexed by axis or cable read clearer with an index.
 #![allow(clippy::needless_range_loop)]
 
-
 use cdpr::nalgebra::Vector6;
 use cdpr::plant::{Noise, Plant, PlantError};
 use cdpr::robot::{Robot, RobotParams};

@@ -10,7 +10,6 @@
 // Parallel arrays indexed by axis or cable read clearer with an index.
 #![allow(clippy::needless_range_loop)]
 
-
 use cdpr::reference::{Disturbance, Pulse, RefPoint, Sinusoid, Trajectory};
 use cdpr_fmi2::{
     InstanceContext, Log, Model, ModelError, ModelInfo, ModelResult, ValueRef, Variable,
