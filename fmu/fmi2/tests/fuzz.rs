@@ -295,7 +295,7 @@ impl Fuzzer<'_> {
                     (api.fmi2ExitInitializationMode)(c),
                     vec![],
                 ),
-                3 | 4 | 5 => {
+                3..=5 => {
                     let n = 1 + self.rng.below(4);
                     let vrs: Vec<u32> = (0..n).map(|_| self.vr(fmu, "Real")).collect();
                     let vals: Vec<f64> = vrs.iter().map(|vr| self.real_value(fmu, *vr)).collect();
@@ -352,7 +352,7 @@ impl Fuzzer<'_> {
                     let s2 = (api.fmi2GetBoolean)(c, &vr, 1, &mut b);
                     ("fmi2GetInteger/Boolean", s1.max(s2), vec![])
                 }
-                11 | 12 | 13 => {
+                11..=13 => {
                     if case.restored_flipped {
                         ("(no step after a flipped state)", fmi2Status::Ok, vec![])
                     } else {
@@ -565,7 +565,7 @@ fn fuzz_the_c_api_of_the_example_and_the_three_fmus() {
     let seed = std::env::var("CDPR_FUZZ_SEED")
         .ok()
         .and_then(|s| s.parse().ok())
-        .unwrap_or(0x11_c0ff_ee_u64);
+        .unwrap_or(0x11c0_ffee_u64);
     let budget: f64 = std::env::var("CDPR_FUZZ_SECONDS")
         .ok()
         .and_then(|s| s.parse().ok())
