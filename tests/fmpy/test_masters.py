@@ -41,7 +41,8 @@ def jacobi(fmus):
 
 def assert_equal_runs(run, ref, what):
     assert len(run["time"]) == len(ref["time"]) == int(round(DURATION / TE)), what
-    np.testing.assert_allclose(run["time"], ref["time"], rtol=0, atol=1e-12)
+    # Ecos accumulates its time (t + h): 1e-12 s off after 8 s
+    np.testing.assert_allclose(run["time"], ref["time"], rtol=0, atol=1e-9)
     for k in ["pose", "pose_ref", "tension"]:
         size = max(1.0, float(np.abs(ref[k]).max()))
         d = float(np.abs(run[k] - ref[k]).max())
@@ -192,7 +193,7 @@ def test_largest_tracking_step(closed_loop_ssp, fmus, tmp_path):
 
 
 def test_controller_warns_once_when_the_step_is_too_long_to_track(controller_fmu):
-    c = Unit(controller_fmu, "controller")
+    c = Unit(controller_fmu, "controller", logging_on=True)  # a warning needs logging on
     c.init()
     c.set("pose_ref", [0, 0, 5.5, 0, 0, 0])
     t = 0.0
