@@ -114,11 +114,21 @@ enum Command {
         #[arg(long)]
         threads: Option<usize>,
     },
-    /// Build the FMU shared libraries (release) and pack fmu/*.fmu and the SSP.
+    /// Pack the built FMU shared libraries into <OUT>/*.fmu and the SSP (build them first:
+    /// `cargo build --release -p cdpr-fmu-plant -p cdpr-fmu-controller -p
+    /// cdpr-fmu-reference`, or run scripts/pack, which also cross-builds every platform).
     Pack {
-        /// Output folder.
+        /// Output folder (relative to the working directory).
         #[arg(long, default_value = "fmu")]
         out: PathBuf,
+        /// Folder of libcdpr_fmu_{plant,controller,reference}.so; default
+        /// $CDPR_FMU_LIB_DIR, else the folder of this executable.
+        #[arg(long)]
+        lib_dir: Option<PathBuf>,
+        /// PLATFORM=DIR: also pack the libraries built for another FMI platform, e.g.
+        /// win64=target/x86_64-pc-windows-gnu/release (repeatable).
+        #[arg(long, value_name = "PLATFORM=DIR")]
+        platform: Vec<String>,
     },
 }
 
@@ -181,6 +191,17 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+/// `cdpr pack`: the packer (crate cdpr-pack) in this process, on the built libraries found
+/// by `cdpr_pack::cli::find_lib_dir`; every path relative to the working directory.
+fn pack(out: PathBuf, lib_dir: Option<PathBuf>, platform: Vec<String>) -> Result<(), String> {
+    let mut options =
+        cdpr_pack::cli::parse(platform.into_iter().flat_map(|p| ["--platform".into(), p]))
+            .map_err(|e| e.0)?;
+    options.lib_dir = Some(cdpr_pack::cli::find_lib_dir(lib_dir.as_deref()).map_err(|e| e.0)?);
+    options.out = Some(out);
+    cdpr_pack::cli::run(options).map_err(|e| e.0)
 }
 
 fn execute(cmd: Command) -> Result<(), String> {
@@ -367,18 +388,10 @@ fn execute(cmd: Command) -> Result<(), String> {
             }
             Ok(())
         }
-        Command::Pack { out } => {
-            let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-            let status = std::process::Command::new("bash")
-                .arg(root.join("scripts/pack"))
-                .arg(&out)
-                .status()
-                .map_err(|e| format!("cannot run scripts/pack: {e}"))?;
-            if status.success() {
-                Ok(())
-            } else {
-                Err(format!("scripts/pack failed ({status})"))
-            }
-        }
+        Command::Pack {
+            out,
+            lib_dir,
+            platform,
+        } => pack(out, lib_dir, platform),
     }
 }

@@ -327,3 +327,86 @@ fn claim_4_is_not_decided_without_disturbance() {
         );
     }
 }
+
+/// Build the three FMU adapters (cdylibs) in the profile of this test binary (a no-op when
+/// current); the folder they are in, which is also the folder of the `cdpr` binary under
+/// test.
+fn built_adapters() -> PathBuf {
+    let exe = PathBuf::from(env!("CARGO_BIN_EXE_cdpr"));
+    let dir = exe.parent().unwrap().to_path_buf();
+    let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+    cmd.args(["build", "-q", "--locked"]);
+    for p in [
+        "cdpr-fmu-plant",
+        "cdpr-fmu-controller",
+        "cdpr-fmu-reference",
+    ] {
+        cmd.args(["-p", p]);
+    }
+    if dir.file_name().is_some_and(|n| n == "release") {
+        cmd.arg("--release");
+    } else {
+        cmd.args(["--profile", "test"]);
+    }
+    assert!(
+        cmd.status().unwrap().success(),
+        "cargo build of the adapters"
+    );
+    dir
+}
+
+fn packed(dir: &Path) -> bool {
+    [
+        "CdprPlant.fmu",
+        "CdprController.fmu",
+        "CdprReference.fmu",
+        "CdprClosedLoop.ssp",
+    ]
+    .iter()
+    .all(|f| dir.join(f).is_file())
+}
+
+#[cfg(target_os = "linux")]
+#[test]
+fn pack_finds_the_built_libraries_and_writes_relative_to_the_working_directory() {
+    let libs = built_adapters();
+    let d = tempdir("pack");
+    let run = |args: &[&str], env: Option<&Path>| {
+        let mut c = cdpr();
+        c.current_dir(&d)
+            .env_remove("CDPR_FMU_LIB_DIR")
+            .arg("pack")
+            .args(args);
+        if let Some(e) = env {
+            c.env("CDPR_FMU_LIB_DIR", e);
+        }
+        c.output().unwrap()
+    };
+    // --lib-dir; --out relative to the working directory, not to the source tree
+    let r = run(&["--lib-dir", libs.to_str().unwrap(), "--out", "a"], None);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert!(packed(&d.join("a")));
+    // $CDPR_FMU_LIB_DIR
+    let r = run(&["--out", "b"], Some(&libs));
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert!(packed(&d.join("b")));
+    // next to the executable (target/<profile>/cdpr and its libraries); default --out fmu
+    let r = run(&[], None);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert!(packed(&d.join("fmu")));
+    // the libraries are where the FMUs say: one linux64 binary each
+    let fmu = std::fs::read(d.join("a/CdprPlant.fmu")).unwrap();
+    let entry = b"binaries/linux64/CdprPlant.so";
+    assert!(fmu.windows(entry.len()).any(|w| w == entry));
+    // a folder without them: the error says where it looked and how to build them
+    let r = run(&["--lib-dir", "nowhere", "--out", "c"], Some(&libs));
+    assert!(!r.status.success());
+    let e = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        e.contains("--lib-dir: nowhere (no libcdpr_fmu_plant.so")
+            && e.contains("cargo build --release -p cdpr-fmu-plant"),
+        "{e}"
+    );
+    assert!(!d.join("c").exists());
+    std::fs::remove_dir_all(&d).unwrap();
+}

@@ -1,21 +1,26 @@
-//! `cdpr-pack`: pack FMUs (and an SSP) from shared libraries built with
+//! The `cdpr-pack` command line, a library module so that `cdpr pack` runs the same code
+//! in its own process: pack FMUs (and an SSP) from shared libraries built with
 //! `cdpr_fmi2::export_fmu!`. The description of each model is read from its library, so
-//! this binary links none of the adapters. Run `cdpr-pack --help`.
+//! the packer links none of the adapters. Every path is taken as given, relative to the
+//! working directory of the process.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use cdpr_pack::{connect_by_name, pack_libraries, strip_debug_copy, write_ssp, PackError, Result};
+use crate::{
+    cargo_library_name, connect_by_name, pack_libraries_for_platforms, strip_debug_copy, write_ssp,
+    PackError, Result, PLATFORM,
+};
 
 /// The FMUs of this project: (SSP component name, library crate name).
-const DEFAULT_MODELS: &[(&str, &str)] = &[
+pub const DEFAULT_MODELS: &[(&str, &str)] = &[
     ("plant", "cdpr_fmu_plant"),
     ("controller", "cdpr_fmu_controller"),
     ("reference", "cdpr_fmu_reference"),
 ];
 
 /// The SSP written with the default models.
-const DEFAULT_SSP: &str = "CdprClosedLoop.ssp";
+pub const DEFAULT_SSP: &str = "CdprClosedLoop.ssp";
 
 const USAGE: &str = "\
 Usage: cdpr-pack [OPTIONS] [LIB ...]
@@ -28,6 +33,9 @@ the library itself).
                    (libcdpr_fmu_plant, libcdpr_fmu_controller, libcdpr_fmu_reference) are
                    taken from --lib-dir and CdprClosedLoop.ssp is written too
   --lib-dir DIR    folder of the default libraries (default: target/release)
+  --platform P=DIR also pack, for each library, its build for the FMI platform P (e.g.
+                   win64=target/x86_64-pc-windows-gnu/release: cdpr_fmu_plant.dll there
+                   becomes binaries/win64/CdprPlant.dll); repeatable
   --out DIR        output folder (default: fmu)
   --ssp FILE       write this SSP (in --out) connecting the FMUs by equal variable names
   --no-ssp         do not write an SSP
@@ -37,19 +45,31 @@ the library itself).
   -h, --help       this text
 ";
 
-#[derive(Debug, Default)]
-struct Options {
-    libs: Vec<PathBuf>,
-    lib_dir: Option<PathBuf>,
-    out: Option<PathBuf>,
-    ssp: Option<String>,
-    no_ssp: bool,
-    xml_dir: Option<PathBuf>,
-    no_strip: bool,
-    help: bool,
+/// The options of `cdpr-pack` (see its `--help`).
+#[derive(Debug, Default, Clone)]
+pub struct Options {
+    /// Shared libraries to pack; empty = the project's three adapters from `lib_dir`.
+    pub libs: Vec<PathBuf>,
+    /// Folder of the default libraries (default `target/release`).
+    pub lib_dir: Option<PathBuf>,
+    /// Other platforms: (FMI platform folder, folder of the libraries built for it).
+    pub platforms: Vec<(String, PathBuf)>,
+    /// Output folder (default `fmu`).
+    pub out: Option<PathBuf>,
+    /// SSP file name to write in `out`.
+    pub ssp: Option<String>,
+    /// Write no SSP.
+    pub no_ssp: bool,
+    /// Also write `<modelIdentifier>.xml` there.
+    pub xml_dir: Option<PathBuf>,
+    /// Pack the libraries with their debug information.
+    pub no_strip: bool,
+    /// Print the usage and do nothing else.
+    pub help: bool,
 }
 
-fn parse(args: impl IntoIterator<Item = String>) -> Result<Options> {
+/// Parse the command-line arguments (without the program name).
+pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Options> {
     let mut o = Options::default();
     let mut it = args.into_iter();
     while let Some(a) = it.next() {
@@ -60,6 +80,19 @@ fn parse(args: impl IntoIterator<Item = String>) -> Result<Options> {
         match a.as_str() {
             "-h" | "--help" => o.help = true,
             "--lib-dir" => o.lib_dir = Some(value("--lib-dir")?.into()),
+            "--platform" => {
+                let v = value("--platform")?;
+                match v.split_once('=') {
+                    Some((p, dir)) if !p.is_empty() && !dir.is_empty() => {
+                        o.platforms.push((p.to_string(), dir.into()))
+                    }
+                    _ => {
+                        return Err(PackError(format!(
+                            "--platform wants PLATFORM=DIR, not '{v}'\n\n{USAGE}"
+                        )))
+                    }
+                }
+            }
             "--out" => o.out = Some(value("--out")?.into()),
             "--ssp" => o.ssp = Some(value("--ssp")?),
             "--no-ssp" => o.no_ssp = true,
@@ -82,7 +115,124 @@ fn library_file(dir: &Path, crate_lib: &str) -> PathBuf {
     ))
 }
 
-fn run(o: Options) -> Result<()> {
+/// The crate library name of a shared library file (`libcdpr_fmu_plant.so` ->
+/// `cdpr_fmu_plant`).
+fn crate_lib_of(lib: &Path) -> Result<String> {
+    let name = lib
+        .file_name()
+        .and_then(|n| n.to_str())
+        .ok_or_else(|| PackError(format!("{}: no file name", lib.display())))?;
+    let name = name
+        .strip_suffix(std::env::consts::DLL_SUFFIX)
+        .unwrap_or(name);
+    Ok(name
+        .strip_prefix(std::env::consts::DLL_PREFIX)
+        .unwrap_or(name)
+        .to_string())
+}
+
+/// The environment variable that names the folder of the built FMU libraries, for
+/// [`find_lib_dir`].
+pub const LIB_DIR_VAR: &str = "CDPR_FMU_LIB_DIR";
+
+/// The folder holding the project's three built FMU libraries ([`DEFAULT_MODELS`]),
+/// without the source tree: `explicit` (a `--lib-dir`) when given, else `$CDPR_FMU_LIB_DIR`
+/// when set, else the folder of the running executable (`target/release/cdpr` sits next to
+/// `target/release/libcdpr_fmu_plant.so`). The first of these that is given decides; when it
+/// lacks a library the error says where it looked and how to build them.
+pub fn find_lib_dir(explicit: Option<&Path>) -> Result<PathBuf> {
+    let env = std::env::var_os(LIB_DIR_VAR)
+        .filter(|v| !v.is_empty())
+        .map(PathBuf::from);
+    let exe_dir = std::env::current_exe()
+        .ok()
+        .and_then(|e| e.parent().map(Path::to_path_buf));
+    lib_dir_from(explicit, env.as_deref(), exe_dir.as_deref())
+}
+
+fn lib_dir_from(
+    explicit: Option<&Path>,
+    env: Option<&Path>,
+    exe_dir: Option<&Path>,
+) -> Result<PathBuf> {
+    let env_name = format!("${LIB_DIR_VAR}");
+    let sources = [
+        ("--lib-dir", explicit),
+        (env_name.as_str(), env),
+        ("the executable's folder", exe_dir),
+    ];
+    let mut looked = Vec::new();
+    for (what, dir) in sources {
+        let Some(dir) = dir else {
+            looked.push(format!("{what}: not given"));
+            continue;
+        };
+        let missing: Vec<String> = DEFAULT_MODELS
+            .iter()
+            .map(|(_, lib)| library_file(dir, lib))
+            .filter(|f| !f.is_file())
+            .map(|f| {
+                f.file_name()
+                    .unwrap_or_default()
+                    .to_string_lossy()
+                    .into_owned()
+            })
+            .collect();
+        if missing.is_empty() {
+            return Ok(dir.to_path_buf());
+        }
+        looked.push(format!(
+            "{what}: {} (no {})",
+            dir.display(),
+            missing.join(", ")
+        ));
+        break;
+    }
+    let crates: Vec<String> = DEFAULT_MODELS
+        .iter()
+        .map(|(_, lib)| format!("-p {}", lib.replace('_', "-")))
+        .collect();
+    Err(PackError(format!(
+        "the FMU libraries were not found; looked at\n  {}\nbuild them with \
+         `cargo build --release {}` in the cdpr sources and pass --lib-dir \
+         <sources>/target/release (or set {LIB_DIR_VAR})",
+        looked.join("\n  "),
+        crates.join(" ")
+    )))
+}
+
+/// For each library, its builds for the other platforms of `o.platforms`.
+fn other_platforms(o: &Options, libs: &[PathBuf]) -> Result<Vec<Vec<(String, PathBuf)>>> {
+    libs.iter()
+        .map(|lib| {
+            let crate_lib = crate_lib_of(lib)?;
+            o.platforms
+                .iter()
+                .map(|(platform, dir)| {
+                    if platform == PLATFORM {
+                        return Err(PackError(format!(
+                            "--platform {platform}: the {PLATFORM} binary is the library \
+                             itself (--lib-dir or LIB)"
+                        )));
+                    }
+                    let path = dir.join(cargo_library_name(platform, &crate_lib));
+                    if path.is_file() {
+                        Ok((platform.clone(), path))
+                    } else {
+                        Err(PackError(format!(
+                            "{} not found (the {platform} build of {})",
+                            path.display(),
+                            lib.display()
+                        )))
+                    }
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Run `cdpr-pack` with these options.
+pub fn run(o: Options) -> Result<()> {
     if o.help {
         print!("{USAGE}");
         return Ok(());
@@ -126,12 +276,11 @@ fn pack_and_write(
     libs: &[PathBuf],
     scratch: &Path,
 ) -> Result<()> {
-    let mut to_pack = Vec::with_capacity(libs.len());
-    for (i, lib) in libs.iter().enumerate() {
+    let strip = |lib: &PathBuf, dir: PathBuf| -> Result<PathBuf> {
         let stripped = if o.no_strip {
             None
         } else {
-            strip_debug_copy(lib, &scratch.join(i.to_string()))?
+            strip_debug_copy(lib, &dir)?
         };
         if stripped.is_none() && !o.no_strip {
             eprintln!(
@@ -139,11 +288,31 @@ fn pack_and_write(
                 lib.display()
             );
         }
-        to_pack.push(stripped.unwrap_or_else(|| lib.clone()));
+        Ok(stripped.unwrap_or_else(|| lib.clone()))
+    };
+    let others = other_platforms(o, libs)?;
+    let mut to_pack = Vec::with_capacity(libs.len());
+    let mut others_to_pack = Vec::with_capacity(libs.len());
+    for (i, (lib, other)) in libs.iter().zip(&others).enumerate() {
+        to_pack.push(strip(lib, scratch.join(i.to_string()))?);
+        others_to_pack.push(
+            other
+                .iter()
+                .map(|(p, b)| Ok((p.clone(), strip(b, scratch.join(format!("{i}-{p}")))?)))
+                .collect::<Result<Vec<_>>>()?,
+        );
     }
-    let packed = pack_libraries(&to_pack, out)?;
-    for (d, path) in &packed {
-        println!("wrote {} ({})", path.display(), d.model_identifier);
+    let packed = pack_libraries_for_platforms(&to_pack, &others_to_pack, out)?;
+    for ((d, path), other) in packed.iter().zip(&others_to_pack) {
+        let platforms: Vec<&str> = std::iter::once(PLATFORM)
+            .chain(other.iter().map(|(p, _)| p.as_str()))
+            .collect();
+        println!(
+            "wrote {} ({}; {})",
+            path.display(),
+            d.model_identifier,
+            platforms.join(", ")
+        );
         if let Some(dir) = &o.xml_dir {
             std::fs::create_dir_all(dir)
                 .map_err(|e| PackError(format!("{}: {e}", dir.display())))?;
@@ -187,8 +356,9 @@ fn pack_and_write(
     Ok(())
 }
 
-fn main() -> ExitCode {
-    match parse(std::env::args().skip(1)).and_then(run) {
+/// `cdpr-pack ARGS`: parse, run, report an error on stderr; the exit code.
+pub fn main(args: impl IntoIterator<Item = String>) -> ExitCode {
+    match parse(args).and_then(run) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("cdpr-pack: {e}");
@@ -213,6 +383,8 @@ mod tests {
             "--out",
             "O",
             "a.so",
+            "--platform",
+            "win64=W",
             "--ssp",
             "S.ssp",
             "b.so",
@@ -222,6 +394,11 @@ mod tests {
         assert_eq!(o.out, Some(PathBuf::from("O")));
         assert_eq!(o.ssp.as_deref(), Some("S.ssp"));
         assert_eq!(o.libs, vec![PathBuf::from("a.so"), PathBuf::from("b.so")]);
+        assert_eq!(o.platforms, vec![("win64".to_string(), PathBuf::from("W"))]);
+        assert!(parse(args(&["--platform", "win64"]))
+            .unwrap_err()
+            .0
+            .contains("PLATFORM=DIR"));
         assert!(parse(args(&["--out"]))
             .unwrap_err()
             .0
@@ -241,5 +418,62 @@ mod tests {
                 && e.contains("cargo build --release -p cdpr-fmu-plant"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn lib_dir_is_the_first_given_folder_and_the_error_says_where_it_looked() {
+        let dir = std::env::temp_dir().join(format!("cdpr-pack-libdir-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let empty = dir.join("empty");
+        std::fs::create_dir_all(&empty).unwrap();
+        for (_, lib) in DEFAULT_MODELS {
+            std::fs::write(library_file(&dir, lib), b"x").unwrap();
+        }
+        assert_eq!(lib_dir_from(Some(&dir), None, None).unwrap(), dir);
+        assert_eq!(lib_dir_from(None, Some(&dir), Some(&empty)).unwrap(), dir);
+        assert_eq!(lib_dir_from(None, None, Some(&dir)).unwrap(), dir);
+        // an explicit folder without the libraries is an error, not a fall-back
+        let e = lib_dir_from(Some(&empty), Some(&dir), Some(&dir))
+            .unwrap_err()
+            .0;
+        assert!(
+            e.contains("--lib-dir: ") && e.contains("libcdpr_fmu_plant"),
+            "{e}"
+        );
+        assert!(e.contains("cargo build --release -p cdpr-fmu-plant -p cdpr-fmu-controller"));
+        let e = lib_dir_from(None, None, Some(&empty)).unwrap_err().0;
+        assert!(
+            e.contains("--lib-dir: not given")
+                && e.contains("$CDPR_FMU_LIB_DIR: not given")
+                && e.contains(&format!("the executable's folder: {}", empty.display())),
+            "{e}"
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn other_platform_binaries_are_named_like_cargo_names_them() {
+        let dir = std::env::temp_dir().join(format!("cdpr-pack-cli-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("cdpr_fmu_plant.dll"), b"x").unwrap();
+        let mut o = parse(args(&["--platform", &format!("win64={}", dir.display())])).unwrap();
+        let lib = PathBuf::from(format!(
+            "target/{}cdpr_fmu_plant{}",
+            std::env::consts::DLL_PREFIX,
+            std::env::consts::DLL_SUFFIX
+        ));
+        let found = other_platforms(&o, std::slice::from_ref(&lib)).unwrap();
+        assert_eq!(
+            found,
+            vec![vec![("win64".to_string(), dir.join("cdpr_fmu_plant.dll"))]]
+        );
+        let missing = other_platforms(&o, &[PathBuf::from("libcdpr_fmu_other.so")]);
+        assert!(missing
+            .unwrap_err()
+            .0
+            .contains("cdpr_fmu_other.dll not found"));
+        o.platforms[0].0 = PLATFORM.to_string();
+        assert!(other_platforms(&o, &[lib]).is_err());
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

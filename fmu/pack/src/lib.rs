@@ -5,6 +5,10 @@
 //!   `documentation/index.html`;
 //! * [`pack_fmu_from_library`] does the same with the description read from the library
 //!   itself ([`cdpr_fmi2::introspect`]), so the packer needs no link to the adapter crates;
+//!   [`pack_fmu_for_platforms`] adds the binaries of other platforms (cross-compiled, e.g.
+//!   `binaries/win64/<modelIdentifier>.dll`) next to the one the description is read from;
+//! * [`cli`] is the `cdpr-pack` command line (also behind `cdpr pack`), [`cli::find_lib_dir`]
+//!   finds the built libraries without the source tree;
 //! * [`write_ssp`] writes an SSP 1.0 archive (`SystemStructure.ssd` + `resources/*.fmu`);
 //!   [`connect_by_name`] derives the connections "equal names connect".
 //!
@@ -67,9 +71,40 @@ pub const PLATFORM: &str = if cfg!(all(target_os = "linux", target_arch = "x86_6
     "aarch64-linux"
 };
 
+pub mod cli;
+
 /// The shared-library file name a platform folder holds, `<modelIdentifier>.so` on Linux.
 pub fn binary_name(model_identifier: &str) -> String {
     format!("{model_identifier}{}", std::env::consts::DLL_SUFFIX)
+}
+
+/// The file name of a binary in the FMI 2.0 platform folder `platform`:
+/// `<modelIdentifier>.dll` for `win32`/`win64`, `.dylib` for `darwin*`, `.so` otherwise.
+pub fn platform_binary_name(platform: &str, model_identifier: &str) -> String {
+    format!("{model_identifier}{}", platform_suffix(platform))
+}
+
+/// The shared-library suffix of an FMI 2.0 platform folder (`.dll`, `.dylib`, `.so`).
+pub fn platform_suffix(platform: &str) -> &'static str {
+    if platform.starts_with("win") {
+        ".dll"
+    } else if platform.starts_with("darwin") {
+        ".dylib"
+    } else {
+        ".so"
+    }
+}
+
+/// The file name Cargo gives the cdylib of the crate library `crate_lib` (`cdpr_fmu_plant`)
+/// built for the FMI 2.0 platform folder `platform`: `libcdpr_fmu_plant.so` (`linux*`),
+/// `cdpr_fmu_plant.dll` (`win*`), `libcdpr_fmu_plant.dylib` (`darwin*`).
+pub fn cargo_library_name(platform: &str, crate_lib: &str) -> String {
+    let prefix = if platform.starts_with("win") {
+        ""
+    } else {
+        "lib"
+    };
+    format!("{prefix}{crate_lib}{}", platform_suffix(platform))
 }
 
 fn options(method: CompressionMethod) -> SimpleFileOptions {
@@ -116,36 +151,43 @@ fn write_zip(out: &Path, entries: &[Entry]) -> Result<()> {
     Ok(())
 }
 
-/// Write an FMU from its parts.
+/// Write an FMU from its parts: `binaries` are `(platform folder, shared library)`.
 fn write_fmu(
     model_identifier: &str,
     xml: &str,
     html: &str,
-    shared_lib: &Path,
+    binaries: &[(&str, &Path)],
     out: &Path,
 ) -> Result<()> {
-    let lib = std::fs::read(shared_lib).ctx(|| format!("cannot read {}", shared_lib.display()))?;
     let deflate = CompressionMethod::Deflated;
-    let entries = vec![
-        (
-            "modelDescription.xml".to_string(),
-            xml.as_bytes().to_vec(),
-            false,
-            deflate,
-        ),
-        (
-            format!("binaries/{PLATFORM}/{}", binary_name(model_identifier)),
-            lib,
+    let mut entries = vec![(
+        "modelDescription.xml".to_string(),
+        xml.as_bytes().to_vec(),
+        false,
+        deflate,
+    )];
+    let mut platforms = HashSet::new();
+    for (platform, lib) in binaries {
+        if !platforms.insert(*platform) {
+            return err(format!("two binaries for the platform {platform}"));
+        }
+        let bytes = std::fs::read(lib).ctx(|| format!("cannot read {}", lib.display()))?;
+        entries.push((
+            format!(
+                "binaries/{platform}/{}",
+                platform_binary_name(platform, model_identifier)
+            ),
+            bytes,
             true,
             deflate,
-        ),
-        (
-            "documentation/index.html".to_string(),
-            html.as_bytes().to_vec(),
-            false,
-            deflate,
-        ),
-    ];
+        ));
+    }
+    entries.push((
+        "documentation/index.html".to_string(),
+        html.as_bytes().to_vec(),
+        false,
+        deflate,
+    ));
     write_zip(out, &entries)
 }
 
@@ -163,12 +205,32 @@ pub fn pack_fmu(info: &ModelInfo, shared_lib: &Path, out: &Path) -> Result<()> {
     }
     let xml = cdpr_fmi2::xml::model_description(info);
     let html = cdpr_fmi2::docs::html(info);
-    write_fmu(&info.model_identifier, &xml, &html, shared_lib, out)
+    write_fmu(
+        &info.model_identifier,
+        &xml,
+        &html,
+        &[(PLATFORM, shared_lib)],
+        out,
+    )
 }
 
 /// Pack `shared_lib` into the FMU `out` with the description the library exports
 /// (a cdylib built with `cdpr_fmi2::export_fmu!`). Returns that description.
 pub fn pack_fmu_from_library(shared_lib: &Path, out: &Path) -> Result<LibraryDescription> {
+    pack_fmu_for_platforms(shared_lib, &[], out)
+}
+
+/// [`pack_fmu_from_library`] with the binaries of other platforms too: `shared_lib` (loadable
+/// here, the description is read from it) goes to `binaries/<PLATFORM>`, each
+/// `(platform, binary)` of `others` to `binaries/<platform>/<modelIdentifier><suffix>`
+/// ([`platform_binary_name`]). A binary of another platform cannot be loaded here; as a
+/// sanity check it is refused unless it holds the model identifier and the name
+/// `fmi2Instantiate` (an FMU binary of this model, not another one's).
+pub fn pack_fmu_for_platforms(
+    shared_lib: &Path,
+    others: &[(&str, &Path)],
+    out: &Path,
+) -> Result<LibraryDescription> {
     let d = read_library(shared_lib).map_err(PackError)?;
     if !d.problems.is_empty() {
         return err(format!(
@@ -177,11 +239,25 @@ pub fn pack_fmu_from_library(shared_lib: &Path, out: &Path) -> Result<LibraryDes
             d.problems.join("\n  ")
         ));
     }
+    for (platform, lib) in others {
+        let bytes = std::fs::read(lib).ctx(|| format!("cannot read {}", lib.display()))?;
+        let holds = |needle: &[u8]| bytes.windows(needle.len()).any(|w| w == needle);
+        if !holds(d.model_identifier.as_bytes()) || !holds(b"fmi2Instantiate") {
+            return err(format!(
+                "{} ({platform}) is not an FMU binary of {} (no '{}' or fmi2Instantiate in it)",
+                lib.display(),
+                d.model_identifier,
+                d.model_identifier
+            ));
+        }
+    }
+    let mut binaries = vec![(PLATFORM, shared_lib)];
+    binaries.extend(others.iter().copied());
     write_fmu(
         &d.model_identifier,
         &d.model_description,
         &d.documentation,
-        shared_lib,
+        &binaries,
         out,
     )?;
     Ok(d)
@@ -206,11 +282,30 @@ pub fn pack_libraries(
     libs: &[PathBuf],
     out_dir: &Path,
 ) -> Result<Vec<(LibraryDescription, PathBuf)>> {
+    let none: Vec<Vec<(String, PathBuf)>> = vec![Vec::new(); libs.len()];
+    pack_libraries_for_platforms(libs, &none, out_dir)
+}
+
+/// [`pack_libraries`] with, for the i-th library, the binaries `others[i]` of other
+/// platforms (`(platform, binary)`, see [`pack_fmu_for_platforms`]).
+pub fn pack_libraries_for_platforms(
+    libs: &[PathBuf],
+    others: &[Vec<(String, PathBuf)>],
+    out_dir: &Path,
+) -> Result<Vec<(LibraryDescription, PathBuf)>> {
+    if others.len() != libs.len() {
+        return err("one list of other-platform binaries per library is needed");
+    }
     libs.iter()
-        .map(|lib| {
+        .zip(others)
+        .map(|(lib, other)| {
             let d = read_library(lib).map_err(PackError)?;
             let out = out_dir.join(format!("{}.fmu", d.model_identifier));
-            let d = pack_fmu_from_library(lib, &out)?;
+            let refs: Vec<(&str, &Path)> = other
+                .iter()
+                .map(|(p, b)| (p.as_str(), b.as_path()))
+                .collect();
+            let d = pack_fmu_for_platforms(lib, &refs, &out)?;
             Ok((d, out))
         })
         .collect()
