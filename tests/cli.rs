@@ -399,7 +399,10 @@ fn pack_finds_the_built_libraries_and_writes_relative_to_the_working_directory()
     let entry = b"binaries/linux64/CdprPlant.so";
     assert!(fmu.windows(entry.len()).any(|w| w == entry));
     // a folder without them: the error says where it looked and how to build them
-    let r = run(&["--lib-dir", "nowhere", "--out", "c"], Some(libs.as_path()));
+    let r = run(
+        &["--lib-dir", "nowhere", "--out", "c"],
+        Some(libs.as_path()),
+    );
     assert!(!r.status.success());
     let e = String::from_utf8_lossy(&r.stderr);
     assert!(

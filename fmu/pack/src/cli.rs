@@ -430,18 +430,27 @@ mod tests {
             std::fs::write(library_file(&dir, lib), b"x").unwrap();
         }
         assert_eq!(lib_dir_from(Some(dir.as_path()), None, None).unwrap(), dir);
-        assert_eq!(lib_dir_from(None, Some(dir.as_path()), Some(empty.as_path())).unwrap(), dir);
+        assert_eq!(
+            lib_dir_from(None, Some(dir.as_path()), Some(empty.as_path())).unwrap(),
+            dir
+        );
         assert_eq!(lib_dir_from(None, None, Some(dir.as_path())).unwrap(), dir);
         // an explicit folder without the libraries is an error, not a fall-back
-        let e = lib_dir_from(Some(empty.as_path()), Some(dir.as_path()), Some(dir.as_path()))
-            .unwrap_err()
-            .0;
+        let e = lib_dir_from(
+            Some(empty.as_path()),
+            Some(dir.as_path()),
+            Some(dir.as_path()),
+        )
+        .unwrap_err()
+        .0;
         assert!(
             e.contains("--lib-dir: ") && e.contains("libcdpr_fmu_plant"),
             "{e}"
         );
         assert!(e.contains("cargo build --release -p cdpr-fmu-plant -p cdpr-fmu-controller"));
-        let e = lib_dir_from(None, None, Some(empty.as_path())).unwrap_err().0;
+        let e = lib_dir_from(None, None, Some(empty.as_path()))
+            .unwrap_err()
+            .0;
         assert!(
             e.contains("--lib-dir: not given")
                 && e.contains("$CDPR_FMU_LIB_DIR: not given")
