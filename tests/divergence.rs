@@ -119,14 +119,42 @@ fn a_floor_above_the_stability_bound_is_a_configuration_problem() {
     gains.astc.alpha_min[3] = 5000.0;
     let robot = Robot::paper(125.0, 12.5);
     match Controller::new(Law::AstcFf, &robot, &gains, TE) {
-        Err(ControlError::Config { key, message }) => {
-            assert_eq!(key, "astc.alpha_min[4]");
-            assert!(message.contains("stability bound"), "{message}");
+        Err(ControlError::Config { problems }) => {
+            assert_eq!(problems.len(), 1, "{problems:?}");
+            assert_eq!(problems[0].key, "astc.alpha_min[4]");
+            assert!(
+                problems[0].message.contains("stability bound"),
+                "{problems:?}"
+            );
         }
         other => panic!("{other:?}"),
     }
     // ATSMC does not use α
     assert!(Controller::new(Law::Atsmc, &robot, &gains, TE).is_ok());
+}
+
+#[test]
+fn configuration_problems_come_as_a_list_of_keys() {
+    let mut gains = Gains::default();
+    gains.astc.lambda[1] = -1.0;
+    gains.astc.mu[6 - 1] = f64::NAN;
+    let robot = Robot::paper(50.0, 50.0);
+    match Controller::new(Law::Astc, &robot, &gains, TE) {
+        Err(ControlError::Config { problems }) => {
+            let keys: Vec<&str> = problems.iter().map(|p| p.key.as_str()).collect();
+            assert_eq!(keys, ["astc.lambda[2]", "astc.mu[6]"]);
+        }
+        other => panic!("{other:?}"),
+    }
+    match Controller::new(Law::Astc, &robot, &Gains::default(), 0.0) {
+        Err(e @ ControlError::Config { .. }) => {
+            assert!(
+                e.to_string().contains("sample_period: must be finite"),
+                "{e}"
+            )
+        }
+        other => panic!("{other:?}"),
+    }
 }
 
 #[test]

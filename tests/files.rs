@@ -205,22 +205,27 @@ fn tension_limits() {
     }
 }
 
+/// Two cables with both anchors in common are the same cable twice: refused. Cables that
+/// share one exit point (the NIST RoboCrane's overhead points each serve two cables, so do
+/// its platform points) are a real design: accepted, the workspace check judges the rest.
 #[test]
 fn coincident_anchors() {
     let mut cables = CABLES;
-    cables[5].0 = cables[1].0; // cable 6's world anchor on cable 2's
+    cables[5] = cables[1]; // cable 6 runs where cable 2 runs
     let e = expect_err(
         &robot_toml("40.0", COM, INERTIA, "10.0", "10000.0", &cables),
-        "coincident world anchors",
+        "a duplicated cable",
     );
-    assert_key(&e, "cable[6].world_anchor", "cable[2]");
+    assert_key(&e, "cable[6]", "cable[2]");
     let mut cables = CABLES;
-    cables[7].1 = cables[0].1;
-    let e = expect_err(
+    cables[5].0 = cables[1].0; // cable 6's world anchor on cable 2's
+    cables[7].1 = cables[0].1; // cable 8's platform anchor on cable 1's
+    let r = Robot::from_toml_str(
         &robot_toml("40.0", COM, INERTIA, "10.0", "10000.0", &cables),
-        "coincident platform anchors",
-    );
-    assert_key(&e, "cable[8].platform_anchor", "cable[1]");
+        "shared.toml",
+    )
+    .expect("shared exit points are accepted");
+    assert_eq!(r.world_anchors[5], r.world_anchors[1]);
 }
 
 #[test]

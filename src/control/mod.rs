@@ -20,7 +20,7 @@ use thiserror::Error;
 use crate::dynamics::{regular_form, Inertial};
 use crate::kinematics::{check_pitch, pose_error, CableState, KinematicsError};
 use crate::reference::RefPoint;
-use crate::robot::Robot;
+use crate::robot::{Problem, Robot};
 use crate::tension::{TensionOutcome, TensionSolver, TensionStatus};
 use astc::{stability_limit, AlphaBound, AstcGains, AstcState};
 use atsmc::{AtsmcGains, AtsmcState};
@@ -106,13 +106,12 @@ pub enum ControlError {
     /// The measured pose is kinematically singular.
     #[error("measured pose: {0}")]
     Kinematics(#[from] KinematicsError),
-    /// Bad configuration.
-    #[error("controller configuration: {key}: {message}")]
+    /// Bad configuration: every problem found, each with its key (`sample_period`,
+    /// `astc.lambda[1]`, `atsmc.k1[3]`, …), like a robot file's problems.
+    #[error("controller configuration: {}", join_problems(problems))]
     Config {
-        /// The key.
-        key: String,
-        /// What is wrong.
-        message: String,
+        /// The problems.
+        problems: Vec<Problem>,
     },
 }
 
@@ -201,6 +200,11 @@ impl GuardReport {
     }
 }
 
+fn join_problems(problems: &[Problem]) -> String {
+    let all: Vec<String> = problems.iter().map(|p| p.to_string()).collect();
+    all.join("; ")
+}
+
 /// Everything a control step computes.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Command {
@@ -253,8 +257,10 @@ impl Controller {
     pub fn new(law: Law, robot: &Robot, gains: &Gains, te: f64) -> Result<Self, ControlError> {
         if !(te.is_finite() && te > 0.0) {
             return Err(ControlError::Config {
-                key: "sample_period".into(),
-                message: format!("must be finite and > 0 s, got {te}"),
+                problems: vec![Problem {
+                    key: "sample_period".into(),
+                    message: format!("must be finite and > 0 s, got {te}"),
+                }],
             });
         }
         let problems = match law {
@@ -272,12 +278,7 @@ impl Controller {
                 .collect(),
         };
         if !problems.is_empty() {
-            let keys: Vec<&str> = problems.iter().map(|(k, _)| k.as_str()).collect();
-            let all: Vec<String> = problems.iter().map(|(k, m)| format!("{k}: {m}")).collect();
-            return Err(ControlError::Config {
-                key: keys.join(", "),
-                message: all.join("; "),
-            });
+            return Err(config_error(problems));
         }
         let nominal = Inertial::of(robot);
         let alpha_max = alpha_bound(&gains.astc, &nominal, te);
@@ -297,12 +298,7 @@ impl Controller {
                 })
                 .collect();
             if !problems.is_empty() {
-                let keys: Vec<&str> = problems.iter().map(|(k, _)| k.as_str()).collect();
-                let all: Vec<String> = problems.iter().map(|(k, m)| format!("{k}: {m}")).collect();
-                return Err(ControlError::Config {
-                    key: keys.join(", "),
-                    message: all.join("; "),
-                });
+                return Err(config_error(problems));
             }
         }
         let astc = AstcState::bounded(&gains.astc, alpha_max);
@@ -515,6 +511,15 @@ impl Controller {
             Law::AstcFf | Law::Astc => self.astc = self.astc_next,
             Law::Atsmc => self.atsmc = self.atsmc_next.clone(),
         }
+    }
+}
+
+fn config_error(problems: Vec<(String, String)>) -> ControlError {
+    ControlError::Config {
+        problems: problems
+            .into_iter()
+            .map(|(key, message)| Problem { key, message })
+            .collect(),
     }
 }
 

@@ -515,12 +515,14 @@ impl ControllerFmu {
             let c = Controller::new(self.law, &robot, &self.gains, self.sample_period).map_err(
                 |e| match e {
                     // name the FMU variables: astc.lambda[1] is astc_lambda[1]
-                    cdpr::control::ControlError::Config { message, .. } => {
+                    cdpr::control::ControlError::Config { problems } => {
+                        let named: Vec<String> = problems
+                            .iter()
+                            .map(|p| format!("{}: {}", p.key.replacen('.', "_", 1), p.message))
+                            .collect();
                         ModelError::error(format!(
                             "invalid controller parameters: {}",
-                            message
-                                .replace("astc.", "astc_")
-                                .replace("atsmc.", "atsmc_")
+                            named.join("; ")
                         ))
                     }
                     other => ModelError::error(other.to_string()),
