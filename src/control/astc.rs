@@ -16,6 +16,8 @@
 //! - α falls when σ_j has changed sign at `backoff_samples` consecutive samples with |σ| > μ
 //!   (the period-2 signature), instead of rising.
 //!
+//! Both apply to the floor law; [`AlphaLaw::Literal`] stays eq. 24 as written.
+//!
 //! Two choices the paper leaves open are settings here (see docs/choices.md):
 //! - the lower branch of the α law: [`AlphaLaw::Floor`] (default), α ← max(α_min, α + Te α̇),
 //!   or [`AlphaLaw::Literal`], α̇ = η when α <= α_min (eq. 24b as written), which at
@@ -42,7 +44,8 @@ pub enum MuLaw {
 pub enum AlphaLaw {
     /// α ← max(α_min, α + Te ω_α √(γ/2) sign(|σ| − μ)).
     Floor,
-    /// Paper eq. 24 as written: α̇ = ω_α √(γ/2) sign(|σ| − μ) if α > α_min, else α̇ = η.
+    /// Paper eq. 24 as written: α̇ = ω_α √(γ/2) sign(|σ| − μ) if α > α_min, else α̇ = η
+    /// (without the bound and the back-off of the floor law).
     Literal,
 }
 
@@ -261,7 +264,10 @@ impl AstcState {
                 0
             };
             next.sigma_last[j] = s;
-            let backoff = g.backoff_samples > 0 && next.sign_changes[j] >= g.backoff_samples;
+            // the literal law is eq. 24 as written: no back-off, no bound
+            let literal = g.alpha_law == AlphaLaw::Literal;
+            let backoff =
+                !literal && g.backoff_samples > 0 && next.sign_changes[j] >= g.backoff_samples;
             let adot = if backoff {
                 -rate
             } else {
@@ -277,7 +283,11 @@ impl AstcState {
                     }
                 }
             };
-            next.alpha[j] = alpha.min(self.alpha_max[j]);
+            next.alpha[j] = if literal {
+                alpha
+            } else {
+                alpha.min(self.alpha_max[j])
+            };
         }
         (u, next)
     }
