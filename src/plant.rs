@@ -38,6 +38,32 @@ impl Noise {
         }
     }
 
+    /// Noise with the given seed and standard deviations, each checked to be finite and
+    /// >= 0 (the first bad one is the error).
+    pub fn checked(seed: u64, pose_std: [f64; 6], rates_std: [f64; 6]) -> Result<Self, NoiseError> {
+        let noise = Self::new(seed, pose_std, rates_std);
+        noise.validate()?;
+        Ok(noise)
+    }
+
+    /// Check the standard deviations: finite and >= 0.
+    pub fn validate(&self) -> Result<(), NoiseError> {
+        for (rates, v) in [(false, &self.pose_std), (true, &self.rates_std)] {
+            if let Some((j, x)) = v
+                .iter()
+                .enumerate()
+                .find(|(_, x)| !(x.is_finite() && **x >= 0.0))
+            {
+                return Err(NoiseError {
+                    rates,
+                    index: j + 1,
+                    value: *x,
+                });
+            }
+        }
+        Ok(())
+    }
+
     /// No noise.
     pub fn none() -> Self {
         Self::new(0, [0.0; 6], [0.0; 6])
@@ -56,6 +82,50 @@ impl Noise {
             b[j] = self.rates_std[j] * n;
         }
         (a, b)
+    }
+}
+
+/// A noise standard deviation that is negative or not finite.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("the standard deviation of the {} noise [{index}] must be finite and >= 0, got {value}", if *rates { "rate" } else { "pose" })]
+pub struct NoiseError {
+    /// On the rates (else on the pose).
+    pub rates: bool,
+    /// 1-based component.
+    pub index: usize,
+    /// The value.
+    pub value: f64,
+}
+
+/// The most RK4 substeps one [`Plant::step`] may take; a longer step is refused (nothing
+/// changes), so a call never runs unbounded. At the default `max_step` of 0.1 ms this is a
+/// step of 100 s.
+pub const MAX_SUBSTEPS: usize = 1_000_000;
+
+/// The smallest integration step accepted by [`IntegrationStep::new`] [s]: below it a
+/// communication step of 1 ms would take more than [`MAX_SUBSTEPS`] substeps.
+pub const MIN_INTEGRATION_STEP: f64 = 1e-9;
+
+/// The largest RK4 substep of [`Plant::step`], validated: finite and >=
+/// [`MIN_INTEGRATION_STEP`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct IntegrationStep(f64);
+
+impl IntegrationStep {
+    /// `max_step` [s] if it is finite and >= [`MIN_INTEGRATION_STEP`].
+    pub fn new(max_step: f64) -> Result<Self, PlantError> {
+        if max_step.is_finite() && max_step >= MIN_INTEGRATION_STEP {
+            Ok(Self(max_step))
+        } else {
+            Err(PlantError::Argument(format!(
+                "max_step must be finite and >= {MIN_INTEGRATION_STEP} s (a step of 1 ms would take more than {MAX_SUBSTEPS} substeps), got {max_step}"
+            )))
+        }
+    }
+
+    /// The step [s].
+    pub fn get(self) -> f64 {
+        self.0
     }
 }
 
@@ -239,6 +309,12 @@ impl Plant {
                 "step {h} s and max_step {max_step} s must be finite and > 0"
             )));
         }
+        let n = (h / max_step).ceil();
+        if n > MAX_SUBSTEPS as f64 {
+            return Err(PlantError::Argument(format!(
+                "a step of {h} s with max_step {max_step} s would take {n:e} substeps; at most {MAX_SUBSTEPS} are allowed per step"
+            )));
+        }
         if tension.len() != self.robot.cables() {
             return Err(PlantError::Argument(format!(
                 "{} tensions for {} cables",
@@ -260,6 +336,55 @@ impl Plant {
         self.rates = v;
         self.time += h;
         self.sample();
+        Ok(())
+    }
+
+    /// Check a plant restored from elsewhere (e.g. a serialized FMU state) with the rules of
+    /// [`Plant::new`]: a valid robot, finite positive inertial parameters, a finite time and
+    /// state inside the model's domain (pitch away from gimbal lock, no degenerate cable),
+    /// valid noise and a finite measurement.
+    pub fn validate(&self) -> Result<(), PlantError> {
+        let arg = |m: String| Err(PlantError::Argument(m));
+        if let Err(e) = Robot::from_params(&self.robot.to_params(), "plant robot") {
+            return arg(e.to_string());
+        }
+        let i = &self.inertial;
+        let inertial_ok = i.mass.is_finite()
+            && i.mass > 0.0
+            && i.com.iter().chain(i.inertia.iter()).all(|x| x.is_finite())
+            && i.gravity.is_finite()
+            && i.inertia.symmetric_eigenvalues().min() > 0.0;
+        if !inertial_ok {
+            return arg(
+                "the inertial parameters must be finite, the mass and inertia positive".into(),
+            );
+        }
+        let state = [
+            ("time", std::slice::from_ref(&self.time)),
+            ("pose", self.pose.as_slice()),
+            ("pose_dot", self.rates.as_slice()),
+            ("pose_meas", self.measured.pose.as_slice()),
+            ("pose_dot_meas", self.measured.rates.as_slice()),
+        ];
+        for (what, v) in state {
+            if let Some(x) = v.iter().find(|x| !x.is_finite()) {
+                return arg(format!("{what} must be finite, got {x}"));
+            }
+        }
+        self.noise
+            .validate()
+            .map_err(|e| PlantError::Argument(e.to_string()))?;
+        let mut cables = self.cables.clone();
+        cables
+            .update(&self.robot, &self.pose)
+            .map_err(|e| PlantError::Dynamics {
+                time: self.time,
+                source: e.into(),
+            })?;
+        crate::kinematics::check_pitch(self.pose[4]).map_err(|e| PlantError::Dynamics {
+            time: self.time,
+            source: e.into(),
+        })?;
         Ok(())
     }
 

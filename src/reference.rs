@@ -60,6 +60,50 @@ pub struct RefPoint {
     pub accel: Vector6<f64>,
 }
 
+/// Which value of a [`Trajectory`] or a [`Disturbance`] a [`ReferenceProblem`] is about
+/// (indices 0-based: axis in x, y, z, φ, θ, ψ order, term, pulse, wrench component).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ReferenceField {
+    /// `Trajectory::scale`.
+    TrajectoryScale,
+    /// The offset of an axis.
+    Offset(usize),
+    /// The amplitude of term `.1` of axis `.0`.
+    Amplitude(usize, usize),
+    /// The period of term `.1` of axis `.0`.
+    Period(usize, usize),
+    /// The phase of term `.1` of axis `.0`.
+    Phase(usize, usize),
+    /// `Disturbance::scale`.
+    DisturbanceScale,
+    /// The start of a pulse.
+    PulseStart(usize),
+    /// The end of a pulse (before its start).
+    PulseEnd(usize),
+    /// The edge of a pulse.
+    PulseEdge(usize),
+    /// Component `.1` of the wrench of pulse `.0`.
+    PulseWrench(usize, usize),
+}
+
+/// A bad value found by [`Trajectory::validate`] or [`Disturbance::validate`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReferenceProblem {
+    /// Which value.
+    pub field: ReferenceField,
+    /// What is wrong, e.g. `must be finite and > 0 s, got 0`.
+    pub message: String,
+}
+
+fn finite(out: &mut Vec<ReferenceProblem>, field: ReferenceField, v: f64) {
+    if !v.is_finite() {
+        out.push(ReferenceProblem {
+            field,
+            message: format!("must be finite, got {v}"),
+        });
+    }
+}
+
 /// A 6-axis reference trajectory.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Trajectory {
@@ -91,6 +135,32 @@ impl Trajectory {
                 axis(0.0, 0.08, 10.0),
             ],
             scale: 1.0,
+        }
+    }
+
+    /// Check every value: finite offsets, amplitudes, phases and scale, periods finite and
+    /// > 0. Returns every problem found.
+    pub fn validate(&self) -> Result<(), Vec<ReferenceProblem>> {
+        use ReferenceField as F;
+        let mut p = Vec::new();
+        finite(&mut p, F::TrajectoryScale, self.scale);
+        for (j, a) in self.axes.iter().enumerate() {
+            finite(&mut p, F::Offset(j), a.offset);
+            for (k, s) in a.terms.iter().enumerate() {
+                finite(&mut p, F::Amplitude(j, k), s.amplitude);
+                if !(s.period.is_finite() && s.period > 0.0) {
+                    p.push(ReferenceProblem {
+                        field: F::Period(j, k),
+                        message: format!("must be finite and > 0 s, got {}", s.period),
+                    });
+                }
+                finite(&mut p, F::Phase(j, k), s.phase);
+            }
+        }
+        if p.is_empty() {
+            Ok(())
+        } else {
+            Err(p)
         }
     }
 
@@ -175,6 +245,39 @@ impl Disturbance {
         }
     }
 
+    /// Check every pulse: finite start <= end, edge finite and >= 0, finite wrench; and a
+    /// finite scale. Returns every problem found.
+    pub fn validate(&self) -> Result<(), Vec<ReferenceProblem>> {
+        use ReferenceField as F;
+        let mut p = Vec::new();
+        finite(&mut p, F::DisturbanceScale, self.scale);
+        for (i, q) in self.pulses.iter().enumerate() {
+            finite(&mut p, F::PulseStart(i), q.start);
+            if !q.end.is_finite() {
+                finite(&mut p, F::PulseEnd(i), q.end);
+            } else if q.end < q.start {
+                p.push(ReferenceProblem {
+                    field: F::PulseEnd(i),
+                    message: format!("{} s is before the start {} s", q.end, q.start),
+                });
+            }
+            if !(q.edge.is_finite() && q.edge >= 0.0) {
+                p.push(ReferenceProblem {
+                    field: F::PulseEdge(i),
+                    message: format!("must be finite and >= 0 s, got {}", q.edge),
+                });
+            }
+            for (j, w) in q.wrench.iter().enumerate() {
+                finite(&mut p, F::PulseWrench(i, j), *w);
+            }
+        }
+        if p.is_empty() {
+            Ok(())
+        } else {
+            Err(p)
+        }
+    }
+
     /// ζ(t).
     pub fn eval(&self, t: f64) -> Vector6<f64> {
         let mut z = Vector6::zeros();
@@ -203,6 +306,45 @@ mod tests {
             assert!((fd1 - b.rates).norm() < 1e-8, "rates at {t}");
             assert!((fd2 - b.accel).norm() < 1e-7, "accel at {t}");
         }
+    }
+
+    #[test]
+    fn validate_names_every_bad_value() {
+        assert_eq!(Trajectory::paper().validate(), Ok(()));
+        assert_eq!(Disturbance::paper().validate(), Ok(()));
+        let mut t = Trajectory::paper();
+        t.axes[4].terms[0].period = 0.0;
+        t.axes[1].offset = f64::NAN;
+        t.scale = f64::INFINITY;
+        let fields: Vec<ReferenceField> =
+            t.validate().unwrap_err().iter().map(|p| p.field).collect();
+        assert_eq!(
+            fields,
+            [
+                ReferenceField::TrajectoryScale,
+                ReferenceField::Offset(1),
+                ReferenceField::Period(4, 0)
+            ]
+        );
+        let mut d = Disturbance::paper();
+        d.pulses[2].end = d.pulses[2].start - 0.1;
+        d.pulses[0].edge = -1.0;
+        d.pulses[3].wrench[5] = f64::NAN;
+        let e = d.validate().unwrap_err();
+        let fields: Vec<ReferenceField> = e.iter().map(|p| p.field).collect();
+        assert_eq!(
+            fields,
+            [
+                ReferenceField::PulseEdge(0),
+                ReferenceField::PulseEnd(2),
+                ReferenceField::PulseWrench(3, 5)
+            ]
+        );
+        assert!(
+            e[1].message.contains("before the start"),
+            "{}",
+            e[1].message
+        );
     }
 
     #[test]

@@ -12,6 +12,7 @@
 pub mod astc;
 pub mod atsmc;
 pub mod feedforward;
+pub mod sampled;
 
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
@@ -373,5 +374,71 @@ impl Controller {
             Law::AstcFf | Law::Astc => self.astc = self.astc_next,
             Law::Atsmc => self.atsmc = self.atsmc_next.clone(),
         }
+    }
+
+    /// Check a controller restored from elsewhere (e.g. a serialized FMU state) with the
+    /// rules of [`Controller::new`]: the sampling period and the gains, a valid nominal robot
+    /// (tension_min < tension_max, ...) that the nominal model and the tension solver were
+    /// built from, and finite states and last command with tensions within the limits.
+    pub fn validate(&self) -> Result<(), ControlError> {
+        let bad = |key: &str, message: String| ControlError::Config {
+            key: key.into(),
+            message,
+        };
+        let robot = Robot::from_params(&self.robot.to_params(), "nominal robot")
+            .map_err(|e| bad("robot", e.to_string()))?;
+        let fresh = Controller::new(self.law, &robot, &self.gains, self.te)?;
+        if fresh.nominal != self.nominal
+            || self.solver.t_min() != robot.tension_min
+            || self.solver.t_max() != robot.tension_max
+        {
+            return Err(bad(
+                "robot",
+                "the nominal model or the tension limits are not those of the nominal robot".into(),
+            ));
+        }
+        let c = &self.command;
+        let states = [
+            ("ASTC state v", &self.astc.v[..]),
+            ("ASTC state α", &self.astc.alpha[..]),
+            ("ASTC next v", &self.astc_next.v[..]),
+            ("ASTC next α", &self.astc_next.alpha[..]),
+            ("ATSMC θ̂", self.atsmc.theta.as_slice()),
+            ("ATSMC next θ̂", self.atsmc_next.theta.as_slice()),
+            ("error", c.error.as_slice()),
+            ("error_rate", c.error_rate.as_slice()),
+            ("sigma", c.sigma.as_slice()),
+            ("alpha", c.alpha.as_slice()),
+            ("wrench", c.wrench.as_slice()),
+            ("wrench_ff", c.wrench_ff.as_slice()),
+            ("wrench_sm", c.wrench_sm.as_slice()),
+            ("tension", &c.tension[..]),
+        ];
+        for (what, v) in states {
+            if let Some((i, x)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+                return Err(ControlError::NonFinite {
+                    what,
+                    index: i + 1,
+                    value: *x,
+                });
+            }
+        }
+        if c.tension.len() != robot.cables()
+            || c.tension
+                .iter()
+                .any(|t| *t < robot.tension_min || *t > robot.tension_max)
+        {
+            return Err(bad(
+                "tension",
+                format!(
+                    "the last command's {} tensions are not {} values within [{}, {}] N",
+                    c.tension.len(),
+                    robot.cables(),
+                    robot.tension_min,
+                    robot.tension_max
+                ),
+            ));
+        }
+        Ok(())
     }
 }

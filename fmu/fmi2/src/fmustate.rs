@@ -60,6 +60,26 @@ impl LayerState {
     }
 }
 
+impl LayerState {
+    /// What is wrong with a restored layer state, if anything: every time must be finite.
+    pub fn problem(&self) -> Option<String> {
+        let times = [
+            self.time,
+            self.start_time,
+            self.last_successful_time,
+            self.stop_time.unwrap_or(0.0),
+        ];
+        if times.iter().any(|t| !t.is_finite()) {
+            Some(format!(
+                "its times are not all finite (time {}, start {}, stop {:?}, last successful {})",
+                self.time, self.start_time, self.stop_time, self.last_successful_time
+            ))
+        } else {
+            None
+        }
+    }
+}
+
 const SNAPSHOT_MAGIC: u64 = 0x4344_5052_534e_4150; // "CDPRSNAP"
 
 /// What an `fmi2FMUstate` points to.

@@ -149,6 +149,23 @@ impl Fail {
 
 type Step<T> = Result<T, Fail>;
 
+/// A restored FMU state (fmi2SetFMUstate, fmi2DeSerializeFMUstate) is accepted only when the
+/// layer's times and the model's own rules ([`Model::validate_restored`]) accept it; a
+/// refusal is an fmi2Error that changes nothing.
+fn restored_state_ok<M: Model>(layer: &LayerState, model: &M) -> Step<()> {
+    let refuse = |why: String| {
+        Fail::error(format!(
+            "the FMU state is refused: {why}; nothing was changed"
+        ))
+    };
+    if let Some(p) = layer.problem() {
+        return Err(refuse(p));
+    }
+    model
+        .validate_restored(layer.time)
+        .map_err(|e| refuse(e.message))
+}
+
 const INSTANCE_MAGIC: u64 = 0x4344_5052_494e_5354; // "CDPRINST"
 
 /// One FMU instance (what an `fmi2Component` points to).
@@ -659,6 +676,7 @@ impl<M: Model> Instance<M> {
                     "the FMU state was saved by an instance of the other interface type",
                 ));
             }
+            restored_state_ok(&snap.layer, &snap.model)?;
             s.model.clone_from(&snap.model);
             s.layer = snap.layer;
             Ok(fmi2Status::Ok)
@@ -727,6 +745,7 @@ impl<M: Model> Instance<M> {
             s.trace(|| format!("fmi2DeSerializeFMUstate(size={})", bytes.len()));
             let (layer, model) =
                 fmustate::deserialize::<M>(&s.data.info.guid, bytes).map_err(Fail::error)?;
+            restored_state_ok(&layer, &model)?;
             match existing {
                 Some(snap) => {
                     snap.layer = layer;

@@ -335,6 +335,15 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// fmi2ExitInitializationMode: validate the parameters and build the working objects.
     fn exit_initialization(&mut self, log: &mut dyn Log) -> ModelResult<()>;
 
+    /// Check a state restored by fmi2SetFMUstate or fmi2DeSerializeFMUstate (`self` is the
+    /// restored model, `time` the restored current time) with the rules the model applies
+    /// to parameters and inputs at initialization. An error refuses the state: the call
+    /// returns fmi2Error and the instance (or the FMU state being written) is unchanged.
+    /// The default accepts every state.
+    fn validate_restored(&self, _time: f64) -> ModelResult<()> {
+        Ok(())
+    }
+
     /// CS: advance from `t` by `h` (> 0, already checked).
     fn do_step(&mut self, _t: f64, _h: f64, _log: &mut dyn Log) -> ModelResult<()> {
         Err(ModelError::error(

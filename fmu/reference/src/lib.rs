@@ -12,7 +12,9 @@
 
 use std::sync::OnceLock;
 
-use cdpr::reference::{Disturbance, Pulse, RefPoint, Sinusoid, Trajectory};
+use cdpr::reference::{
+    Disturbance, Pulse, RefPoint, ReferenceField, ReferenceProblem, Sinusoid, Trajectory,
+};
 use cdpr_fmi2::{
     InstanceContext, Log, Model, ModelError, ModelInfo, ModelResult, ValueRef, Variable,
 };
@@ -196,6 +198,45 @@ impl ReferenceFmu {
     }
 }
 
+/// The FMU variable of a library field (every axis has one term, every pulse the same edge).
+fn variable_of(f: ReferenceField) -> String {
+    use ReferenceField as F;
+    match f {
+        F::TrajectoryScale => "trajectory_scale".into(),
+        F::DisturbanceScale => "disturbance_scale".into(),
+        F::Offset(j) => format!("offset[{}]", j + 1),
+        F::Amplitude(j, _) => format!("amplitude[{}]", j + 1),
+        F::Period(j, _) => format!("period[{}]", j + 1),
+        F::Phase(j, _) => format!("phase[{}]", j + 1),
+        F::PulseStart(p) => format!("pulse_start[{}]", p + 1),
+        F::PulseEnd(p) => format!("pulse_end[{}]", p + 1),
+        F::PulseEdge(_) => "pulse_edge".into(),
+        F::PulseWrench(p, j) => format!("pulse_wrench[{},{}]", p + 1, j + 1),
+    }
+}
+
+/// Refuse a value whose `field` the library's validation finds bad (the value is not set).
+fn refuse_if(r: Result<(), Vec<ReferenceProblem>>, field: ReferenceField) -> ModelResult<()> {
+    let same = |a: ReferenceField| {
+        a == field
+            || matches!(
+                (a, field),
+                (ReferenceField::PulseEdge(_), ReferenceField::PulseEdge(_))
+            )
+    };
+    match r
+        .err()
+        .and_then(|ps| ps.into_iter().find(|p| same(p.field)))
+    {
+        Some(p) => Err(ModelError::rejected(format!(
+            "{} {}; the value was not set",
+            variable_of(p.field),
+            p.message
+        ))),
+        None => Ok(()),
+    }
+}
+
 impl Model for ReferenceFmu {
     fn info() -> ModelInfo {
         let t = table();
@@ -260,24 +301,19 @@ impl Model for ReferenceFmu {
             Key::Offset(j) => tr.axes[j].offset = v,
             Key::Amplitude(j) => tr.axes[j].terms[0].amplitude = v,
             Key::Period(j) => {
-                if v <= 0.0 {
-                    return Err(ModelError::rejected(format!(
-                        "period[{}] must be > 0 s, got {v}; the value was not set",
-                        j + 1
-                    )));
-                }
-                tr.axes[j].terms[0].period = v
+                let mut t = tr.clone();
+                t.axes[j].terms[0].period = v;
+                refuse_if(t.validate(), ReferenceField::Period(j, 0))?;
+                *tr = t;
             }
             Key::Phase(j) => tr.axes[j].terms[0].phase = v,
             Key::PulseStart(p) => d.pulses[p].start = v,
             Key::PulseEnd(p) => d.pulses[p].end = v,
             Key::PulseEdge => {
-                if v < 0.0 {
-                    return Err(ModelError::rejected(format!(
-                        "pulse_edge must be >= 0 s, got {v}; the value was not set"
-                    )));
-                }
-                d.pulses.iter_mut().for_each(|p| p.edge = v)
+                let mut e = d.clone();
+                e.pulses.iter_mut().for_each(|p| p.edge = v);
+                refuse_if(e.validate(), ReferenceField::PulseEdge(0))?;
+                *d = e;
             }
             Key::PulseWrench(p, j) => d.pulses[p].wrench[j] = v,
             _ => return Err(ModelError::error(format!("variable {vr} cannot be set"))),
@@ -292,32 +328,19 @@ impl Model for ReferenceFmu {
     }
 
     fn exit_initialization(&mut self, _log: &mut dyn Log) -> ModelResult<()> {
-        for (j, a) in self.trajectory.axes.iter().enumerate() {
-            if a.terms.iter().any(|s: &Sinusoid| s.period <= 0.0) {
-                return Err(ModelError::error(format!(
-                    "period[{}] must be > 0 s, got {}",
-                    j + 1,
-                    a.terms[0].period
-                )));
-            }
+        let mut problems = self.trajectory.validate().err().unwrap_or_default();
+        problems.extend(self.disturbance.validate().err().unwrap_or_default());
+        if problems.is_empty() {
+            return Ok(());
         }
-        for (p, pulse) in self.disturbance.pulses.iter().enumerate() {
-            let Pulse {
-                start, end, edge, ..
-            } = *pulse;
-            if end < start {
-                return Err(ModelError::error(format!(
-                    "pulse {}: pulse_end {end} s is before pulse_start {start} s",
-                    p + 1
-                )));
-            }
-            if edge < 0.0 {
-                return Err(ModelError::error(format!(
-                    "pulse_edge must be >= 0 s, got {edge}"
-                )));
-            }
-        }
-        Ok(())
+        let all: Vec<String> = problems
+            .iter()
+            .map(|p| format!("{}: {}", variable_of(p.field), p.message))
+            .collect();
+        Err(ModelError::error(format!(
+            "invalid reference parameters: {}",
+            all.join("; ")
+        )))
     }
 
     fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn Log) -> ModelResult<()> {

@@ -1,0 +1,578 @@
+//! A sampled controller on its own time grid: [`Controller::command`] and
+//! [`Controller::advance`] driven by communication steps of any length, as a digital
+//! controller inside a continuous-time simulation runs.
+//!
+//! The grid is t_k = t_0 + k·Te. At each communication point t the master hands the inputs
+//! (measurement and reference) and may read the outputs; a step from t to t + h then covers
+//! the grid points in [t, t + h):
+//!
+//! - one at t itself (t is on the grid): its command is computed from the inputs just set
+//!   (direct feedthrough: the outputs read at t already are u_k);
+//! - those strictly inside (t, t + h): taken in order from the inputs held since t;
+//! - one at t + h is not taken: it waits for the inputs of the next communication point.
+//!
+//! Between grid points the outputs hold the last command (zero-order hold). A communication
+//! point counts as on the grid when it is within [`grid_tolerance`] of a grid point (the
+//! usual floating-point drift of t + h). A step refuses to take more than
+//! [`MAX_SAMPLES_PER_STEP`] samples, so every call does bounded work; a failed step changes
+//! nothing.
+//!
+//! ```text
+//! grid        t0        t0+Te       t0+2Te      t0+3Te
+//!             |           |           |           |
+//! comm. pts   *     *     *     *           *     *
+//! outputs     u0---u0---->u1---u1---------->u2-u3 ... (u2 taken inside the step, u3 at *)
+//! ```
+
+use serde::{Deserialize, Serialize};
+
+use super::{Command, ControlError, Controller, Measurement};
+use crate::reference::RefPoint;
+
+/// The relative tolerance of "a communication point is on the grid": |t − t_k| within
+/// `GRID_TOLERANCE · max(|t|, Te)` (at most Te / 4), see [`grid_tolerance`].
+pub const GRID_TOLERANCE: f64 = 1e-9;
+
+/// The most samples one communication step may take; a longer step is refused (nothing
+/// changes), so a call never runs unbounded. At Te = 1 ms this is a step of 1000 s.
+pub const MAX_SAMPLES_PER_STEP: u64 = 1_000_000;
+
+/// The smallest sampling period accepted [s]: below it a step of 1 ms would take more than
+/// [`MAX_SAMPLES_PER_STEP`] samples.
+pub const MIN_SAMPLE_PERIOD: f64 = 1e-9;
+
+/// The tolerance within which time `t` counts as the grid point it is closest to:
+/// `GRID_TOLERANCE · max(|t|, Te)`, at most `Te / 4` (so a time is near one grid point at most).
+pub fn grid_tolerance(t: f64, te: f64) -> f64 {
+    (GRID_TOLERANCE * t.abs().max(te)).min(0.25 * te)
+}
+
+/// Errors of a sampled step.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SampledError {
+    /// A command failed (the step changed nothing).
+    #[error("control step: {0}")]
+    Control(#[from] ControlError),
+    /// The call was refused before anything was done (bad step, too many samples, bad
+    /// configuration or state).
+    #[error("{0}")]
+    Refused(String),
+}
+
+/// The inputs of one command, compared bit for bit to know whether a command is current.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct Inputs {
+    meas: Measurement,
+    reference: RefPoint,
+}
+
+impl Inputs {
+    fn same(&self, other: &Inputs) -> bool {
+        let bits = |i: &Inputs| {
+            i.meas
+                .pose
+                .iter()
+                .chain(&i.meas.rates)
+                .chain(&i.reference.pose)
+                .chain(&i.reference.rates)
+                .chain(&i.reference.accel)
+                .map(|x| x.to_bits())
+                .collect::<Vec<u64>>()
+        };
+        bits(self) == bits(other)
+    }
+}
+
+/// A [`Controller`] sampled on its own grid t_k = t0 + k·Te (see the module documentation).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SampledController {
+    controller: Controller,
+    t0: f64,
+    /// The current communication point.
+    time: f64,
+    /// Index of the next grid point whose sample has not been taken (advanced) yet.
+    next: u64,
+    /// The inputs the open sample's command was computed from (None: not computed yet).
+    computed: Option<Inputs>,
+}
+
+impl SampledController {
+    /// `controller` sampled from `t0` on (the first sample is at t0, the current time).
+    /// Refuses a non-finite `t0` and a sampling period below [`MIN_SAMPLE_PERIOD`].
+    pub fn new(controller: Controller, t0: f64) -> Result<Self, SampledError> {
+        check_period(controller.sample_period())?;
+        if !t0.is_finite() {
+            return Err(SampledError::Refused(format!(
+                "start time must be finite, got {t0}"
+            )));
+        }
+        Ok(Self {
+            controller,
+            t0,
+            time: t0,
+            next: 0,
+            computed: None,
+        })
+    }
+
+    /// The controller.
+    pub fn controller(&self) -> &Controller {
+        &self.controller
+    }
+    /// The sampling period Te [s].
+    pub fn sample_period(&self) -> f64 {
+        self.controller.sample_period()
+    }
+    /// The first grid point t0 [s].
+    pub fn start_time(&self) -> f64 {
+        self.t0
+    }
+    /// The current communication point [s].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The grid point t_k = t0 + k·Te.
+    pub fn grid_time(&self, k: u64) -> f64 {
+        self.t0 + k as f64 * self.sample_period()
+    }
+
+    /// Is the current communication point on the grid point of the next sample (its
+    /// command then follows the inputs: direct feedthrough)?
+    pub fn on_grid(&self) -> bool {
+        let te = self.sample_period();
+        (self.grid_time(self.next) - self.time).abs() <= grid_tolerance(self.time, te)
+    }
+
+    /// The index of the sample whose command the outputs show now: the open one on the
+    /// grid, else the last one taken.
+    pub fn sample_index(&self) -> u64 {
+        if self.on_grid() {
+            self.next
+        } else {
+            self.next.saturating_sub(1)
+        }
+    }
+
+    /// The time of the sample whose command the outputs show now (a grid point, exactly
+    /// `t0 + k·Te`).
+    pub fn sample_time(&self) -> f64 {
+        self.grid_time(self.sample_index())
+    }
+
+    /// The number of samples whose commands were computed up to now, the one shown
+    /// included (`sample_index() + 1`).
+    pub fn sample_count(&self) -> u64 {
+        self.sample_index() + 1
+    }
+
+    /// The outputs at the current communication point for the inputs just set: on the grid,
+    /// the command of this sample from these inputs (computed once per inputs); between
+    /// grid points, the last command (held).
+    pub fn outputs(
+        &mut self,
+        meas: &Measurement,
+        reference: &RefPoint,
+    ) -> Result<&Command, SampledError> {
+        if self.on_grid() {
+            self.compute(meas, reference)?;
+        }
+        Ok(self.controller.last())
+    }
+
+    /// The last command (what [`SampledController::outputs`] shows between grid points).
+    pub fn last(&self) -> &Command {
+        self.controller.last()
+    }
+
+    fn compute(&mut self, meas: &Measurement, reference: &RefPoint) -> Result<(), SampledError> {
+        let inputs = Inputs {
+            meas: *meas,
+            reference: *reference,
+        };
+        if !self.computed.is_some_and(|c| c.same(&inputs)) {
+            self.controller.command(meas, reference)?;
+            self.computed = Some(inputs);
+        }
+        Ok(())
+    }
+
+    /// The index of the first grid point at or after `end` (within the tolerance): the
+    /// samples a step to `end` takes are `next..samples_before(end)`.
+    fn samples_before(&self, end: f64) -> Result<u64, SampledError> {
+        let te = self.sample_period();
+        let limit = end - grid_tolerance(end, te);
+        let k = ((limit - self.t0) / te).ceil();
+        if !(k.is_finite() && k - (self.next as f64) <= MAX_SAMPLES_PER_STEP as f64 + 1.0) {
+            return Err(SampledError::Refused(format!(
+                "a communication step to t = {end} s would take about {} samples of sample_period {te} s from t = {} s; at most {MAX_SAMPLES_PER_STEP} are allowed per step; nothing was done",
+                (k - self.next as f64).max(0.0),
+                self.time
+            )));
+        }
+        let mut k = k.max(self.next as f64) as u64;
+        // ceil of a rounded quotient can be one off: settle on the grid times themselves
+        while k > self.next && self.grid_time(k - 1) >= limit {
+            k -= 1;
+        }
+        while self.grid_time(k) < limit {
+            k += 1;
+        }
+        Ok(k)
+    }
+
+    /// Step from the communication point `t` (the current time) by `h` > 0 with the inputs
+    /// set at `t`: take every sample of the grid in [t, t + h) (see the module
+    /// documentation). On error nothing changes.
+    pub fn step(
+        &mut self,
+        t: f64,
+        h: f64,
+        meas: &Measurement,
+        reference: &RefPoint,
+    ) -> Result<(), SampledError> {
+        if !(h.is_finite() && h > 0.0 && t.is_finite()) {
+            return Err(SampledError::Refused(format!(
+                "communication point {t} s and step {h} s must be finite, the step > 0; nothing was done"
+            )));
+        }
+        let end = t + h;
+        let stop = self.samples_before(end)?;
+        let taken = stop - self.next;
+        if taken > MAX_SAMPLES_PER_STEP {
+            return Err(SampledError::Refused(format!(
+                "a communication step of {h} s would take {taken} samples of sample_period {} s; at most {MAX_SAMPLES_PER_STEP} are allowed per step; nothing was done",
+                self.sample_period()
+            )));
+        }
+        // Several samples: keep the state to restore if one fails (one sample changes
+        // nothing when its command fails).
+        let saved = (taken > 1).then(|| self.clone());
+        let first_open = self.on_grid();
+        for k in self.next..stop {
+            let r = if k == self.next && first_open {
+                self.compute(meas, reference)
+            } else {
+                self.controller
+                    .command(meas, reference)
+                    .map(|_| ())
+                    .map_err(SampledError::from)
+            };
+            if let Err(e) = r {
+                if let Some(s) = saved {
+                    *self = s;
+                }
+                return Err(e);
+            }
+            self.controller.advance();
+            self.computed = None;
+            self.next = k + 1;
+        }
+        self.time = end;
+        Ok(())
+    }
+
+    /// Check a state restored from elsewhere (e.g. a serialized FMU state) with the rules
+    /// of construction: the controller ([`Controller::validate`]), the sampling period,
+    /// finite times, and a next sample within one period of the current time.
+    pub fn validate(&self) -> Result<(), SampledError> {
+        self.controller.validate()?;
+        check_period(self.sample_period())?;
+        let te = self.sample_period();
+        if !(self.t0.is_finite() && self.time.is_finite() && self.time >= self.t0) {
+            return Err(SampledError::Refused(format!(
+                "the sample grid starts at {} s and the time is {} s: both must be finite, the time not before the start",
+                self.t0, self.time
+            )));
+        }
+        let tn = self.grid_time(self.next);
+        let tol = grid_tolerance(self.time, te);
+        if !(tn >= self.time - 2.0 * tol && tn <= self.time + te + tol) {
+            return Err(SampledError::Refused(format!(
+                "the next sample (t = {tn} s) is not within one sample_period {te} s of the time {} s",
+                self.time
+            )));
+        }
+        Ok(())
+    }
+}
+
+fn check_period(te: f64) -> Result<(), SampledError> {
+    if te.is_finite() && te >= MIN_SAMPLE_PERIOD {
+        Ok(())
+    } else {
+        Err(SampledError::Refused(format!(
+            "sample_period must be finite and >= {MIN_SAMPLE_PERIOD} s (a step of 1 ms would take more than {MAX_SAMPLES_PER_STEP} samples), got {te}"
+        )))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::control::{Gains, Law};
+    use crate::reference::Trajectory;
+    use crate::robot::Robot;
+
+    const TE: f64 = 1e-3;
+
+    fn controller() -> Controller {
+        Controller::new(
+            Law::AstcFf,
+            &Robot::paper(50.0, 50.0),
+            &Gains::default(),
+            TE,
+        )
+        .unwrap()
+    }
+
+    /// The inputs at time t: the paper reference and a measurement off it by a smooth error.
+    fn inputs(t: f64) -> (Measurement, RefPoint) {
+        let r = Trajectory::paper().eval(t);
+        let mut m = Measurement {
+            pose: r.pose,
+            rates: r.rates,
+        };
+        m.pose[0] += 1e-3 * (7.0 * t).sin();
+        m.rates[1] += 2e-3 * (3.0 * t).cos();
+        (m, r)
+    }
+
+    /// A step sequence run as a master would: at each communication point set the inputs,
+    /// read the outputs, step. Returns (time, tensions, sample_time, sample_count) at each
+    /// communication point.
+    fn run(steps: &[f64]) -> Vec<(f64, Vec<f64>, f64, u64)> {
+        let mut s = SampledController::new(controller(), 0.0).unwrap();
+        let mut t = 0.0;
+        let mut out = Vec::new();
+        for &h in steps {
+            let (m, r) = inputs(t);
+            let u = s.outputs(&m, &r).unwrap().tension.clone();
+            out.push((t, u, s.sample_time(), s.sample_count()));
+            s.step(t, h, &m, &r).unwrap();
+            t += h;
+        }
+        let (m, r) = inputs(t);
+        let u = s.outputs(&m, &r).unwrap().tension.clone();
+        out.push((t, u, s.sample_time(), s.sample_count()));
+        out
+    }
+
+    /// Today's loop: command from the inputs at `times[k]`, advance, one sample per step.
+    fn reference_loop_at(times: &[f64]) -> Vec<Vec<f64>> {
+        let mut c = controller();
+        times
+            .iter()
+            .map(|&t| {
+                let (m, r) = inputs(t);
+                let u = c.command(&m, &r).unwrap().tension.clone();
+                c.advance();
+                u
+            })
+            .collect()
+    }
+
+    fn reference_loop(n: usize) -> Vec<Vec<f64>> {
+        let times: Vec<f64> = (0..=n).map(|k| k as f64 * TE).collect();
+        reference_loop_at(&times)
+    }
+
+    #[test]
+    fn steps_on_the_grid_are_the_plain_loop_bit_for_bit() {
+        let steps = vec![TE; 50];
+        // the master's time t += h drifts off k·Te; the grid tolerance absorbs it
+        let got = run(&steps);
+        let times: Vec<f64> = got.iter().map(|g| g.0).collect();
+        assert_ne!(times[34], 34.0 * TE, "the master's time drifts");
+        let want = reference_loop_at(&times);
+        for (k, (t, u, ts, n)) in got.iter().enumerate() {
+            assert_eq!(u, &want[k], "sample {k} at t = {t}");
+            assert_eq!(ts.to_bits(), (k as f64 * TE).to_bits());
+            assert_eq!(*n, k as u64 + 1);
+        }
+    }
+
+    #[test]
+    fn half_steps_hold_between_samples_and_sample_on_the_grid() {
+        // 0.5 ms steps with the inputs of each grid point held over the half step: the
+        // commands at the grid points equal the 1 ms loop bit for bit.
+        let mut s = SampledController::new(controller(), 0.0).unwrap();
+        let want = reference_loop(20);
+        let mut last = Vec::new();
+        for j in 0..40 {
+            let t = j as f64 * 0.5 * TE;
+            let k = j / 2;
+            let (m, r) = inputs(k as f64 * TE);
+            let u = s.outputs(&m, &r).unwrap().tension.clone();
+            if j % 2 == 0 {
+                assert_eq!(u, want[k], "grid point {k}");
+                assert!(s.on_grid());
+            } else {
+                assert_eq!(u, last, "held over the half step at t = {t}");
+                assert!(!s.on_grid());
+            }
+            assert_eq!(s.sample_time(), k as f64 * TE);
+            assert_eq!(s.sample_count(), k as u64 + 1);
+            last = u;
+            s.step(t, 0.5 * TE, &m, &r).unwrap();
+        }
+    }
+
+    #[test]
+    fn irregular_steps_take_every_grid_point_once_in_order() {
+        let pattern = [0.3e-3, 0.7e-3, 1.0e-3, 1.5e-3, 2.5e-3, 0.25e-3];
+        let steps: Vec<f64> = pattern.iter().cycle().take(60).copied().collect();
+        let got = run(&steps);
+        for (t, _, ts, n) in &got {
+            // the sample shown is the last grid point at or before t (within the tolerance)
+            let k = ((t / TE) + 1e-6).floor();
+            assert_eq!(*ts, k * TE, "t = {t}");
+            assert_eq!(*n, k as u64 + 1, "t = {t}");
+        }
+        // off-grid points hold the previous command
+        for w in got.windows(2) {
+            let (ta, ua, _, na) = &w[0];
+            let (tb, ub, _, nb) = &w[1];
+            if na == nb {
+                assert_eq!(ua, ub, "held from {ta} to {tb}");
+            }
+        }
+    }
+
+    #[test]
+    fn samples_inside_a_step_use_the_held_inputs() {
+        // one step of 3 Te from 0: samples 0, 1, 2 from the inputs at 0, sample 3 waits.
+        let mut s = SampledController::new(controller(), 0.0).unwrap();
+        let (m, r) = inputs(0.0);
+        s.step(0.0, 3.0 * TE, &m, &r).unwrap();
+        let mut c = controller();
+        for _ in 0..3 {
+            c.command(&m, &r).unwrap();
+            c.advance();
+        }
+        assert!(s.on_grid());
+        assert_eq!(s.sample_count(), 4);
+        let (m3, r3) = inputs(3.0 * TE);
+        assert_eq!(
+            s.outputs(&m3, &r3).unwrap(),
+            c.command(&m3, &r3).unwrap(),
+            "sample 3 from the inputs at 3 Te"
+        );
+        // a step of 1.5 Te from an off-grid point: the sample strictly inside uses the
+        // inputs held since that point
+        let mut s = SampledController::new(controller(), 0.0).unwrap();
+        let mut c = controller();
+        let (m0, r0) = inputs(0.0);
+        s.step(0.0, 0.5 * TE, &m0, &r0).unwrap();
+        c.command(&m0, &r0).unwrap();
+        c.advance();
+        let (mh, rh) = inputs(0.5 * TE);
+        assert_eq!(s.outputs(&mh, &rh).unwrap(), c.last(), "held");
+        s.step(0.5 * TE, 1.5 * TE, &mh, &rh).unwrap();
+        c.command(&mh, &rh).unwrap();
+        c.advance();
+        let (m2, r2) = inputs(2.0 * TE);
+        assert_eq!(s.outputs(&m2, &r2).unwrap(), c.command(&m2, &r2).unwrap());
+    }
+
+    #[test]
+    fn a_tiny_step_keeps_the_sample_open() {
+        let mut s = SampledController::new(controller(), 0.0).unwrap();
+        let (m, r) = inputs(0.0);
+        s.step(0.0, 1e-15, &m, &r).unwrap();
+        assert!(s.on_grid());
+        assert_eq!(s.sample_count(), 1);
+        s.step(1e-15, TE - 1e-15, &m, &r).unwrap();
+        assert_eq!(s.sample_count(), 2);
+    }
+
+    #[test]
+    fn a_start_time_off_zero_and_a_drifting_master() {
+        let t0 = 1234.5;
+        let mut s = SampledController::new(controller(), t0).unwrap();
+        let mut t = t0;
+        for k in 0..100u64 {
+            assert!(s.on_grid(), "t = {t}");
+            assert_eq!(s.sample_count(), k + 1);
+            let (m, r) = inputs(t - t0);
+            s.outputs(&m, &r).unwrap();
+            s.step(t, TE, &m, &r).unwrap();
+            t += TE; // drifts: 1234.5 + 0.001 is not exact
+        }
+    }
+
+    #[test]
+    fn a_failed_step_changes_nothing() {
+        let mut s = SampledController::new(controller(), 0.0).unwrap();
+        let (m, r) = inputs(0.0);
+        s.step(0.0, TE, &m, &r).unwrap();
+        let before = s.clone();
+        let mut bad = m;
+        bad.pose[4] = std::f64::consts::FRAC_PI_2; // gimbal lock: the command fails
+        for h in [0.5 * TE, TE, 3.5 * TE] {
+            assert!(matches!(
+                s.step(TE, h, &bad, &r),
+                Err(SampledError::Control(_))
+            ));
+            assert_eq!(s, before, "h = {h}");
+        }
+        // from an off-grid point: the samples inside fail, nothing changes either
+        s.step(TE, 0.5 * TE, &m, &r).unwrap();
+        let before = s.clone();
+        assert!(s.step(1.5 * TE, 2.0 * TE, &bad, &r).is_err());
+        assert_eq!(s, before);
+    }
+
+    #[test]
+    fn work_per_step_is_bounded() {
+        let mut s = SampledController::new(controller(), 0.0).unwrap();
+        let (m, r) = inputs(0.0);
+        let before = s.clone();
+        for h in [1e4, 1e300, f64::MAX] {
+            let e = s.step(0.0, h, &m, &r).unwrap_err();
+            assert!(
+                matches!(&e, SampledError::Refused(msg) if msg.contains("at most 1000000")),
+                "{e}"
+            );
+            assert_eq!(s, before);
+        }
+        // at the limit it runs
+        let mut c = Controller::new(
+            Law::AstcFf,
+            &Robot::paper(50.0, 50.0),
+            &Gains::default(),
+            1e-6,
+        )
+        .unwrap();
+        let mut s = SampledController::new(c, 0.0).unwrap();
+        s.step(0.0, 1e-3, &m, &r).unwrap();
+        assert_eq!(s.sample_count(), 1001);
+        // a period below the floor is refused at construction
+        let c = Controller::new(
+            Law::AstcFf,
+            &Robot::paper(50.0, 50.0),
+            &Gains::default(),
+            1e-300,
+        )
+        .unwrap();
+        let e = SampledController::new(c, 0.0).unwrap_err();
+        assert!(e.to_string().contains("sample_period"), "{e}");
+    }
+
+    #[test]
+    fn validate_refuses_inconsistent_grids() {
+        let mut s = SampledController::new(controller(), 0.0).unwrap();
+        let (m, r) = inputs(0.0);
+        s.step(0.0, 2.5 * TE, &m, &r).unwrap();
+        s.validate().unwrap();
+        let mut bad = s.clone();
+        bad.next = 100;
+        assert!(bad.validate().is_err());
+        let mut bad = s.clone();
+        bad.time = f64::NAN;
+        assert!(bad.validate().is_err());
+        let mut bad = s.clone();
+        bad.t0 = 1.0;
+        assert!(bad.validate().is_err());
+    }
+}
