@@ -26,8 +26,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{Command, ControlError, Controller, Measurement};
+use super::{Command, ControlError, Controller, Gains, Law, Measurement};
 use crate::reference::RefPoint;
+use crate::robot::Robot;
 
 /// The relative tolerance of "a communication point is on the grid": |t − t_k| within
 /// `GRID_TOLERANCE · max(|t|, Te)` (at most Te / 4), see [`grid_tolerance`].
@@ -113,6 +114,19 @@ impl SampledController {
             next: 0,
             computed: None,
         })
+    }
+
+    /// A [`Controller::new`] of `law` sampled at `te` from `t0` on; the sampling period is
+    /// checked first (finite, >= [`MIN_SAMPLE_PERIOD`]).
+    pub fn build(
+        law: Law,
+        robot: &Robot,
+        gains: &Gains,
+        te: f64,
+        t0: f64,
+    ) -> Result<Self, SampledError> {
+        check_period(te)?;
+        Self::new(Controller::new(law, robot, gains, te)?, t0)
     }
 
     /// The controller.
@@ -302,7 +316,7 @@ fn check_period(te: f64) -> Result<(), SampledError> {
         Ok(())
     } else {
         Err(SampledError::Refused(format!(
-            "sample_period must be finite and >= {MIN_SAMPLE_PERIOD} s (a step of 1 ms would take more than {MAX_SAMPLES_PER_STEP} samples), got {te}"
+            "sample_period: must be finite and >= {MIN_SAMPLE_PERIOD} s (a step of 1 ms would take more than {MAX_SAMPLES_PER_STEP} samples), got {te}"
         )))
     }
 }
@@ -310,9 +324,7 @@ fn check_period(te: f64) -> Result<(), SampledError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::control::{Gains, Law};
     use crate::reference::Trajectory;
-    use crate::robot::Robot;
 
     const TE: f64 = 1e-3;
 
@@ -537,7 +549,7 @@ mod tests {
             assert_eq!(s, before);
         }
         // at the limit it runs
-        let mut c = Controller::new(
+        let c = Controller::new(
             Law::AstcFf,
             &Robot::paper(50.0, 50.0),
             &Gains::default(),
@@ -556,7 +568,16 @@ mod tests {
         )
         .unwrap();
         let e = SampledController::new(c, 0.0).unwrap_err();
-        assert!(e.to_string().contains("sample_period"), "{e}");
+        assert!(e.to_string().starts_with("sample_period: "), "{e}");
+        let robot = Robot::paper(50.0, 50.0);
+        for te in [0.0, -1.0, 1e-300, f64::NAN] {
+            let e = SampledController::build(Law::Astc, &robot, &Gains::default(), te, 0.0)
+                .unwrap_err();
+            assert!(
+                matches!(&e, SampledError::Refused(m) if m.starts_with("sample_period: ")),
+                "{e}"
+            );
+        }
     }
 
     #[test]

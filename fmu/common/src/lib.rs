@@ -289,7 +289,13 @@ pub fn build_robot(p: &RobotParams) -> Result<Robot, cdpr_fmi2::ModelError> {
         let all: Vec<String> = e
             .problems
             .iter()
-            .map(|q| format!("{}: {}", variable_of_key(&q.key), q.message))
+            .map(|q| {
+                format!(
+                    "{}: {}",
+                    variable_of_key(&q.key),
+                    variables_in_message(&q.message)
+                )
+            })
             .collect();
         cdpr_fmi2::ModelError::error(format!("invalid robot parameters: {}", all.join("; ")))
     })
@@ -312,6 +318,54 @@ pub fn variable_of_key(key: &str) -> String {
         "cable" => "world_anchor, platform_anchor".into(),
         other => other.into(),
     }
+}
+
+/// A robot-description message with the keys it mentions (`tension.min`,
+/// `cable[2].world_anchor`, ...) written as the FMU variables ([`variable_of_key`]).
+pub fn variables_in_message(message: &str) -> String {
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while !rest.is_empty() {
+        let key_len = if rest.starts_with("cable[") {
+            // cable[N].field
+            rest.find("].").map(|i| {
+                i + 2
+                    + rest[i + 2..]
+                        .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+                        .unwrap_or(rest.len() - i - 2)
+            })
+        } else {
+            [
+                "tension.min",
+                "tension.max",
+                "platform.mass",
+                "platform.com",
+                "platform.inertia",
+            ]
+            .iter()
+            .find(|k| {
+                rest.starts_with(**k)
+                    && !rest[k.len()..].starts_with(|c: char| c.is_ascii_alphanumeric() || c == '_')
+            })
+            .map(|k| k.len())
+        };
+        let boundary = out
+            .chars()
+            .last()
+            .is_none_or(|c| !(c.is_ascii_alphanumeric() || c == '_' || c == '.'));
+        match key_len {
+            Some(n) if boundary => {
+                out.push_str(&variable_of_key(&rest[..n]));
+                rest = &rest[n..];
+            }
+            _ => {
+                let c = rest.chars().next().expect("not empty");
+                out.push(c);
+                rest = &rest[c.len_utf8()..];
+            }
+        }
+    }
+    out
 }
 
 /// A Real output with `unit`, discrete variability (changes only at communication points).
@@ -380,4 +434,30 @@ pub fn cdpr_model_info(
         states,
         event_indicators: 0,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_name_the_fmu_variables() {
+        assert_eq!(
+            variables_in_message("must be > tension.min (10 N), got 5 N"),
+            "must be > tension_min (10 N), got 5 N"
+        );
+        assert_eq!(
+            variables_in_message("coincides with cable[2].world_anchor at [1.0, 2.0, 3.0]"),
+            "coincides with world_anchor[2,1..3] at [1.0, 2.0, 3.0]"
+        );
+        assert_eq!(
+            variables_in_message("no key: x.tension.minimal"),
+            "no key: x.tension.minimal"
+        );
+        let mut p = Robot::paper(50.0, 50.0).to_params();
+        p.tension_max = p.tension_min;
+        let e = build_robot(&p).unwrap_err().message;
+        assert!(e.contains("tension_max: must be > tension_min"), "{e}");
+        assert!(!e.contains("tension."), "{e}");
+    }
 }

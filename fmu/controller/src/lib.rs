@@ -2,10 +2,11 @@
 //! as an FMI 2.0 Co-Simulation FMU sampled at `sample_period`. The variable table and the
 //! mapping of value references to [`cdpr::control::Controller`].
 //!
-//! Timing (SPEC sec. 5): after the master sets the inputs at t_k, reading an output returns
-//! the command u_k, computed once from those inputs (direct feedthrough); fmi2DoStep(t_k, h)
-//! then advances the internal states (v, α, θ̂) to t_k + h. h must be a whole multiple n of
-//! `sample_period`; n > 1 runs n samples with the inputs held.
+//! Timing (SPEC sec. 5, [`cdpr::control::sampled`]): the controller samples on its own grid
+//! t_k = t0 + k·`sample_period` and accepts any communication step. At a communication point
+//! on the grid, reading an output returns the command u_k computed once from the inputs just
+//! set (direct feedthrough); fmi2DoStep(t, h) takes the samples in [t, t + h), those inside
+//! the step from the inputs held; between grid points the outputs hold the last command.
 
 #![warn(missing_docs)]
 // Parallel arrays indexed by axis or cable read clearer with an index.
@@ -15,7 +16,8 @@ use std::sync::OnceLock;
 
 use cdpr::control::astc::{AlphaLaw, AstcGains, MuLaw};
 use cdpr::control::atsmc::{AtsmcGains, N_PARAMS};
-use cdpr::control::{Controller, Gains, Law, Measurement};
+use cdpr::control::sampled::{SampledController, SampledError};
+use cdpr::control::{Gains, Law, Measurement};
 use cdpr::nalgebra::Vector6;
 use cdpr::reference::RefPoint;
 use cdpr::robot::{Robot, RobotParams};
@@ -93,6 +95,10 @@ pub enum Key {
     Alpha(usize),
     /// Output: tension-solver status (Integer).
     TensionStatus,
+    /// Output: the time of the sample the outputs show.
+    SampleTime,
+    /// Output: the number of samples computed, the one shown included (Integer).
+    SampleCount,
     /// Parameter: the law (Enumeration).
     Law,
     /// Parameter: the ASTC μ law (Enumeration).
@@ -263,7 +269,7 @@ fn build_table() -> Table<Key> {
     });
     t.real(Key::SamplePeriod, |vr| {
         Variable::parameter("sample_period", vr, 1e-3, Some("s"))
-            .describe("sampling period Te; a communication step must be a whole multiple of it")
+            .describe("sampling period Te of the controller's own grid t0 + k Te; any communication step is accepted, the outputs hold the last command between grid points")
     });
     declare_robot(&mut t, Key::Robot, &nominal, true, "nominal");
     let a = &g.astc;
@@ -437,6 +443,18 @@ fn build_table() -> Table<Key> {
         |_| None,
         "ATSMC Λ, adaptation rate of (m, m c_E, I_O)",
     );
+    t.real(Key::SampleTime, |vr| {
+        discrete_output("sample_time".into(), vr, Some("s"))
+            .depends_on(vec![])
+            .describe("time t0 + k Te of the sample whose command the outputs show (the grid point at or before the communication point)")
+    });
+    t.integer(Key::SampleCount, |vr| {
+        Variable::integer("sample_count", vr, Causality::Output, Variability::Discrete)
+            .depends_on(vec![])
+            .describe(
+                "number of samples computed so far, the one the outputs show included (k + 1)",
+            )
+    });
     t
 }
 
@@ -449,9 +467,9 @@ pub struct ControllerFmu {
     gains: Gains,
     meas: Measurement,
     reference: RefPoint,
-    controller: Option<Controller>,
-    /// The inputs changed since the last command.
-    dirty: bool,
+    /// The first grid point (fmi2SetupExperiment's start time).
+    start_time: f64,
+    controller: Option<SampledController>,
 }
 
 fn get_gain(g: &Gains, k: Gain) -> f64 {
@@ -509,39 +527,43 @@ fn explicit_gains() -> Gains {
 }
 
 impl ControllerFmu {
-    fn controller(&mut self) -> ModelResult<&mut Controller> {
+    fn controller(&mut self) -> ModelResult<&mut SampledController> {
         if self.controller.is_none() {
             let robot = build_robot(&self.robot)?;
-            let c = Controller::new(self.law, &robot, &self.gains, self.sample_period).map_err(
-                |e| match e {
-                    // name the FMU variables: astc.lambda[1] is astc_lambda[1]
-                    cdpr::control::ControlError::Config { message, .. } => {
-                        ModelError::error(format!(
-                            "invalid controller parameters: {}",
-                            message
-                                .replace("astc.", "astc_")
-                                .replace("atsmc.", "atsmc_")
-                        ))
-                    }
-                    other => ModelError::error(other.to_string()),
-                },
-            )?;
+            let c = SampledController::build(
+                self.law,
+                &robot,
+                &self.gains,
+                self.sample_period,
+                self.start_time,
+            )
+            .map_err(|e| match e {
+                // name the FMU variables: astc.lambda[1] is astc_lambda[1]
+                SampledError::Control(cdpr::control::ControlError::Config { message, .. }) => {
+                    ModelError::error(format!(
+                        "invalid controller parameters: {}",
+                        message
+                            .replace("astc.", "astc_")
+                            .replace("atsmc.", "atsmc_")
+                    ))
+                }
+                SampledError::Refused(m) => {
+                    ModelError::error(format!("invalid controller parameters: {m}"))
+                }
+                other => ModelError::error(other.to_string()),
+            })?;
             self.controller = Some(c);
-            self.dirty = true;
         }
         Ok(self.controller.as_mut().expect("just built"))
     }
 
-    /// The command for the current inputs, computed once per sample.
+    /// The outputs at the current communication point: on the grid the command for the
+    /// current inputs (computed once), between grid points the last command.
     fn command(&mut self) -> ModelResult<&cdpr::control::Command> {
-        let (meas, reference, dirty) = (self.meas, self.reference, self.dirty);
-        let c = self.controller()?;
-        if dirty {
-            c.command(&meas, &reference)
-                .map_err(|e| ModelError::error(format!("control step: {e}")))?;
-        }
-        self.dirty = false;
-        Ok(self.controller.as_ref().expect("built").last())
+        let (meas, reference) = (self.meas, self.reference);
+        self.controller()?
+            .outputs(&meas, &reference)
+            .map_err(|e| ModelError::error(e.to_string()))
     }
 }
 
@@ -580,8 +602,8 @@ impl Model for ControllerFmu {
                 rates: Vector6::zeros(),
             },
             reference,
+            start_time: 0.0,
             controller: None,
-            dirty: true,
         })
     }
 
@@ -604,7 +626,8 @@ impl Model for ControllerFmu {
             Key::WrenchSm(j) => self.command()?.wrench_sm[j],
             Key::Sigma(j) => self.command()?.sigma[j],
             Key::Alpha(j) => self.command()?.alpha[j],
-            Key::TensionStatus | Key::Law | Key::MuLaw | Key::AlphaLaw => {
+            Key::SampleTime => self.controller()?.sample_time(),
+            Key::TensionStatus | Key::SampleCount | Key::Law | Key::MuLaw | Key::AlphaLaw => {
                 return Err(ModelError::error(format!("variable {vr} is not a Real")))
             }
         })
@@ -634,13 +657,14 @@ impl Model for ControllerFmu {
             }
             _ => return Err(ModelError::error(format!("variable {vr} cannot be set"))),
         }
-        self.dirty = true;
         Ok(())
     }
 
     fn get_integer(&mut self, vr: ValueRef) -> ModelResult<i32> {
         match table().integer_key(vr) {
             Some(Key::TensionStatus) => Ok(self.command()?.tension_status.code()),
+            Some(Key::SampleCount) => i32::try_from(self.controller()?.sample_count())
+                .map_err(|_| ModelError::error("sample_count exceeds the Integer range")),
             Some(Key::Law) => Ok(law_code(self.law)),
             Some(Key::MuLaw) => Ok(match self.gains.astc.mu_law {
                 MuLaw::Constant => 1,
@@ -676,32 +700,47 @@ impl Model for ControllerFmu {
         Ok(())
     }
 
+    fn enter_initialization(&mut self, start_time: f64, _log: &mut dyn Log) -> ModelResult<()> {
+        self.start_time = start_time;
+        self.controller = None;
+        Ok(())
+    }
+
     fn exit_initialization(&mut self, _log: &mut dyn Log) -> ModelResult<()> {
         self.controller().map(|_| ())
     }
 
-    fn do_step(&mut self, _t: f64, h: f64, _log: &mut dyn Log) -> ModelResult<()> {
-        let te = self.sample_period;
-        let n = (h / te).round();
-        if n < 1.0 || (n * te - h).abs() > 1e-9 * h {
-            return Err(ModelError::rejected(format!(
-                "communication step {h} s is not a whole multiple of sample_period {te} s: the controller computes one command per sample; nothing was done"
-            )));
-        }
-        // Several samples in one step: keep the state to restore if one of them fails.
-        let saved = (n > 1.0).then(|| (self.controller.clone(), self.dirty));
-        for _ in 0..n as usize {
-            if let Err(e) = self.command() {
-                if let Some((c, d)) = saved {
-                    self.controller = c;
-                    self.dirty = d;
-                }
-                return Err(e);
+    fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn Log) -> ModelResult<()> {
+        let (meas, reference) = (self.meas, self.reference);
+        self.controller()?
+            .step(t, h, &meas, &reference)
+            .map_err(|e| match e {
+                SampledError::Refused(m) => ModelError::rejected(m),
+                e => ModelError::error(e.to_string()),
+            })
+    }
+
+    fn validate_restored(&self, _time: f64) -> ModelResult<()> {
+        let mut fresh = self.clone();
+        fresh.controller = None;
+        fresh.controller()?;
+        for (what, v) in [
+            ("pose_meas", &self.meas.pose),
+            ("pose_dot_meas", &self.meas.rates),
+            ("pose_ref", &self.reference.pose),
+            ("pose_dot_ref", &self.reference.rates),
+            ("pose_ddot_ref", &self.reference.accel),
+        ] {
+            if let Some((j, x)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+                return Err(ModelError::error(format!("{what}[{}] is {x}", j + 1)));
             }
-            self.controller()?.advance();
-            self.dirty = true;
         }
-        Ok(())
+        match &self.controller {
+            Some(c) => c
+                .validate()
+                .map_err(|e| ModelError::error(format!("controller: {e}"))),
+            None => Ok(()),
+        }
     }
 }
 

@@ -16,7 +16,7 @@
 use std::sync::OnceLock;
 
 use cdpr::nalgebra::Vector6;
-use cdpr::plant::{Noise, Plant, PlantError};
+use cdpr::plant::{IntegrationStep, Noise, NoiseError, Plant, PlantError};
 use cdpr::robot::{Robot, RobotParams};
 use cdpr::scenario::Scenario;
 use cdpr_fmi2::{
@@ -306,28 +306,26 @@ pub struct PlantFmu {
     derived: Option<([f64; 6], [f64; CABLES])>,
 }
 
+/// A noise deviation error, named by its FMU variable.
+fn noise_error(e: NoiseError) -> ModelError {
+    let name = if e.rates {
+        "noise_std_pose_dot"
+    } else {
+        "noise_std_pose"
+    };
+    ModelError::error(format!(
+        "{name}[{}] must be finite and >= 0, got {}",
+        e.index, e.value
+    ))
+}
+
 impl PlantFmu {
     /// The plant, built from the parameters on first use (parameters cannot change after).
     fn plant(&mut self) -> ModelResult<&mut Plant> {
         if self.plant.is_none() {
             let robot = build_robot(&self.robot)?;
-            if !(self.max_step.is_finite() && self.max_step > 0.0) {
-                return Err(ModelError::error(format!(
-                    "max_step must be finite and > 0 s, got {}",
-                    self.max_step
-                )));
-            }
-            for (name, v) in [
-                ("noise_std_pose", &self.noise_pose),
-                ("noise_std_pose_dot", &self.noise_pose_dot),
-            ] {
-                if let Some((j, x)) = v.iter().enumerate().find(|(_, x)| **x < 0.0) {
-                    return Err(ModelError::error(format!(
-                        "{name}[{}] must be >= 0, got {x}",
-                        j + 1
-                    )));
-                }
-            }
+            IntegrationStep::new(self.max_step).map_err(|e| ModelError::error(e.to_string()))?;
+            Noise::checked(0, self.noise_pose, self.noise_pose_dot).map_err(noise_error)?;
             let (np, nr) = if self.model_exchange {
                 ([0.0; 6], [0.0; 6])
             } else {
@@ -550,6 +548,24 @@ impl Model for PlantFmu {
         self.plant()?
             .step(h, max_step, &tension, &|_| wrench)
             .map_err(|e| ModelError::error(format!("doStep: {e}; the state is unchanged")))
+    }
+
+    fn validate_restored(&self, _time: f64) -> ModelResult<()> {
+        let mut fresh = self.clone();
+        fresh.invalidate();
+        fresh.plant()?;
+        let inputs = self.tension.iter().chain(&self.wrench_ext);
+        if inputs.chain(&[self.start_time]).any(|x| !x.is_finite()) || self.noise_seed < 0 {
+            return Err(ModelError::error(
+                "tension, wrench_ext and the start time must be finite, noise_seed >= 0",
+            ));
+        }
+        match &self.plant {
+            Some(p) => p
+                .validate()
+                .map_err(|e| ModelError::error(format!("plant: {e}"))),
+            None => Ok(()),
+        }
     }
 
     fn set_time(&mut self, t: f64) -> ModelResult<()> {

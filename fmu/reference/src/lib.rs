@@ -12,9 +12,7 @@
 
 use std::sync::OnceLock;
 
-use cdpr::reference::{
-    Disturbance, Pulse, RefPoint, ReferenceField, ReferenceProblem, Sinusoid, Trajectory,
-};
+use cdpr::reference::{Disturbance, RefPoint, ReferenceField, ReferenceProblem, Trajectory};
 use cdpr_fmi2::{
     InstanceContext, Log, Model, ModelError, ModelInfo, ModelResult, ValueRef, Variable,
 };
@@ -328,6 +326,31 @@ impl Model for ReferenceFmu {
     }
 
     fn exit_initialization(&mut self, _log: &mut dyn Log) -> ModelResult<()> {
+        self.check()
+    }
+
+    fn validate_restored(&self, _time: f64) -> ModelResult<()> {
+        if self.trajectory.axes.iter().any(|a| a.terms.len() != 1)
+            || self.disturbance.pulses.len() != PULSES
+            || !self.time.is_finite()
+        {
+            return Err(ModelError::error(format!(
+                "the reference needs one term per axis, {PULSES} pulses and a finite time"
+            )));
+        }
+        self.check()
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn Log) -> ModelResult<()> {
+        self.time = t + h;
+        self.outputs = None;
+        Ok(())
+    }
+}
+
+impl ReferenceFmu {
+    /// The parameters, checked by the library's rules; every bad one named by its variable.
+    fn check(&self) -> ModelResult<()> {
         let mut problems = self.trajectory.validate().err().unwrap_or_default();
         problems.extend(self.disturbance.validate().err().unwrap_or_default());
         if problems.is_empty() {
@@ -341,12 +364,6 @@ impl Model for ReferenceFmu {
             "invalid reference parameters: {}",
             all.join("; ")
         )))
-    }
-
-    fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn Log) -> ModelResult<()> {
-        self.time = t + h;
-        self.outputs = None;
-        Ok(())
     }
 }
 
