@@ -188,21 +188,27 @@ def test_controller_output_at_a_sample_depends_on_that_samples_inputs(controller
     c.free()
 
 
-def test_controller_refuses_a_step_off_the_sample_grid(controller_fmu):
-    """A step that is not a whole multiple of sample_period is refused, logged, and changes
-    nothing: the instance keeps working; a step of 2 Te runs two samples."""
+def test_controller_takes_a_step_off_the_sample_grid(controller_fmu):
+    """A step of 1.5 Te takes the samples at 0 and Te (the second from the inputs held) and
+    then holds: the outputs at 1.5 Te are the command of the sample at Te; a step of 2 Te
+    runs two samples (issue 13: a step off the grid used to be refused)."""
     c = Unit(controller_fmu, "controller")
     c.init()
     c.set("pose_meas", [0.0, 0.0, 5.51, 0, 0, 0])
     c.set("pose_ref", HOME)
     a0 = c.get("alpha", 6)
-    with pytest.raises(FMICallException):
-        c.step(0.0, 1.5e-3)
-    assert any("not a whole multiple of sample_period" in m for m in c.messages), c.messages
-    assert c.get("alpha", 6) == a0
-    c.step(0.0, 2e-3)
+    c.step(0.0, 1.5e-3)
+    assert c.fmu.getInteger([c.vr["sample_count"]]) == [2]
+    assert c.fmu.getReal([c.vr["sample_time"]]) == [1e-3]
+    a1 = c.get("alpha", 6)
+    assert abs(a1[2] - a0[2] - 1e5 * np.sqrt(0.5) * 1e-3) < 1e-9
+    c.set("pose_meas", [0.0, 0.0, 5.6, 0, 0, 0])
+    assert c.get("alpha", 6) == a1, "held between grid points: new inputs change nothing"
+    c.step(1.5e-3, 0.5e-3)
+    c.step(2e-3, 2e-3)
     a2 = c.get("alpha", 6)
-    assert abs(a2[2] - a0[2] - 2 * 1e5 * np.sqrt(0.5) * 1e-3) < 1e-9
+    assert abs(a2[2] - a0[2] - 4 * 1e5 * np.sqrt(0.5) * 1e-3) < 1e-9
+    assert c.fmu.getInteger([c.vr["sample_count"]]) == [5]
     c.free()
 
 
