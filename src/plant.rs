@@ -118,7 +118,7 @@ impl IntegrationStep {
             Ok(Self(max_step))
         } else {
             Err(PlantError::Argument(format!(
-                "max_step must be finite and >= {MIN_INTEGRATION_STEP} s (a step of 1 ms would take more than {MAX_SUBSTEPS} substeps), got {max_step}"
+                "max_step must be finite and >= {MIN_INTEGRATION_STEP:e} s (a step of 1 ms would take more than {MAX_SUBSTEPS} substeps), got {max_step}"
             )))
         }
     }

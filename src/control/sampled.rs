@@ -316,7 +316,7 @@ fn check_period(te: f64) -> Result<(), SampledError> {
         Ok(())
     } else {
         Err(SampledError::Refused(format!(
-            "sample_period: must be finite and >= {MIN_SAMPLE_PERIOD} s (a step of 1 ms would take more than {MAX_SAMPLES_PER_STEP} samples), got {te}"
+            "sample_period: must be finite and >= {MIN_SAMPLE_PERIOD:e} s (a step of 1 ms would take more than {MAX_SAMPLES_PER_STEP} samples), got {te}"
         )))
     }
 }
