@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CdprController" guid="{9eb9799d-325e-fc28-7c63-48c77abe14e3}" description="Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)" version="0.1.0" generationTool="cdpr-fmi2" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CdprController" guid="{489648ef-f204-6ae1-169e-62f75106219a}" description="Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)" version="0.1.0" generationTool="cdpr-fmi2" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CdprController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -351,7 +351,7 @@
       <Enumeration declaredType="Law" start="1"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="sample_period" valueReference="68" description="sampling period Te; a communication step must be a whole multiple of it" causality="parameter" variability="fixed">
+    <ScalarVariable name="sample_period" valueReference="68" description="sampling period Te of the controller&apos;s own grid t0 + k Te; any communication step is accepted, the outputs hold the last command between grid points" causality="parameter" variability="fixed">
       <Real unit="s" start="0.001"/>
     </ScalarVariable>
     <!-- index 72 -->
@@ -846,6 +846,14 @@
     <ScalarVariable name="atsmc_adaptation[10]" valueReference="189" description="ATSMC Λ, adaptation rate of (m, m c_E, I_O), component 10" causality="parameter" variability="fixed">
       <Real start="500.0"/>
     </ScalarVariable>
+    <!-- index 195 -->
+    <ScalarVariable name="sample_time" valueReference="190" description="time t0 + k Te of the sample whose command the outputs show (the grid point at or before the communication point)" causality="output" variability="discrete">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 196 -->
+    <ScalarVariable name="sample_count" valueReference="4" description="number of samples computed so far, the one the outputs show included (k + 1)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -888,6 +896,8 @@
       <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="31"/>
@@ -929,6 +939,8 @@
       <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
