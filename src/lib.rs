@@ -6,7 +6,7 @@
 //! items as `cdpr_core::robot`, `cdpr_core::control`, ….
 //!
 //! Modules: the core's [`robot`], [`kinematics`], [`dynamics`], [`tension`], [`control`],
-//! [`reference`], [`plant`], [`scenario`], [`sim`], [`metrics`]; this crate's [`claims`],
+//! [`reference`], [`plant`], [`scenario`], [`sim`], [`metrics`], [`workspace`]; this crate's [`claims`],
 //! [`report`], [`plot`], [`study`].
 
 #![warn(missing_docs)]
@@ -15,7 +15,7 @@
 
 pub use cdpr_core::{
     control, dynamics, kinematics, metrics, nalgebra, plant, reference, robot, scenario, sim,
-    tension,
+    tension, workspace,
 };
 
 pub mod claims;

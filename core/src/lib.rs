@@ -11,7 +11,7 @@
 //! command line, plotting or thread pool (those live in the application crate `cdpr`).
 //!
 //! Modules, bottom to top: [`robot`] (description), [`kinematics`], [`dynamics`],
-//! [`tension`], [`control`], [`reference`], [`plant`], [`scenario`], [`sim`], [`metrics`].
+//! [`tension`], [`control`], [`reference`], [`plant`], [`scenario`], [`sim`], [`metrics`], [`workspace`] (the static wrench-feasible workspace and its margin).
 
 #![warn(missing_docs)]
 // Parallel arrays indexed by axis or cable read clearer with an index.
@@ -30,3 +30,4 @@ pub mod robot;
 pub mod scenario;
 pub mod sim;
 pub mod tension;
+pub mod workspace;
