@@ -7,7 +7,7 @@
 //!
 //! Modules: the core's [`robot`], [`kinematics`], [`dynamics`], [`tension`], [`control`],
 //! [`reference`], [`plant`], [`scenario`], [`sim`], [`metrics`], [`workspace`]; this crate's [`claims`],
-//! [`report`], [`plot`], [`study`].
+//! [`report`], [`plot`], [`study`], [`wsmap`] (workspace maps).
 
 #![warn(missing_docs)]
 // Parallel arrays indexed by axis or cable read clearer with an index.
@@ -22,3 +22,4 @@ pub mod claims;
 pub mod plot;
 pub mod report;
 pub mod study;
+pub mod wsmap;

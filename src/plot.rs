@@ -64,7 +64,7 @@ const FONT_CANDIDATES: [&str; 3] = [
 static FONT: OnceLock<Result<(), String>> = OnceLock::new();
 
 /// Register the font once per process.
-fn ensure_font() -> Result<(), PlotError> {
+pub(crate) fn ensure_font() -> Result<(), PlotError> {
     FONT.get_or_init(|| {
         let mut tried = Vec::new();
         let env = std::env::var("CDPR_FONT").ok();

@@ -371,3 +371,79 @@ fn simulate_records_every_record_period_with_the_metrics_of_every_sample() {
     assert!(!r.status.success());
     assert!(String::from_utf8_lossy(&r.stderr).contains("record period"));
 }
+
+#[test]
+fn workspace_maps_the_paper_robot() {
+    let d = tempdir("wsmap");
+    let out = d.join("out");
+    let r = cdpr()
+        .arg("workspace")
+        .arg(root().join("robots/paper.toml"))
+        .args([
+            "--n",
+            "5",
+            "--at",
+            "0,0,5.5",
+            "--orientation",
+            "0,0,0",
+            "--threads",
+            "1",
+        ])
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let png = std::fs::read(out.join("slices.png")).unwrap();
+    assert!(png.starts_with(b"\x89PNG"), "slices.png is a PNG");
+    let rows = |file: &str| -> Vec<Vec<String>> {
+        let text = std::fs::read_to_string(out.join(file)).unwrap();
+        let mut lines = text.lines();
+        assert_eq!(
+            lines.next().unwrap(),
+            "plane,x,y,z,phi,theta,psi,feasible,margin,tension_status"
+        );
+        lines
+            .map(|l| l.split(',').map(String::from).collect())
+            .collect()
+    };
+    let cloud = rows("workspace.csv");
+    assert_eq!(cloud.len(), 125, "5³ points");
+    let slices = rows("slices.csv");
+    assert_eq!(slices.len(), 75, "three 5² slices");
+    let at = |rows: &[Vec<String>], x: f64, y: f64, z: f64| -> (bool, f64) {
+        let r = rows
+            .iter()
+            .find(|r| {
+                let v: Vec<f64> = r[1..4].iter().map(|s| s.parse().unwrap()).collect();
+                (v[0] - x).abs() < 1e-9 && (v[1] - y).abs() < 1e-9 && (v[2] - z).abs() < 1e-9
+            })
+            .unwrap_or_else(|| panic!("no row at ({x}, {y}, {z})"));
+        (r[7] == "1", r[8].parse().unwrap())
+    };
+    // Home (in the slices, which pass through it) is feasible with a positive margin; a
+    // corner of the anchor box is not, and its margin is negative.
+    let (ok, margin) = at(&slices, 0.0, 0.0, 5.5);
+    assert!(ok && margin > 0.5, "home: feasible {ok}, margin {margin}");
+    let (ok, margin) = at(&cloud, -5.0, -5.0, 1.0);
+    assert!(
+        !ok && margin < 0.0,
+        "corner: feasible {ok}, margin {margin}"
+    );
+    // Feasible points have a non-negative margin, infeasible ones a non-positive one.
+    for r in cloud.iter().chain(&slices) {
+        let m: f64 = r[8].parse().unwrap();
+        if m.is_finite() {
+            assert!(if r[7] == "1" { m > -1e-6 } else { m < 1e-6 }, "{r:?}");
+        }
+    }
+    let js: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("workspace.json")).unwrap())
+            .unwrap();
+    assert_eq!(js["points"], 125);
+    assert_eq!(js["at_feasible"], true);
+    let roll = js["largest_static_rotation_at"]["roll_plus"]
+        .as_f64()
+        .unwrap();
+    assert!((roll - 0.1732).abs() < 1e-3, "roll limit {roll}");
+}

@@ -9,6 +9,7 @@ use cdpr::reference::Sinusoid;
 use cdpr::scenario::Scenario;
 use cdpr::sim::{check_workspace, simulate, RunOptions, SimError, Trace};
 use cdpr::tension::TensionStatus;
+use cdpr::workspace::largest_static_rotation;
 
 fn paper_scenario() -> Scenario {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios/paper.toml");
@@ -149,10 +150,11 @@ fn a_large_roll_leaves_the_workspace() {
     }
 }
 
-/// docs/model.md §4: at the home pose no wrench balances a roll beyond about 0.175 rad. Find the
-/// largest feasible static roll by bisection on the workspace check.
+/// docs/model.md §4: at the home pose no wrench balances a roll beyond about 0.175 rad. The
+/// largest feasible static roll comes from the workspace module (docs/workspace.md); the
+/// scenario loader's workspace check agrees on both sides of it.
 #[test]
-fn static_roll_limit_at_home_is_about_0_175_rad() {
+fn static_roll_limit_at_home_is_0_1732_rad() {
     let feasible = |roll: f64| {
         let mut s = paper_scenario();
         s.duration = 0.01;
@@ -164,26 +166,21 @@ fn static_roll_limit_at_home_is_about_0_175_rad() {
         s.reference.axes[3].offset = roll;
         check_workspace(&s).is_ok()
     };
-    assert!(
-        feasible(0.0) && feasible(0.15),
-        "small static rolls are feasible"
-    );
-    assert!(!feasible(0.2), "a 0.2 rad static roll is not");
-    let (mut lo, mut hi) = (0.15, 0.2);
-    for _ in 0..30 {
-        let mid = 0.5 * (lo + hi);
-        if feasible(mid) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
+    let s = paper_scenario();
+    let home = nalgebra::Vector6::new(0.0, 0.0, 5.5, 0.0, 0.0, 0.0);
+    let lo = largest_static_rotation(&s.plant, &home, 0, 1.0, 1.0, 1e-7).expect("home is feasible");
     eprintln!("largest feasible static roll at home: {lo:.5} rad");
     assert!(
-        (0.165..0.185).contains(&lo),
+        (lo - 0.1732).abs() < 1e-3,
         "static roll limit {lo} rad, docs/model.md §4 says about 0.175"
     );
+    assert!(
+        feasible(0.999 * lo) && !feasible(1.001 * lo),
+        "check_workspace agrees"
+    );
     // Symmetric in the sign of the roll (the geometry is mirror-symmetric).
+    let minus = largest_static_rotation(&s.plant, &home, 0, -1.0, 1.0, 1e-7).unwrap();
+    assert!((minus - lo).abs() < 1e-6, "−{minus} vs +{lo}");
     assert!(feasible(-0.95 * lo) && !feasible(-1.05 * lo));
 }
 

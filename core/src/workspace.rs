@@ -221,7 +221,9 @@ pub fn largest_static_rotation(
             break;
         }
     }
-    let mut hi = hi?.max(lo);
+    let Some(mut hi) = hi else {
+        return Some(lo);
+    };
     while hi - lo > tol {
         let mid = 0.5 * (lo + hi);
         if ev.feasible(&at(mid)) {
