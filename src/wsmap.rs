@@ -253,8 +253,8 @@ pub fn draw_slices(
     let (bw, _) = bar.dim_in_pixel();
     let steps = 100;
     for k in 0..steps {
-        let x0 = (k as u32 * bw / steps) as i32;
-        let x1 = ((k + 1) as u32 * bw / steps) as i32;
+        let x0 = (k * bw / steps) as i32;
+        let x1 = ((k + 1) * bw / steps) as i32;
         bar.draw(&Rectangle::new(
             [(x0, 0), (x1, 18)],
             margin_color(k as f64 / (steps - 1) as f64).filled(),

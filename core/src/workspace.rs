@@ -54,7 +54,7 @@ pub fn tension_margin(w: &Matrix6xX<f64>, u: &Vector6<f64>, t_min: f64, t_max: f
     let m = w.ncols();
     let tm = 0.5 * (t_min + t_max);
     let h = 0.5 * (t_max - t_min);
-    if !(h > 0.0) || !u.iter().all(|v| v.is_finite()) {
+    if h.is_nan() || h <= 0.0 || !u.iter().all(|v| v.is_finite()) {
         return None;
     }
     // Scaled tensions x = (t − t_m)/h: W x = r, |x_i| ≤ 1 − s. Variables (x, s).
