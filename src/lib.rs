@@ -6,8 +6,8 @@
 //! items as `cdpr_core::robot`, `cdpr_core::control`, ….
 //!
 //! Modules: the core's [`robot`], [`kinematics`], [`dynamics`], [`tension`], [`control`],
-//! [`reference`], [`plant`], [`scenario`], [`sim`], [`metrics`]; this crate's [`claims`],
-//! [`report`], [`plot`], [`study`].
+//! [`reference`], [`plant`], [`scenario`], [`sim`], [`metrics`], [`workspace`]; this crate's [`claims`],
+//! [`report`], [`plot`], [`study`], [`wsmap`] (workspace maps).
 
 #![warn(missing_docs)]
 // Parallel arrays indexed by axis or cable read clearer with an index.
@@ -15,10 +15,11 @@
 
 pub use cdpr_core::{
     control, dynamics, kinematics, metrics, nalgebra, plant, reference, robot, scenario, sim,
-    tension,
+    tension, workspace,
 };
 
 pub mod claims;
 pub mod plot;
 pub mod report;
 pub mod study;
+pub mod wsmap;
