@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CdprController" guid="{489648ef-f204-6ae1-169e-62f75106219a}" description="Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)" version="0.1.0" generationTool="cdpr-fmi2" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CdprController" guid="{607846ab-dfd2-fcfa-6c1e-c2908920fcb3}" description="Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)" version="0.1.0" generationTool="cdpr-fmi2" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CdprController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -39,27 +39,6 @@
       <BaseUnit s="-1"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="Law">
-      <Enumeration>
-        <Item name="astc_ff" value="1" description="adaptive super-twisting + feedforward dynamic inversion (the paper&apos;s controller)"/>
-        <Item name="astc" value="2" description="adaptive super-twisting alone"/>
-        <Item name="atsmc" value="3" description="adaptive terminal sliding mode (the paper&apos;s baseline, ref. [2])"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="MuLaw">
-      <Enumeration>
-        <Item name="constant" value="1" description="μ = astc_mu (default; works at Te = 1 ms)"/>
-        <Item name="proportional" value="2" description="μ = astc_mu_factor · α · Te (paper eq. 26; for fast sampling)"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="AlphaLaw">
-      <Enumeration>
-        <Item name="floor" value="1" description="α ← max(α_min, α + Te α̇) (default)"/>
-        <Item name="literal" value="2" description="paper eq. 24b: α̇ = η while α &lt;= α_min (overshoots below zero at Te = 1 ms)"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="State transitions: initialization, event mode, termination, reset"/>
     <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
@@ -347,8 +326,8 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="law" valueReference="1" description="control law" causality="parameter" variability="fixed">
-      <Enumeration declaredType="Law" start="1"/>
+    <ScalarVariable name="law" valueReference="1" description="control law (Integer code): 1 = astc_ff: adaptive super-twisting + feedforward dynamic inversion (the paper&apos;s controller); 2 = astc: adaptive super-twisting alone; 3 = atsmc: adaptive terminal sliding mode (the paper&apos;s baseline, ref. [2])" causality="parameter" variability="fixed">
+      <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="sample_period" valueReference="68" description="sampling period Te of the controller&apos;s own grid t0 + k Te; any communication step is accepted, the outputs hold the last command between grid points" causality="parameter" variability="fixed">
@@ -707,8 +686,8 @@
       <Real start="2.0"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="astc_mu_law" valueReference="2" description="ASTC boundary-layer law" causality="parameter" variability="fixed">
-      <Enumeration declaredType="MuLaw" start="1"/>
+    <ScalarVariable name="astc_mu_law" valueReference="2" description="ASTC boundary-layer law (Integer code): 1 = constant: μ = astc_mu (default; works at Te = 1 ms); 2 = proportional: μ = astc_mu_factor · α · Te (paper eq. 26; for fast sampling)" causality="parameter" variability="fixed">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 161 -->
     <ScalarVariable name="astc_mu[1]" valueReference="157" description="ASTC μ for the constant law, component 1" causality="parameter" variability="fixed">
@@ -739,8 +718,8 @@
       <Real start="4.0"/>
     </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="astc_alpha_law" valueReference="3" description="ASTC lower branch of the gain adaptation" causality="parameter" variability="fixed">
-      <Enumeration declaredType="AlphaLaw" start="1"/>
+    <ScalarVariable name="astc_alpha_law" valueReference="3" description="ASTC lower branch of the gain adaptation (Integer code): 1 = floor: α ← max(α_min, α + Te α̇) (default); 2 = literal: paper eq. 24b: α̇ = η while α &lt;= α_min (overshoots below zero at Te = 1 ms)" causality="parameter" variability="fixed">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 169 -->
     <ScalarVariable name="astc_eta" valueReference="164" description="ASTC η for the literal law" causality="parameter" variability="fixed">

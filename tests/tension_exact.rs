@@ -118,7 +118,7 @@ fn active_set_agrees_with_clarabel_on_random_feasible_wrenches() {
         let mut oracle = TensionSolver::new(robot);
         let (mut t_gen, mut t_a, mut t_c) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
         let (mut active, mut worst, mut clarabel_inexact) = (0, 0.0f64, 0);
-        let mut k = 0;
+        let (mut k, mut oracle_retries) = (0, 0);
         while k < per_robot {
             // A few consecutive wrenches at nearby poses, so warm starts are exercised.
             if k % 4 == 0 {
@@ -130,7 +130,13 @@ fn active_set_agrees_with_clarabel_on_random_feasible_wrenches() {
             tensions(&mut rng, robot, 0.0, &mut t_gen);
             let u = cables.wrench(&t_gen);
             let a = exact.solve(&cables.structure, &u, &mut t_a);
-            let c = oracle.solve_clarabel(&cables.structure, &u, &mut t_c, Some(ORACLE_TOL));
+            let mut c = oracle.solve_clarabel(&cables.structure, &u, &mut t_c, Some(ORACLE_TOL));
+            if c.status == TensionStatus::SolverFailed {
+                // Clarabel does not converge at the tight tolerance on a few ill-conditioned
+                // wrenches (seen on the 12-cable hall robot): ask it again at its default one.
+                oracle_retries += 1;
+                c = oracle.solve_clarabel(&cables.structure, &u, &mut t_c, None);
+            }
             assert_eq!(
                 a.status, c.status,
                 "{}: u = {u:?}: active set {a:?}, Clarabel {c:?}",
@@ -165,10 +171,11 @@ fn active_set_agrees_with_clarabel_on_random_feasible_wrenches() {
             k += 1;
         }
         println!(
-            "{}: {per_robot} wrenches, {active} with bounds active, worst difference {worst:e} of t_max, {clarabel_inexact} where Clarabel (tolerance {ORACLE_TOL:e}) misses the KKT-verified optimum by more than 1e-6",
+            "{}: {per_robot} wrenches, {active} with bounds active, worst difference {worst:e} of t_max, {clarabel_inexact} where Clarabel (tolerance {ORACLE_TOL:e}) misses the KKT-verified optimum by more than 1e-6, {oracle_retries} where Clarabel needed its default tolerance to converge",
             robot.name
         );
         assert!(clarabel_inexact * 1000 <= per_robot, "{clarabel_inexact}");
+        assert!(oracle_retries * 1000 <= per_robot, "{oracle_retries}");
         assert!(
             active * 2 > per_robot,
             "{}: only {active} of {per_robot} wrenches activate a bound",
