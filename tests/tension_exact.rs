@@ -118,7 +118,7 @@ fn active_set_agrees_with_clarabel_on_random_feasible_wrenches() {
         let mut oracle = TensionSolver::new(robot);
         let (mut t_gen, mut t_a, mut t_c) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
         let (mut active, mut worst, mut clarabel_inexact) = (0, 0.0f64, 0);
-        let (mut k, mut oracle_retries) = (0, 0);
+        let (mut k, mut oracle_retries, mut oracle_failed) = (0, 0, 0);
         while k < per_robot {
             // A few consecutive wrenches at nearby poses, so warm starts are exercised.
             if k % 4 == 0 {
@@ -136,6 +136,21 @@ fn active_set_agrees_with_clarabel_on_random_feasible_wrenches() {
                 // wrenches (seen on the 12-cable hall robot): ask it again at its default one.
                 oracle_retries += 1;
                 c = oracle.solve_clarabel(&cables.structure, &u, &mut t_c, None);
+            }
+            if c.status == TensionStatus::SolverFailed {
+                // The oracle failed outright: the exact answer must then certify itself
+                // (within the bounds, the wrench produced, the KKT conditions met).
+                let kkt = kkt_violation(&cables.structure, &t_a, robot);
+                assert!(
+                    a.status == TensionStatus::Qp
+                        && kkt < 1e-9
+                        && a.wrench_error <= 1e-9 * u.norm().max(1.0),
+                    "{}: u = {u:?}: Clarabel failed and the active set gives {a:?}, KKT {kkt:e}",
+                    robot.name
+                );
+                oracle_failed += 1;
+                k += 1;
+                continue;
             }
             assert_eq!(
                 a.status, c.status,
@@ -171,11 +186,12 @@ fn active_set_agrees_with_clarabel_on_random_feasible_wrenches() {
             k += 1;
         }
         println!(
-            "{}: {per_robot} wrenches, {active} with bounds active, worst difference {worst:e} of t_max, {clarabel_inexact} where Clarabel (tolerance {ORACLE_TOL:e}) misses the KKT-verified optimum by more than 1e-6, {oracle_retries} where Clarabel needed its default tolerance to converge",
+            "{}: {per_robot} wrenches, {active} with bounds active, worst difference {worst:e} of t_max, {clarabel_inexact} where Clarabel (tolerance {ORACLE_TOL:e}) misses the KKT-verified optimum by more than 1e-6, {oracle_retries} where Clarabel needed its default tolerance, {oracle_failed} where it failed and the KKT-certified exact answer stands",
             robot.name
         );
         assert!(clarabel_inexact * 1000 <= per_robot, "{clarabel_inexact}");
         assert!(oracle_retries * 1000 <= per_robot, "{oracle_retries}");
+        assert!(oracle_failed * 1000 <= per_robot, "{oracle_failed}");
         assert!(
             active * 2 > per_robot,
             "{}: only {active} of {per_robot} wrenches activate a bound",
