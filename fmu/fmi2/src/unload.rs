@@ -10,16 +10,18 @@
 //! adapter does the same for its tables: `static T: UnloadCell<Table> = UnloadCell::new();
 //! T.get_or_init(build)`.
 //!
-//! At process exit nothing is freed (the system takes the memory back, and a thread still
-//! running must not find its tables gone): the first cell that is filled registers an
-//! `atexit` handler that runs before the destructor list at `exit` and marks the process as
-//! exiting. The destructor list is an ELF mechanism: on other targets (macOS, Windows)
-//! [`release_all`] is not called and the cells behave like `OnceLock`.
+//! The destructor list runs at unload and at process exit alike. An earlier version skipped
+//! the freeing at exit through an `atexit` handler; with the libraries linked against glibc
+//! 2.17 by Zig, that handler was not dropped at `dlclose` and `exit` then called it on
+//! unmapped code (a segfault in every importer that unloads the FMU before exiting), so no
+//! handler is registered: an importer must not call into the FMU while it exits. The
+//! destructor list is an ELF mechanism: on other targets (macOS, Windows) [`release_all`] is
+//! not called and the cells behave like `OnceLock`.
 
 use std::marker::PhantomData;
 use std::ptr;
-use std::sync::atomic::{AtomicBool, AtomicPtr, Ordering};
-use std::sync::{Mutex, Once};
+use std::sync::atomic::{AtomicPtr, Ordering};
+use std::sync::Mutex;
 
 /// Something [`release_all`] frees.
 trait Release: Sync {
@@ -32,34 +34,6 @@ trait Release: Sync {
 
 /// The filled cells of this library, in the order they were filled.
 static FILLED: Mutex<Vec<&'static dyn Release>> = Mutex::new(Vec::new());
-/// Set by the `atexit` handler: the process exits, [`release_all`] frees nothing.
-static EXITING: AtomicBool = AtomicBool::new(false);
-static ATEXIT: Once = Once::new();
-
-extern "C" fn mark_exiting() {
-    EXITING.store(true, Ordering::SeqCst);
-}
-
-#[cfg(unix)]
-fn register_atexit() {
-    extern "C" {
-        fn atexit(f: extern "C" fn()) -> std::ffi::c_int;
-    }
-    ATEXIT.call_once(|| {
-        // SAFETY: `mark_exiting` is a plain function of this library that only stores an
-        // atomic; in a shared library `atexit` ties it to this library, so it is run (or
-        // forgotten) no later than at unload, never after the code is gone.
-        unsafe {
-            atexit(mark_exiting);
-        }
-    });
-}
-
-#[cfg(not(unix))]
-fn register_atexit() {
-    ATEXIT.call_once(|| {});
-}
-
 /// A static built on first use, like `OnceLock<T>`, and freed by [`release_all`] when the
 /// library is unloaded.
 pub struct UnloadCell<T> {
@@ -96,7 +70,6 @@ impl<T: Send + Sync + 'static> UnloadCell<T> {
             return unsafe { &*p };
         }
         let p = Box::into_raw(Box::new(make()));
-        register_atexit();
         FILLED.lock().unwrap_or_else(|e| e.into_inner()).push(self);
         self.value.store(p, Ordering::Release);
         // SAFETY: just created, valid until `release`.
@@ -122,15 +95,12 @@ impl<T: Send + Sync> Release for UnloadCell<T> {
     }
 }
 
-/// Free every filled [`UnloadCell`] of this library, unless the process is exiting.
+/// Free every filled [`UnloadCell`] of this library.
 ///
 /// # Safety
 /// Only for the library's destructor at unload: no reference handed out by a cell may be
 /// used afterwards (no call into the library is running or will run).
 pub unsafe fn release_all() {
-    if EXITING.load(Ordering::SeqCst) {
-        return;
-    }
     let cells = std::mem::take(&mut *FILLED.lock().unwrap_or_else(|e| e.into_inner()));
     for cell in cells.into_iter().rev() {
         // SAFETY: the caller's contract.
