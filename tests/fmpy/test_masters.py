@@ -144,7 +144,7 @@ def test_invalid_parameters_in_ecos_are_in_its_debug_log(closed_loop_ssp, tmp_pa
 # test_largest_tracking_step and stated in docs/fmu.md; CdprController warns above
 # JACOBI_LIMIT_MS.
 EXACT_LIMIT_MS = 3
-JACOBI_LIMIT_MS = 1
+JACOBI_LIMIT_MS = 2
 SCAN_MS = range(1, 11)
 
 

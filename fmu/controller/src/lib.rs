@@ -496,7 +496,7 @@ pub struct ControllerFmu {
 /// < 1 mm over the 10 s scenario) in a Jacobi master such as libcosim; an exact master
 /// (docs/fmu.md order) tracks up to [`LONGEST_EXACT_STEP`]. Measured by
 /// tests/fmpy/test_masters.py::test_largest_tracking_step, stated in docs/fmu.md.
-pub const LONGEST_TRACKING_STEP: f64 = 1e-3;
+pub const LONGEST_TRACKING_STEP: f64 = 2e-3;
 
 /// The longest communication step (s) at which the paper loop tracks in an exact master.
 pub const LONGEST_EXACT_STEP: f64 = 3e-3;
