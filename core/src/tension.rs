@@ -269,17 +269,23 @@ impl TensionSolver {
         out.iter().all(|t| t.is_finite())
     }
 
+    /// r = (u − W t_m) / s with s half the tension range: the wrench to produce in the
+    /// scaled variables both solvers work in.
+    fn scaled_wrench(&self, w: &Matrix6xX<f64>, u: &Vector6<f64>) -> Vector6<f64> {
+        let tm = 0.5 * (self.t_min + self.t_max);
+        let s = 0.5 * (self.t_max - self.t_min);
+        let mut r = *u;
+        for i in 0..w.ncols() {
+            r -= w.fixed_view::<6, 1>(0, i) * tm;
+        }
+        r / s
+    }
+
     /// The dual active-set method (see [`TensionSolver::solve`]) for wrench `u`; on
     /// `Solved` the scaled tensions are in `self.x` and the active set in `self.side`.
     fn active_set(&mut self, w: &Matrix6xX<f64>, u: &Vector6<f64>) -> ActiveSet {
         let m = w.ncols();
-        let tm = 0.5 * (self.t_min + self.t_max);
-        let s = 0.5 * (self.t_max - self.t_min);
-        let mut r = *u;
-        for i in 0..m {
-            r -= w.fixed_view::<6, 1>(0, i) * tm;
-        }
-        r /= s;
+        let r = self.scaled_wrench(w, u);
         // Start: the previous active set if it is still dual feasible, else the closed form.
         let warm = self.side.iter().any(|&v| v != 0) && self.start(w, &r, true) == Some(true);
         if !warm && self.start(w, &r, false).is_none() {
@@ -453,14 +459,11 @@ impl TensionSolver {
         nearest: bool,
     ) -> Option<bool> {
         let m = w.ncols();
-        let tm = 0.5 * (self.t_min + self.t_max);
-        let s = 0.5 * (self.t_max - self.t_min);
-        // r = (u − W t_m) / s: the wrench to produce in scaled units.
-        let mut r = *u;
-        for i in 0..m {
-            r -= w.fixed_view::<6, 1>(0, i) * tm;
-        }
-        r /= s;
+        let (tm, s) = (
+            0.5 * (self.t_min + self.t_max),
+            0.5 * (self.t_max - self.t_min),
+        );
+        let r = self.scaled_wrench(w, u);
         let mut settings = DefaultSettingsBuilder::default();
         settings.verbose(false).max_iter(200);
         if let Some(tol) = self.tolerance {
