@@ -72,7 +72,7 @@ pub fn write_timeseries(trace: &Trace, path: &Path) -> Result<(), ReportError> {
     header.push("tension_status".into());
     writeln!(w, "{}", header.join(",")).map_err(io(path))?;
     let mut line = Vec::with_capacity(4096);
-    let mut fmt = ryu::Buffer::new();
+    let mut fmt = zmij::Buffer::new();
     for k in 0..trace.len() {
         line.clear();
         push_f64(&mut line, &mut fmt, trace.time[k]);
@@ -115,105 +115,20 @@ pub fn write_timeseries(trace: &Trace, path: &Path) -> Result<(), ReportError> {
     w.flush().map_err(io(path))
 }
 
-/// Append `x` to `out` in exactly the text of `format!("{x}")` (Rust's `Display`: the
-/// shortest digits that round-trip, positional notation, never an exponent), with the digits
-/// from ryu, which is several times faster than `core::fmt` for floats.
-///
-/// The two differ only when two shortest candidates are equally near (ryu rounds such a
-/// tie to even, `core::fmt` up); a tie needs an exact binary value of at most 18 decimal
-/// digits, so such values (short ones such as 0.5 or 10, and some above 1e14) are
-/// formatted by `core::fmt` itself.
-pub fn push_f64(out: &mut Vec<u8>, buf: &mut ryu::Buffer, x: f64) {
-    if !x.is_finite() || short_exact(x) {
-        let _ = write!(out, "{x}");
-        return;
-    }
-    let s = buf.format_finite(x).as_bytes();
-    // ryu gives [-]d[.ddd][e[-]xx] or [-]0.000ddd; split into digits and the decimal point.
-    let (neg, s) = match s.split_first() {
-        Some((b'-', rest)) => (true, rest),
-        _ => (false, s),
-    };
-    let (mantissa, exp) = match s.iter().position(|&c| c == b'e') {
-        Some(i) => {
-            let e = &s[i + 1..];
-            let (sign, e) = match e.split_first() {
-                Some((b'-', rest)) => (-1, rest),
-                _ => (1, e),
-            };
-            let v = e.iter().fold(0i32, |a, &c| a * 10 + i32::from(c - b'0'));
-            (&s[..i], sign * v)
-        }
-        None => (s, 0),
-    };
-    let mut digits = [0u8; 24];
-    let mut n = 0;
-    let mut point = None;
-    for &c in mantissa {
-        if c == b'.' {
-            point = Some(n);
-        } else {
-            digits[n] = c;
-            n += 1;
-        }
-    }
-    // Position of the decimal point relative to the first digit.
-    let mut pos = point.unwrap_or(n) as i32 + exp;
-    let mut first = 0;
-    while first < n && digits[first] == b'0' {
-        first += 1;
-        pos -= 1;
-    }
-    while n > first && digits[n - 1] == b'0' {
-        n -= 1;
-    }
-    if neg {
-        out.push(b'-');
-    }
-    let d = &digits[first..n];
-    if d.is_empty() {
-        out.push(b'0');
-    } else if pos <= 0 {
-        out.extend_from_slice(b"0.");
-        out.extend(std::iter::repeat_n(b'0', (-pos) as usize));
-        out.extend_from_slice(d);
-    } else if pos as usize >= d.len() {
-        out.extend_from_slice(d);
-        out.extend(std::iter::repeat_n(b'0', pos as usize - d.len()));
+/// Append `x` to `out` as the shortest decimal text that reads back to the same f64 (zmij, the Żmij algorithm):
+/// positional notation from 1e-5 to 1e16 (`0.25`, `-12.5`, `3.0`), an exponent outside it
+/// (`1.5e-7`, `2.0e20`); `NaN`, `inf` and `-inf` for the non-finite values. Every CSV
+/// reader (pandas, numpy, Python's `float`, Rust's `str::parse`) reads it exactly.
+pub fn push_f64(out: &mut Vec<u8>, buf: &mut zmij::Buffer, x: f64) {
+    if x.is_finite() {
+        out.extend_from_slice(buf.format_finite(x).as_bytes());
+    } else if x.is_nan() {
+        out.extend_from_slice(b"NaN");
+    } else if x > 0.0 {
+        out.extend_from_slice(b"inf");
     } else {
-        out.extend_from_slice(&d[..pos as usize]);
-        out.push(b'.');
-        out.extend_from_slice(&d[pos as usize..]);
+        out.extend_from_slice(b"-inf");
     }
-}
-
-/// Whether the exact decimal expansion of `x` may have 18 significant digits or fewer
-/// (an upper estimate: true whenever it has at most 19).
-fn short_exact(x: f64) -> bool {
-    let bits = x.to_bits();
-    let exp = ((bits >> 52) & 0x7ff) as i32;
-    let frac = bits & ((1u64 << 52) - 1);
-    let (mut m, mut e) = if exp == 0 {
-        (frac, -1074)
-    } else {
-        (frac | (1u64 << 52), exp - 1075)
-    };
-    if m == 0 {
-        return true;
-    }
-    let tz = m.trailing_zeros();
-    m >>= tz;
-    e += tz as i32;
-    // x = m 2^e: m 5^−e / 10^−e for e < 0, the integer m 2^e otherwise.
-    let log10_5 = 1.0 - std::f64::consts::LOG10_2;
-    let per_bit = if e < 0 {
-        log10_5
-    } else {
-        std::f64::consts::LOG10_2
-    };
-    let digits = f64::from(64 - m.leading_zeros()) * std::f64::consts::LOG10_2
-        + f64::from(e.abs()) * per_bit;
-    digits <= 20.0
 }
 
 /// Write any serializable value as pretty JSON.
@@ -1015,20 +930,39 @@ mod tests {
 
     fn check(x: f64) {
         let mut out = Vec::new();
-        push_f64(&mut out, &mut ryu::Buffer::new(), x);
-        assert_eq!(String::from_utf8(out).unwrap(), format!("{x}"), "{x:e}");
+        push_f64(&mut out, &mut zmij::Buffer::new(), x);
+        let text = String::from_utf8(out).unwrap();
+        let back: f64 = text.parse().unwrap();
+        if x.is_nan() {
+            assert!(back.is_nan(), "{text}");
+        } else {
+            // the same f64, the sign of zero included
+            assert_eq!(back.to_bits(), x.to_bits(), "{x:e} written as {text}");
+        }
     }
 
     #[test]
-    fn push_f64_writes_the_text_of_display() {
+    fn push_f64_writes_the_shortest_text_that_reads_back() {
+        let mut out = Vec::new();
+        let mut buf = zmij::Buffer::new();
+        for (x, text) in [
+            (0.0, "0.0"),
+            (-0.0, "-0.0"),
+            (0.25, "0.25"),
+            (-12.5, "-12.5"),
+            (1e-7, "1e-7"),
+            (f64::NAN, "NaN"),
+            (f64::INFINITY, "inf"),
+            (f64::NEG_INFINITY, "-inf"),
+        ] {
+            out.clear();
+            push_f64(&mut out, &mut buf, x);
+            assert_eq!(String::from_utf8_lossy(&out), text);
+        }
         for x in [
-            0.0,
-            -0.0,
             1.0,
-            -1.0,
             0.1,
             1e-5,
-            1e-7,
             1.5e-300,
             5e-324,
             1e15,
@@ -1038,22 +972,10 @@ mod tests {
             f64::MAX,
             f64::MIN_POSITIVE,
             123456.789,
-            0.001,
-            100.0,
-            f64::NAN,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            2.5e-3,
-            1e23,
             1.0137298621705073e15,
-            123_456_789_012_345.0 + 0.125,
         ] {
             check(x);
-        }
-        // Exact ties between two shortest candidates: 1000 + k/2^14 has 18 digits.
-        for k in 0..20_000 {
-            check(1000.0 + (2 * k + 1) as f64 / 16384.0);
-            check(-(1e14 + (2 * k + 1) as f64 / 8.0));
+            check(-x);
         }
         let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(7);
         for _ in 0..200_000 {

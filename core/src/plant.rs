@@ -421,23 +421,27 @@ impl Plant {
         let dt = h / n as f64;
         let t0 = self.time;
         let (mut p, mut v) = (self.pose, self.rates);
+        let reach = platform_reach(&self.robot);
         for k in 0..n {
             let t = t0 + k as f64 * dt;
             let a1 = self.rhs(t, &p, &v, tension, &external(t))?;
             let (p2, v2) = (p + v * (0.5 * dt), v + a1 * (0.5 * dt));
             let zm = external(t + 0.5 * dt);
-            stays_in_domain(&self.robot, t, &p, &p2)?;
+            let shortest = shortest_cable(&self.robot, &p);
+            let domain =
+                |b: &Vector6<f64>| stays_in_domain(&self.robot, t, &p, b, Some((shortest, reach)));
+            domain(&p2)?;
             let a2 = self.rhs(t + 0.5 * dt, &p2, &v2, tension, &zm)?;
             let (p3, v3) = (p + v2 * (0.5 * dt), v + a2 * (0.5 * dt));
-            stays_in_domain(&self.robot, t, &p, &p3)?;
+            domain(&p3)?;
             let a3 = self.rhs(t + 0.5 * dt, &p3, &v3, tension, &zm)?;
             let (p4, v4) = (p + v3 * dt, v + a3 * dt);
-            stays_in_domain(&self.robot, t, &p, &p4)?;
+            domain(&p4)?;
             let a4 = self.rhs(t + dt, &p4, &v4, tension, &external(t + dt))?;
-            let p_old = p;
-            p += (v + (v2 + v3) * 2.0 + v4) * (dt / 6.0);
+            let p_new = p + (v + (v2 + v3) * 2.0 + v4) * (dt / 6.0);
+            domain(&p_new)?;
+            p = p_new;
             v += (a1 + (a2 + a3) * 2.0 + a4) * (dt / 6.0);
-            stays_in_domain(&self.robot, t, &p_old, &p)?;
         }
         if let Some(x) = p.iter().chain(v.iter()).find(|x| !x.is_finite()) {
             return Err(PlantError::Argument(format!(
@@ -462,11 +466,20 @@ impl Plant {
 /// a_i − p − R b_i (interpolated linearly) may come closer to zero length than
 /// [`MIN_CABLE_LENGTH`](crate::kinematics::MIN_CABLE_LENGTH). The poses themselves are
 /// checked by [`CableState::update`] in [`Plant::derivative`].
+///
+/// `bound` = (the shortest cable length at `a`, the largest platform-anchor radius |b_i|)
+/// lets the check accept without looking at each cable when no cable can come near zero
+/// length: |l_i(b) − l_i(a)| ≤ |p_b − p_a| + ‖R_b − R_a‖ |b_i|, and for R = R_z R_y R_x
+/// ‖R_b − R_a‖ ≤ |Δφ| + |Δθ| + |Δψ| (each factor's change has norm 2|sin(Δ/2)|), so the
+/// segment from l_i(a) to l_i(b) stays at least |l_i(a)| minus that far from zero. When that
+/// bound is not clear by a factor of two the cables are checked one by one, as without it:
+/// the bound only saves work, it never accepts what the cable-by-cable check refuses.
 fn stays_in_domain(
     robot: &Robot,
     time: f64,
     a: &Vector6<f64>,
     b: &Vector6<f64>,
+    bound: Option<(f64, f64)>,
 ) -> Result<(), PlantError> {
     use crate::kinematics::{check_pitch, rotation, KinematicsError, MIN_CABLE_LENGTH};
     use std::f64::consts::{FRAC_PI_2, PI};
@@ -475,12 +488,28 @@ fn stays_in_domain(
         source: e.into(),
     };
     let (lo, hi) = (a[4].min(b[4]), a[4].max(b[4]));
-    check_pitch(lo).map_err(err)?;
-    check_pitch(hi).map_err(err)?;
-    // the first θ = π/2 + kπ at or above lo
-    let centre = FRAC_PI_2 + ((lo - FRAC_PI_2) / PI).ceil() * PI;
-    if centre <= hi {
-        return Err(err(KinematicsError::GimbalLock { theta: centre }));
+    // Inside |θ| < π/2 − 0.01 rad, |cos θ| > sin 0.01 ≈ 1e-2 and no band centre lies
+    // between lo and hi: nothing to compute there (and NaN fails this test).
+    const CLEAR: f64 = FRAC_PI_2 - 1e-2;
+    const _: () = assert!(
+        crate::kinematics::GIMBAL_LOCK_COS < 9e-3,
+        "CLEAR assumes a narrower band"
+    );
+    if !(lo > -CLEAR && hi < CLEAR) {
+        check_pitch(lo).map_err(err)?;
+        check_pitch(hi).map_err(err)?;
+        // the first θ = π/2 + kπ at or above lo
+        let centre = FRAC_PI_2 + ((lo - FRAC_PI_2) / PI).ceil() * PI;
+        if centre <= hi {
+            return Err(err(KinematicsError::GimbalLock { theta: centre }));
+        }
+    }
+    if let Some((shortest, reach)) = bound {
+        let d = b - a;
+        let moved = d.fixed_rows::<3>(0).norm() + (d[3].abs() + d[4].abs() + d[5].abs()) * reach;
+        if shortest - moved > 2.0 * MIN_CABLE_LENGTH {
+            return Ok(());
+        }
     }
     let (ra, rb) = (rotation(a[3], a[4], a[5]), rotation(b[3], b[4], b[5]));
     let (pa, pb) = (a.fixed_rows::<3>(0), b.fixed_rows::<3>(0));
@@ -501,4 +530,80 @@ fn stays_in_domain(
         }
     }
     Ok(())
+}
+
+/// The largest platform-anchor radius max_i |b_i| [m] (how far a rotation moves an anchor).
+fn platform_reach(robot: &Robot) -> f64 {
+    robot
+        .platform_anchors
+        .iter()
+        .map(|b| b.norm())
+        .fold(0.0, f64::max)
+}
+
+/// The shortest cable length min_i |a_i − p − R b_i| [m] at `pose` (NaN if a length is NaN,
+/// which makes [`stays_in_domain`] check the cables one by one).
+fn shortest_cable(robot: &Robot, pose: &Vector6<f64>) -> f64 {
+    let r = crate::kinematics::rotation(pose[3], pose[4], pose[5]);
+    let p = pose.fixed_rows::<3>(0);
+    let mut shortest = f64::INFINITY;
+    for (a, b) in robot.world_anchors.iter().zip(&robot.platform_anchors) {
+        let l = (a - p - r * b).norm();
+        if l.is_nan() {
+            return l;
+        }
+        shortest = shortest.min(l);
+    }
+    shortest
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    /// The bound of [`stays_in_domain`] only saves work: over random pairs of poses, near
+    /// the anchors and the gimbal band included, it accepts and refuses exactly what the
+    /// cable-by-cable check does.
+    #[test]
+    fn the_domain_bound_decides_as_the_cable_by_cable_check() {
+        let robot = Robot::paper(50.0, 40.0);
+        let reach = platform_reach(&robot);
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(7);
+        let (mut refused, mut fast) = (0, 0);
+        for k in 0..20_000 {
+            let mut a = Vector6::zeros();
+            for j in 0..6 {
+                a[j] = rng.random_range(-1.0..1.0) * if j < 3 { 6.0 } else { 1.6 };
+            }
+            if k % 4 == 0 {
+                // start at a world anchor's foot: some cable is short
+                let w = robot.world_anchors[k % robot.cables()];
+                let r = crate::kinematics::rotation(a[3], a[4], a[5]);
+                let q = w - r * robot.platform_anchors[k % robot.cables()];
+                a.fixed_rows_mut::<3>(0).copy_from(&q);
+                a[0] += rng.random_range(-1e-3..1e-3);
+            }
+            let scale = 10f64.powf(rng.random_range(-6.0..0.5));
+            let mut b = a;
+            for j in 0..6 {
+                b[j] += rng.random_range(-1.0..1.0) * scale;
+            }
+            let bound = Some((shortest_cable(&robot, &a), reach));
+            let with = stays_in_domain(&robot, 0.0, &a, &b, bound);
+            let without = stays_in_domain(&robot, 0.0, &a, &b, None);
+            assert_eq!(with.is_ok(), without.is_ok(), "a = {a:?}, b = {b:?}");
+            refused += usize::from(without.is_err());
+            let d = b - a;
+            let moved =
+                d.fixed_rows::<3>(0).norm() + (d[3].abs() + d[4].abs() + d[5].abs()) * reach;
+            fast +=
+                usize::from(bound.unwrap().0 - moved > 2.0 * crate::kinematics::MIN_CABLE_LENGTH);
+        }
+        // both branches exercised
+        assert!(
+            refused > 100 && fast > 1000,
+            "refused {refused}, fast {fast}"
+        );
+    }
 }

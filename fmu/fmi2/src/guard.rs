@@ -56,16 +56,25 @@ impl fmt::Display for NonFinite {
 }
 
 /// The first non-finite `f64`/`f32` in `value`, in serialization order (`None`: all
-/// finite). Allocates only for the path of a number it found.
+/// finite). Allocates only for the path of a number it found: the value is walked once
+/// without keeping track of where the walk is (the common case, every number finite), and
+/// only when that walk stops at a non-finite number a second walk records its path.
 pub fn first_non_finite<T: Serialize + ?Sized>(value: &T) -> Option<NonFinite> {
-    let mut w = Walker { path: Vec::new() };
-    match value.serialize(&mut w) {
-        Ok(()) => None,
-        Err(Stop::Found(n)) => Some(n),
-        // a value that cannot be serialized cannot be checked; fmi2SerializeFMUstate
-        // reports that on its own
-        Err(Stop::Custom) => None,
-    }
+    let walk = |track: bool| {
+        let mut w = Walker {
+            path: Vec::new(),
+            track,
+        };
+        match value.serialize(&mut w) {
+            Ok(()) => None,
+            Err(Stop::Found(n)) => Some(n),
+            // a value that cannot be serialized cannot be checked; fmi2SerializeFMUstate
+            // reports that on its own
+            Err(Stop::Custom) => None,
+        }
+    };
+    walk(false)?;
+    walk(true)
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -76,11 +85,16 @@ enum Seg {
 
 struct Walker {
     path: Vec<Seg>,
+    /// Keep `path` up to date (the second walk, which names the number found).
+    track: bool,
 }
 
 impl Walker {
     fn found(&self, value: f64) -> Stop {
         let mut path = String::new();
+        if !self.track {
+            return Stop::Found(NonFinite { path, value });
+        }
         for seg in &self.path {
             match seg {
                 Seg::Field(name) => {
@@ -107,10 +121,25 @@ impl Walker {
     }
 
     fn nested<T: Serialize + ?Sized>(&mut self, seg: Seg, value: &T) -> Result<(), Stop> {
+        if !self.track {
+            return value.serialize(&mut *self);
+        }
         self.path.push(seg);
         let r = value.serialize(&mut *self);
         self.path.pop();
         r
+    }
+
+    fn enter(&mut self, seg: Seg) {
+        if self.track {
+            self.path.push(seg);
+        }
+    }
+
+    fn leave(&mut self) {
+        if self.track {
+            self.path.pop();
+        }
     }
 }
 
@@ -236,7 +265,7 @@ impl<'a> ser::Serializer for &'a mut Walker {
         variant: &'static str,
         _: usize,
     ) -> Result<Compound<'a>, Stop> {
-        self.path.push(Seg::Field(variant));
+        self.enter(Seg::Field(variant));
         Ok(Compound { w: self, index: 0 })
     }
     fn serialize_map(self, _len: Option<usize>) -> Result<Compound<'a>, Stop> {
@@ -252,7 +281,7 @@ impl<'a> ser::Serializer for &'a mut Walker {
         variant: &'static str,
         _: usize,
     ) -> Result<Compound<'a>, Stop> {
-        self.path.push(Seg::Field(variant));
+        self.enter(Seg::Field(variant));
         Ok(Compound { w: self, index: 0 })
     }
 }
@@ -297,7 +326,7 @@ impl ser::SerializeTupleVariant for Compound<'_> {
         self.element(value)
     }
     fn end(self) -> Result<(), Stop> {
-        self.w.path.pop();
+        self.w.leave();
         Ok(())
     }
 }
@@ -343,7 +372,7 @@ impl ser::SerializeStructVariant for Compound<'_> {
         self.w.nested(Seg::Field(key), value)
     }
     fn end(self) -> Result<(), Stop> {
-        self.w.path.pop();
+        self.w.leave();
         Ok(())
     }
 }
