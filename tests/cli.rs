@@ -40,7 +40,9 @@ fn run_paper(s: &Path, out: &Path, flags: &[&str]) -> serde_json::Value {
 }
 
 fn tempdir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("cdpr-cli-{name}-{}", std::process::id()));
+    // under the target directory (cargo's scratch folder for integration tests), replaced
+    // per test and run, so that runs do not pile up in the system's temp folder
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("cdpr-cli-{name}"));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d

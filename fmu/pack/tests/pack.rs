@@ -43,10 +43,18 @@ fn example_library() -> PathBuf {
     .clone()
 }
 
+/// A file in this test binary's scratch folder, under the target directory (cargo's
+/// CARGO_TARGET_TMPDIR), emptied once per run: the packed FMUs of a run (~130 MB with
+/// debug libraries) do not pile up in the system's temp folder.
 fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("cdpr-pack-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cdpr-pack-test");
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    })
+    .join(name)
 }
 
 fn oscillator_fmu() -> PathBuf {
