@@ -261,7 +261,7 @@ pub fn metrics_table(metrics: &BTreeMap<Law, Metrics>) -> String {
     }
     s.push('\n');
     type Get = fn(&Metrics) -> String;
-    let rows: [(&str, &str, Get); 14] = [
+    let rows: [(&str, &str, Get); 16] = [
         ("RMS \\|e_pos\\|", "mm", |m| {
             format!("{:.3}", m.rms_e_pos * 1e3)
         }),
@@ -293,6 +293,12 @@ pub fn metrics_table(metrics: &BTreeMap<Law, Metrics>) -> String {
         }),
         ("longest infeasible run", "steps", |m| {
             m.longest_infeasible_run.to_string()
+        }),
+        ("guard: saturated wrench", "steps", |m| {
+            m.saturated_steps.to_string()
+        }),
+        ("longest saturated run", "steps", |m| {
+            m.longest_saturated_run.to_string()
         }),
         ("guard: α at its bound", "steps", |m| {
             m.alpha_at_bound_steps.to_string()
@@ -337,6 +343,12 @@ pub fn guard_markdown(metrics: &BTreeMap<Law, Metrics>) -> String {
                 m.longest_infeasible_run
             ));
         }
+        if m.saturated_steps > 0 {
+            parts.push(format!(
+                "demanded wrench infeasible and saturated to the cables' limits on {} samples (longest run {})",
+                m.saturated_steps, m.longest_saturated_run
+            ));
+        }
         if !parts.is_empty() {
             any = true;
             let _ = writeln!(
@@ -348,7 +360,7 @@ pub fn guard_markdown(metrics: &BTreeMap<Law, Metrics>) -> String {
         }
     }
     if !any {
-        s.push_str("No law reached a limit of the controller (α bound, sample-rate oscillation, a run of infeasible wrenches).\n");
+        s.push_str("No law reached a limit of the controller (α bound, sample-rate oscillation, a run of infeasible wrenches, a saturated wrench).\n");
     }
     s
 }
@@ -670,7 +682,7 @@ pub fn divergence_markdown(d: &[crate::study::DivergenceCount]) -> String {
         return String::new();
     }
     let mut s = String::from(
-        "## Divergences\n\nA run diverges when it fails, commands an infeasible wrench on some sample, or its RMS |e_pos| exceeds 3x the median over the seeds. α_crit = 2 I √μ / Te is the discrete-time stability limit with the plant's true inertia I per axis (docs/divergence.md).\n\n| law | group | seeds | divergent | divergent seeds | runs with infeasible wrenches | runs with sample-rate oscillation | median RMS \\|e_pos\\| [mm] | max RMS \\|e_pos\\| [mm] | peak α / α_crit, worst axis |\n|---|---|---:|---:|---|---:|---:|---:|---:|---:|\n",
+        "## Divergences\n\nA run diverges when it fails, commands an infeasible wrench on some sample, saturates its demanded wrench to the cables' limits on 10 or more consecutive samples, or its RMS |e_pos| exceeds 3x the median over the seeds. α_crit = 2 I √μ / Te is the discrete-time stability limit with the plant's true inertia I per axis (docs/divergence.md).\n\n| law | group | seeds | divergent | divergent seeds | runs with infeasible wrenches | runs with sample-rate oscillation | runs with saturated wrenches (most samples, longest run) | median RMS \\|e_pos\\| [mm] | max RMS \\|e_pos\\| [mm] | peak α / α_crit, worst axis |\n|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|\n",
     );
     for c in d {
         let (j, ratio) = (0..6)
@@ -679,7 +691,7 @@ pub fn divergence_markdown(d: &[crate::study::DivergenceCount]) -> String {
         let seeds: Vec<String> = c.divergent.iter().map(|x| x.to_string()).collect();
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {} | {} | {:.3} | {:.3} | {:.2} ({}: {:.0} / {:.0}) |",
+            "| {} | {} | {} | {} | {} | {} | {} | {} ({}, {}) | {:.3} | {:.3} | {:.2} ({}: {:.0} / {:.0}) |",
             c.law,
             if c.group.is_empty() { "-" } else { &c.group },
             c.seeds,
@@ -691,6 +703,9 @@ pub fn divergence_markdown(d: &[crate::study::DivergenceCount]) -> String {
             },
             c.infeasible_runs,
             c.oscillating_runs,
+            c.saturated_runs,
+            c.max_saturated_steps,
+            c.longest_saturated_run,
             c.median_rms_e_pos * 1e3,
             c.max_rms_e_pos * 1e3,
             ratio,
@@ -851,9 +866,9 @@ pub fn study_markdown(study: &crate::study::Study, result: &crate::study::StudyR
     s.push_str("## Every run\n\n");
     let _ = writeln!(
         s,
-        "| law | group | {value_name} | RMS \\|e_pos\\| [mm] | max \\|e_pos\\| [mm] | RMS \\|e_rot\\| [mrad] | RMS \\|ė_pos\\| [mm/s] | chattering [N/s] | tensions [N] | fallbacks | infeasible | wall [s] |"
+        "| law | group | {value_name} | RMS \\|e_pos\\| [mm] | max \\|e_pos\\| [mm] | RMS \\|e_rot\\| [mrad] | RMS \\|ė_pos\\| [mm/s] | chattering [N/s] | tensions [N] | fallbacks | infeasible | saturated | wall [s] |"
     );
-    s.push_str("|---|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|\n");
+    s.push_str("|---|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|\n");
     for r in &result.rows {
         let value = match &study.kind {
             StudyKind::Payload { .. } => if r.value > 0.5 { "on" } else { "off" }.to_string(),
@@ -864,16 +879,16 @@ pub fn study_markdown(study: &crate::study::Study, result: &crate::study::StudyR
             (Some(m), _) => {
                 let _ = writeln!(
                     s,
-                    "| {} | {} | {value} | {:.3} | {:.3} | {:.3} | {:.2} | {:.0} | [{:.0}, {:.0}] | {} | {} | {:.2} |",
+                    "| {} | {} | {value} | {:.3} | {:.3} | {:.3} | {:.2} | {:.0} | [{:.0}, {:.0}] | {} | {} | {} | {:.2} |",
                     r.law, r.group, m.rms_e_pos * 1e3, m.max_e_pos * 1e3, m.rms_e_rot * 1e3,
                     m.rms_edot_pos * 1e3, m.chattering, m.tension_min, m.tension_max,
-                    m.solver_fallbacks, m.infeasible_steps, r.wall_time
+                    m.solver_fallbacks, m.infeasible_steps, m.saturated_steps, r.wall_time
                 );
             }
             (None, e) => {
                 let _ = writeln!(
                     s,
-                    "| {} | {} | {value} | failed: {} | | | | | | | | {:.2} |",
+                    "| {} | {} | {value} | failed: {} | | | | | | | | | {:.2} |",
                     r.law,
                     r.group,
                     e.as_deref().unwrap_or("?").replace('|', "\\|"),

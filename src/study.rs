@@ -17,7 +17,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::control::astc::{AlphaBound, AstcGains, MuLaw};
+use crate::control::astc::{AlphaBound, AstcGains, MuLaw, VInit, WrenchSaturation};
 use crate::control::{alpha_bound, Law};
 use crate::dynamics::Inertial;
 use crate::metrics::{Metrics, MetricsAccumulator};
@@ -156,14 +156,17 @@ pub struct StudyResult {
     pub divergence: Vec<DivergenceCount>,
 }
 
-/// Group of a divergence study: the ASTC as the paper gives it (α unbounded, no back-off).
+/// Group of a divergence study: the ASTC as the paper gives it (α unbounded, no back-off,
+/// v(0) = 0, no saturation of the demanded wrench).
 pub const PAPER_LAW: &str = "paper law";
-/// Group of a divergence study: the ASTC as shipped (α bounded, back-off).
+/// Group of a divergence study: the ASTC as shipped (α bounded, back-off, bumpless start on
+/// a suspended robot, saturation of an infeasible demand).
 pub const BOUNDED: &str = "bounded";
 
 /// How many seeds of one law and group diverged. A run diverges when it fails, when its
-/// commanded wrench is infeasible on some sample, or when its RMS |e_pos| exceeds 3 times
-/// the median over the seeds.
+/// commanded wrench is infeasible on some sample, when its demanded wrench is saturated to
+/// the cables' limits on [`crate::control::INFEASIBLE_RUN_WARNING`] or more consecutive
+/// samples, or when its RMS |e_pos| exceeds 3 times the median over the seeds.
 #[derive(Debug, Clone, Serialize)]
 pub struct DivergenceCount {
     /// Law id.
@@ -188,6 +191,12 @@ pub struct DivergenceCount {
     /// Seeds in which σ oscillated at the sample rate (3+ consecutive sign changes outside
     /// the boundary layer) at least once.
     pub oscillating_runs: usize,
+    /// Seeds with at least one saturated demand.
+    pub saturated_runs: usize,
+    /// Most saturated samples in one seed.
+    pub max_saturated_steps: usize,
+    /// Longest run of consecutive saturated samples over the seeds.
+    pub longest_saturated_run: usize,
 }
 
 fn divergence_of(base: &Scenario, rows: &[Row]) -> Vec<DivergenceCount> {
@@ -224,7 +233,12 @@ fn divergence_of(base: &Scenario, rows: &[Row]) -> Vec<DivergenceCount> {
                 .iter()
                 .filter(|r| match &r.metrics {
                     None => true,
-                    Some(m) => m.infeasible_steps > 0 || m.rms_e_pos > 3.0 * median,
+                    Some(m) => {
+                        m.infeasible_steps > 0
+                            || m.longest_saturated_run
+                                >= crate::control::INFEASIBLE_RUN_WARNING as usize
+                            || m.rms_e_pos > 3.0 * median
+                    }
                 })
                 .map(|r| r.value as u64)
                 .collect();
@@ -249,6 +263,20 @@ fn divergence_of(base: &Scenario, rows: &[Row]) -> Vec<DivergenceCount> {
                     .iter()
                     .filter(|r| r.metrics.is_some_and(|m| m.oscillation_steps > 0))
                     .count(),
+                saturated_runs: mine
+                    .iter()
+                    .filter(|r| r.metrics.is_some_and(|m| m.saturated_steps > 0))
+                    .count(),
+                max_saturated_steps: mine
+                    .iter()
+                    .filter_map(|r| r.metrics.map(|m| m.saturated_steps))
+                    .max()
+                    .unwrap_or(0),
+                longest_saturated_run: mine
+                    .iter()
+                    .filter_map(|r| r.metrics.map(|m| m.longest_saturated_run))
+                    .max()
+                    .unwrap_or(0),
                 law,
                 group,
             }
@@ -388,6 +416,8 @@ impl Study {
                             if group == PAPER_LAW {
                                 s.gains.astc.alpha_bound = AlphaBound::None;
                                 s.gains.astc.backoff_samples = 0;
+                                s.gains.astc.v_init = VInit::Zero;
+                                s.gains.astc.wrench_saturation = WrenchSaturation::None;
                             }
                             out.push(Case {
                                 group: group.into(),
@@ -565,7 +595,7 @@ impl Study {
 }
 
 /// The metrics as (name, value) pairs, in table order.
-pub fn metric_values(m: &Metrics) -> [(&'static str, f64); 11] {
+pub fn metric_values(m: &Metrics) -> [(&'static str, f64); 12] {
     [
         ("rms_e_pos", m.rms_e_pos),
         ("max_e_pos", m.max_e_pos),
@@ -578,6 +608,7 @@ pub fn metric_values(m: &Metrics) -> [(&'static str, f64); 11] {
         ("tension_max", m.tension_max),
         ("solver_fallbacks", m.solver_fallbacks as f64),
         ("infeasible_steps", m.infeasible_steps as f64),
+        ("saturated_steps", m.saturated_steps as f64),
     ]
 }
 

@@ -47,6 +47,13 @@ pub struct Metrics {
     /// Peak of the ASTC's adaptive gain α per axis (zeros for ATSMC).
     #[serde(default)]
     pub alpha_peak: [f64; 6],
+    /// Guard: samples whose demanded wrench was infeasible and was scaled back to the
+    /// cables' limits (the ASTC's saturation; their tensions give the saturated wrench).
+    #[serde(default)]
+    pub saturated_steps: usize,
+    /// Guard: longest run of consecutive saturated samples.
+    #[serde(default)]
+    pub longest_saturated_run: usize,
 }
 
 impl Metrics {
@@ -90,6 +97,8 @@ pub struct MetricsAccumulator {
     infeasible_run: usize,
     longest_infeasible_run: usize,
     alpha_peak: [f64; 6],
+    saturated_steps: usize,
+    longest_saturated_run: usize,
 }
 
 impl MetricsAccumulator {
@@ -112,6 +121,8 @@ impl MetricsAccumulator {
             infeasible_run: 0,
             longest_infeasible_run: 0,
             alpha_peak: [0.0; 6],
+            saturated_steps: 0,
+            longest_saturated_run: 0,
         }
     }
 
@@ -180,6 +191,8 @@ impl MetricsAccumulator {
         }
         self.alpha_at_bound_steps += usize::from(g.any_alpha_at_bound());
         self.oscillation_steps += usize::from(g.any_oscillating());
+        self.saturated_steps += usize::from(g.saturated());
+        self.longest_saturated_run = self.longest_saturated_run.max(g.saturated_run as usize);
     }
 
     /// The metrics of the samples added so far (all zero when none).
@@ -212,6 +225,8 @@ impl MetricsAccumulator {
             oscillation_steps: self.oscillation_steps,
             longest_infeasible_run: self.longest_infeasible_run,
             alpha_peak: self.alpha_peak,
+            saturated_steps: self.saturated_steps,
+            longest_saturated_run: self.longest_saturated_run,
         }
     }
 }

@@ -170,6 +170,66 @@ impl TensionSolver {
         o
     }
 
+    /// The tensions of [`TensionSolver::solve`] when the wrench `u` is feasible (status
+    /// [`TensionStatus::Exact`] or [`TensionStatus::Qp`]); `None` when no tensions within
+    /// the bounds give it or the solvers fail. Unlike `solve` it does not look for the
+    /// nearest feasible tensions of an infeasible wrench (`out` then holds no answer), so it
+    /// is cheap enough to search along a line of wrenches (the controller's saturation).
+    pub fn solve_feasible(
+        &mut self,
+        w: &Matrix6xX<f64>,
+        u: &Vector6<f64>,
+        out: &mut [f64],
+    ) -> Option<TensionOutcome> {
+        let tm = 0.5 * (self.t_min + self.t_max);
+        if !u.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        let closed = self.closed_form(w, u, out);
+        if closed && out.iter().all(|&t| t >= self.t_min && t <= self.t_max) {
+            return Some(TensionOutcome {
+                status: TensionStatus::Exact,
+                wrench_error: residual(w, out, u),
+            });
+        }
+        if !closed {
+            out.iter_mut().for_each(|t| *t = tm);
+        }
+        let solved = match if closed {
+            self.active_set(w, u)
+        } else {
+            ActiveSet::Failed
+        } {
+            ActiveSet::Solved => {
+                let s = 0.5 * (self.t_max - self.t_min);
+                for (o, x) in out.iter_mut().zip(&self.x) {
+                    *o = (tm + s * x).clamp(self.t_min, self.t_max);
+                }
+                true
+            }
+            ActiveSet::Infeasible => false,
+            ActiveSet::Failed => {
+                self.side.iter_mut().for_each(|v| *v = 0);
+                if self.qp(w, u, out, false) == Some(true) {
+                    for t in out.iter_mut() {
+                        *t = if t.is_finite() {
+                            t.clamp(self.t_min, self.t_max)
+                        } else {
+                            tm
+                        };
+                    }
+                    true
+                } else {
+                    false
+                }
+            }
+        };
+        solved.then(|| TensionOutcome {
+            status: TensionStatus::Qp,
+            wrench_error: residual(w, out, u),
+        })
+    }
+
     fn solve_with(
         &mut self,
         w: &Matrix6xX<f64>,

@@ -59,6 +59,41 @@ pub enum AlphaBound {
     None,
 }
 
+/// The initial value of the integral term v.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum VInit {
+    /// v(0) = 0 (the paper).
+    Zero,
+    /// Bumpless start of the law without feedforward (ASTC): v(0) = the nominal static
+    /// wrench −g_n at the first measured pose, the wrench that holds the platform there, so
+    /// u(0) is what the cables already carry instead of 0 (which a suspended robot cannot
+    /// give with tensions >= t_min). ASTC+FF starts at v(0) = 0 either way: its u_FF
+    /// already carries the static wrench.
+    Static,
+    /// [`VInit::Static`] when the robot cannot hold the zero wrench with every cable taut
+    /// (the tensions for u = 0 at the first measured pose are infeasible or touch t_min: a
+    /// suspended robot), else [`VInit::Zero`] (a fully constrained robot, such as the
+    /// paper's, keeps the paper's start).
+    Auto,
+}
+
+/// What the controller does when the demanded wrench u = u_FF + u_SM is one no tensions
+/// within the limits give.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WrenchSaturation {
+    /// Nothing: the tension solver returns the tensions of the nearest feasible wrench
+    /// (status infeasible), the integral term and the adaptation carry on.
+    None,
+    /// Scale the demand back along the line from the wrench W t_{k−1} that the tensions of
+    /// the last sample give at the current pose (always feasible) to the last feasible point
+    /// towards the demand (the direction of the change is kept), and, on the axes where the
+    /// demand was cut, stop v_j integrating further into the cut and α_j rising when its
+    /// √σ term pushes into the cut (anti-windup). Counted by the guard.
+    Scale,
+}
+
 /// The discrete-time stability limit of the sampled super-twisting term on an axis of
 /// inertia `inertia` (kg or kg m²) at sample period `te`: above this α the period-2
 /// oscillation the sampled law settles into, |σ| = (Te α / 2 I)², is wider than the boundary
@@ -108,6 +143,11 @@ pub struct AstcGains {
     /// Consecutive sign changes of σ_j with |σ_j| > μ_j after which α_j falls instead of
     /// rising (0 = never).
     pub backoff_samples: u32,
+    /// v(0) of the ASTC without feedforward: [`VInit::Auto`] (bumpless on a suspended
+    /// robot), [`VInit::Static`] or [`VInit::Zero`] (the paper).
+    pub v_init: VInit,
+    /// Saturation of an infeasible commanded wrench (ASTC and ASTC+FF).
+    pub wrench_saturation: WrenchSaturation,
 }
 
 impl Default for AstcGains {
@@ -128,6 +168,8 @@ impl Default for AstcGains {
             alpha_bound: AlphaBound::Stability,
             alpha_bound_factor: 0.5,
             backoff_samples: 3,
+            v_init: VInit::Auto,
+            wrench_saturation: WrenchSaturation::Scale,
         }
     }
 }

@@ -23,7 +23,7 @@ use crate::kinematics::{check_pitch, pose_error, CableState, KinematicsError};
 use crate::reference::RefPoint;
 use crate::robot::{Problem, Robot};
 use crate::tension::{TensionOutcome, TensionSolver, TensionStatus};
-use astc::{stability_limit, AlphaBound, AstcGains, AstcState};
+use astc::{stability_limit, AlphaBound, AstcGains, AstcState, VInit, WrenchSaturation};
 use atsmc::{AtsmcGains, AtsmcState};
 
 /// The control law.
@@ -129,6 +129,10 @@ pub struct GuardFlags {
     pub oscillating: [bool; 6],
     /// Consecutive samples, this one included, whose wrench the tensions cannot give.
     pub infeasible_run: u32,
+    /// Consecutive samples, this one included, whose demanded wrench was infeasible and was
+    /// scaled back to the cables' limits ([`astc::WrenchSaturation::Scale`]).
+    #[serde(default)]
+    pub saturated_run: u32,
 }
 
 impl GuardFlags {
@@ -139,6 +143,10 @@ impl GuardFlags {
     /// Whether any axis oscillates at the sample rate.
     pub fn any_oscillating(&self) -> bool {
         self.oscillating.iter().any(|&b| b)
+    }
+    /// Whether the demanded wrench was saturated at this sample.
+    pub fn saturated(&self) -> bool {
+        self.saturated_run > 0
     }
 }
 
@@ -152,6 +160,12 @@ pub struct GuardReport {
     pub oscillation_samples: u64,
     /// Longest run of consecutive infeasible wrenches [samples].
     pub longest_infeasible_run: u32,
+    /// Samples whose demanded wrench was saturated to the cables' limits.
+    #[serde(default)]
+    pub saturated_samples: u64,
+    /// Longest run of consecutive saturated samples.
+    #[serde(default)]
+    pub longest_saturated_run: u32,
 }
 
 impl GuardReport {
@@ -160,14 +174,17 @@ impl GuardReport {
         self.alpha_at_bound_samples += u64::from(f.any_alpha_at_bound());
         self.oscillation_samples += u64::from(f.any_oscillating());
         self.longest_infeasible_run = self.longest_infeasible_run.max(f.infeasible_run);
+        self.saturated_samples += u64::from(f.saturated());
+        self.longest_saturated_run = self.longest_saturated_run.max(f.saturated_run);
     }
 
     /// Whether a limit was reached: α at its bound, a sample-rate oscillation, or at least
-    /// [`INFEASIBLE_RUN_WARNING`] consecutive infeasible wrenches.
+    /// [`INFEASIBLE_RUN_WARNING`] consecutive infeasible or saturated wrenches.
     pub fn tripped(&self) -> bool {
         self.alpha_at_bound_samples > 0
             || self.oscillation_samples > 0
             || self.longest_infeasible_run >= INFEASIBLE_RUN_WARNING
+            || self.longest_saturated_run >= INFEASIBLE_RUN_WARNING
     }
 
     /// The warning for a log, when a limit was reached.
@@ -194,6 +211,12 @@ impl GuardReport {
                 self.longest_infeasible_run
             ));
         }
+        if self.longest_saturated_run >= INFEASIBLE_RUN_WARNING {
+            parts.push(format!(
+                "{} consecutive demanded wrenches were infeasible and saturated to the cables' limits ({} samples in all)",
+                self.longest_saturated_run, self.saturated_samples
+            ));
+        }
         Some(format!(
             "controller at its limits: {}; the gains may not suit this robot (see docs/divergence.md)",
             parts.join("; ")
@@ -217,11 +240,20 @@ pub struct Command {
     pub sigma: Vector6<f64>,
     /// Adaptive gain α of the ASTC (zeros for ATSMC).
     pub alpha: Vector6<f64>,
-    /// Commanded wrench u = u_SM + u_FF [N, N m].
+    /// Commanded wrench u = u_SM + u_FF [N, N m], after the saturation (the wrench the
+    /// tensions give unless the status says infeasible).
     pub wrench: Vector6<f64>,
+    /// The wrench the law demanded before the saturation (equal to `wrench` when it was
+    /// feasible or the saturation is off).
+    #[serde(default)]
+    pub wrench_demand: Vector6<f64>,
+    /// The saturation factor λ in [0, 1]: `wrench` = anchor + λ (`wrench_demand` − anchor);
+    /// 1 when the demand was not saturated.
+    #[serde(default = "one")]
+    pub saturation: f64,
     /// Feedforward / model-based part [N, N m].
     pub wrench_ff: Vector6<f64>,
-    /// Sliding-mode part [N, N m].
+    /// Sliding-mode part [N, N m] (after the saturation: `wrench` − `wrench_ff`).
     pub wrench_sm: Vector6<f64>,
     /// Cable tensions [N].
     pub tension: Vec<f64>,
@@ -250,7 +282,21 @@ pub struct Controller {
     command: Command,
     infeasible_run: u32,
     report: GuardReport,
+    /// Whether a sample has been committed (the bumpless start applies before).
+    started: bool,
+    /// The tensions of the last committed sample (t_mid before the first).
+    applied: Vec<f64>,
+    /// Tensions of the saturation's line search.
+    scratch: Vec<f64>,
+    saturated_run: u32,
 }
+
+fn one() -> f64 {
+    1.0
+}
+
+/// Bisection steps of the saturation's line search (λ to 1e-9).
+const SATURATION_STEPS: u32 = 30;
 
 impl Controller {
     /// A controller of `law` for the nominal model `robot` (geometry, inertial parameters,
@@ -323,6 +369,8 @@ impl Controller {
                 sigma: Vector6::zeros(),
                 alpha: Vector6::from(astc.alpha),
                 wrench: Vector6::zeros(),
+                wrench_demand: Vector6::zeros(),
+                saturation: 1.0,
                 wrench_ff: Vector6::zeros(),
                 wrench_sm: Vector6::zeros(),
                 tension: vec![robot.tension_mid(); m],
@@ -332,6 +380,10 @@ impl Controller {
             },
             infeasible_run: 0,
             report: GuardReport::default(),
+            started: false,
+            applied: vec![robot.tension_mid(); m],
+            scratch: vec![robot.tension_mid(); m],
+            saturated_run: 0,
         })
     }
 
@@ -398,7 +450,28 @@ impl Controller {
             Law::AstcFf | Law::Astc => {
                 let g = &self.gains.astc;
                 let sigma: [f64; 6] = std::array::from_fn(|j| edot[j] + g.lambda[j] * e[j]);
-                let (u_sm, next) = self.astc.step(g, &sigma, self.te);
+                let mut state = self.astc;
+                let bumpless = match g.v_init {
+                    VInit::Zero => false,
+                    VInit::Static => true,
+                    VInit::Auto => {
+                        // suspended: the cables cannot give u = 0 with every cable taut
+                        self.law == Law::Astc
+                            && !self.started
+                            && self.zero_wrench_slack(&meas.pose)?
+                    }
+                };
+                if self.law == Law::Astc && !self.started && bumpless {
+                    // bumpless start: v(0) holds the platform at the measured pose
+                    let hold = feedforward::feedforward(
+                        &self.nominal,
+                        &meas.pose,
+                        &Vector6::zeros(),
+                        &Vector6::zeros(),
+                    );
+                    state.v = hold.into();
+                }
+                let (u_sm, next) = state.step(g, &sigma, self.te);
                 if let Some((i, x)) = next
                     .v
                     .iter()
@@ -428,7 +501,7 @@ impl Controller {
                     alpha,
                     ff,
                     Vector6::from(u_sm),
-                    Some(next),
+                    Some((state, next)),
                     None,
                 )
             }
@@ -461,7 +534,7 @@ impl Controller {
             });
         }
         self.cables.update(&self.robot, &meas.pose)?;
-        if let Some(n) = astc_next {
+        if let Some((_, n)) = astc_next {
             self.astc_next = n;
         }
         if let Some(n) = atsmc_next {
@@ -475,24 +548,106 @@ impl Controller {
         c.wrench_ff = wrench_ff;
         c.wrench_sm = wrench_sm;
         c.wrench = wrench;
+        c.wrench_demand = wrench;
+        c.saturation = 1.0;
+        let w = &self.cables.structure;
+        let saturate =
+            astc_next.is_some() && self.gains.astc.wrench_saturation == WrenchSaturation::Scale;
+        let outcome = if saturate {
+            self.solver.solve_feasible(w, &c.wrench, &mut c.tension)
+        } else {
+            None
+        };
+        let mut saturated = false;
         let TensionOutcome {
             status,
             wrench_error,
-        } = self
-            .solver
-            .solve(&self.cables.structure, &c.wrench, &mut c.tension);
+        } = match outcome {
+            Some(o) => o,
+            None if saturate => {
+                // The demand is infeasible: scale it back along the line from the wrench
+                // W t_{k−1} (feasible: t_{k−1} is within the limits) to the last feasible
+                // point, by bisection (the feasible wrenches form a convex set).
+                let mut anchor = Vector6::zeros();
+                for (i, t) in self.applied.iter().enumerate() {
+                    anchor += w.fixed_view::<6, 1>(0, i) * *t;
+                }
+                let d = c.wrench_demand - anchor;
+                let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
+                for _ in 0..SATURATION_STEPS {
+                    let mid = 0.5 * (lo + hi);
+                    let u = anchor + d * mid;
+                    if self
+                        .solver
+                        .solve_feasible(w, &u, &mut self.scratch)
+                        .is_some()
+                    {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                saturated = true;
+                let mut u = anchor + d * lo;
+                let o = match self.solver.solve_feasible(w, &u, &mut c.tension) {
+                    Some(o) => o,
+                    None => {
+                        // λ = 0: the anchor itself
+                        lo = 0.0;
+                        u = anchor;
+                        match self.solver.solve_feasible(w, &u, &mut c.tension) {
+                            Some(o) => o,
+                            None => {
+                                c.tension.copy_from_slice(&self.applied);
+                                TensionOutcome {
+                                    status: TensionStatus::Qp,
+                                    wrench_error: crate::tension::residual(w, &c.tension, &u),
+                                }
+                            }
+                        }
+                    }
+                };
+                c.wrench = u;
+                c.wrench_sm = u - c.wrench_ff;
+                c.saturation = lo;
+                o
+            }
+            None => self.solver.solve(w, &c.wrench, &mut c.tension),
+        };
+        if saturated {
+            // anti-windup: no integration further into the part of the demand that was cut,
+            // no rise of α while the cables, not the gain, limit the correction
+            if let Some((state, _)) = astc_next {
+                let cut = c.wrench_demand - c.wrench;
+                let n = &mut self.astc_next;
+                for j in 0..6 {
+                    if cut[j] * (n.v[j] - state.v[j]) > 0.0 {
+                        n.v[j] = state.v[j];
+                    }
+                    // the √σ term −α √|σ| sign σ pushes into the cut: a larger α asks more
+                    if -astc::sign(c.sigma[j]) * cut[j] > 0.0 {
+                        n.alpha[j] = n.alpha[j].min(state.alpha[j]);
+                    }
+                }
+            }
+        }
         c.tension_status = status;
         c.wrench_error = wrench_error;
         let infeasible = matches!(
             status,
             TensionStatus::Infeasible | TensionStatus::SolverFailed
         );
+        let saturated_run = if saturated { self.saturated_run + 1 } else { 0 };
         c.guard = match astc_next {
-            Some(n) => GuardFlags {
-                alpha_at_bound: n.at_bound(),
-                oscillating: n.oscillating(&self.gains.astc),
-                infeasible_run: 0,
-            },
+            Some(_) => {
+                let n = &self.astc_next;
+                GuardFlags {
+                    alpha_at_bound: n.at_bound(),
+                    oscillating: n.oscillating(&self.gains.astc),
+                    infeasible_run: 0,
+                    saturated_run,
+                }
+            }
             None => GuardFlags::default(),
         };
         c.guard.infeasible_run = if infeasible {
@@ -503,10 +658,29 @@ impl Controller {
         Ok(&self.command)
     }
 
+    /// Whether the cables cannot give the zero wrench at `pose` with every tension above
+    /// t_min (infeasible, or a cable at t_min: a suspended robot).
+    fn zero_wrench_slack(&self, pose: &Vector6<f64>) -> Result<bool, ControlError> {
+        let mut cables = CableState::new(&self.robot);
+        cables.update(&self.robot, pose)?;
+        let mut solver = self.solver.clone();
+        let mut t = vec![0.0; self.robot.cables()];
+        let margin = 1e-6 * (self.robot.tension_max - self.robot.tension_min);
+        Ok(
+            match solver.solve_feasible(&cables.structure, &Vector6::zeros(), &mut t) {
+                None => true,
+                Some(_) => t.iter().any(|&x| x <= self.robot.tension_min + margin),
+            },
+        )
+    }
+
     /// Advance the internal states by one sample period with the inputs of the last
     /// [`Controller::command`].
     pub fn advance(&mut self) {
         self.infeasible_run = self.command.guard.infeasible_run;
+        self.saturated_run = self.command.guard.saturated_run;
+        self.started = true;
+        self.applied.copy_from_slice(&self.command.tension);
         self.report.add(&self.command.guard);
         match self.law {
             Law::AstcFf | Law::Astc => self.astc = self.astc_next,
