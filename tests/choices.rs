@@ -59,12 +59,18 @@ fn constant_mu_beats_proportional_mu_at_1ms() {
 }
 
 /// Why α has a floor: the literal lower branch lets α go below zero at Te = 1 ms and the
-/// loop is lost within the first seconds (measured: the run stops with an error at
-/// t = 1.65 s), while the floor law tracks the whole run.
+/// loop is lost within the first seconds (measured without the saturation of an infeasible
+/// demand: the run stops with an error at t = 1.65 s; with it the commands stay feasible,
+/// the run goes through, and the platform is lost: RMS |e_pos| 10.8 m), while the floor law
+/// tracks the whole run.
 #[test]
 fn literal_alpha_law_fails_at_1ms() {
     let mut s = Scenario::paper();
     s.gains.astc.alpha_law = AlphaLaw::Literal;
+    let r = simulate(&s, Law::AstcFf, RunOptions::default(), &mut |_, _| {});
+    let rms = Metrics::of(&r.expect("runs through with the saturation")).rms_e_pos;
+    assert!(rms > 1.0, "literal law: RMS {rms} m");
+    s.gains.astc.wrench_saturation = cdpr::control::astc::WrenchSaturation::None;
     let r = simulate(&s, Law::AstcFf, RunOptions::default(), &mut |_, _| {});
     match r {
         Ok(t) => panic!("literal law ran through: RMS {}", Metrics::of(&t).rms_e_pos),

@@ -36,9 +36,12 @@ fn seed_1_on_the_mpi_robot_tracks_with_the_bounded_law_and_diverges_with_the_pap
     assert!(m.chattering < 2e4, "chattering {} N/s", m.chattering);
     // the bound was reached and the guard counted it
     assert!(m.alpha_at_bound_steps > 0, "{m:?}");
-    // The paper's law, same seed: α runs away, the wrench becomes infeasible.
+    // The paper's law, same seed: α runs away, the wrench becomes infeasible (as the
+    // divergence study's "paper law" group: no bound, no back-off, v(0) = 0, no saturation).
     s.gains.astc.alpha_bound = AlphaBound::None;
     s.gains.astc.backoff_samples = 0;
+    s.gains.astc.v_init = cdpr::control::astc::VInit::Zero;
+    s.gains.astc.wrench_saturation = cdpr::control::astc::WrenchSaturation::None;
     let p = run(&s, Law::AstcFf);
     assert!(p.infeasible_steps > 1000, "{p:?}");
     assert!(p.rms_e_pos > 0.1, "RMS |e_pos| = {} m", p.rms_e_pos);
