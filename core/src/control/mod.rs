@@ -615,8 +615,9 @@ impl Controller {
             None => self.solver.solve(w, &c.wrench, &mut c.tension),
         };
         if saturated {
-            // anti-windup: no integration further into the part of the demand that was cut,
-            // no rise of α while the cables, not the gain, limit the correction
+            // anti-windup on the axes where the demand was cut: v does not integrate further
+            // into the cut, α does not rise where its √σ term pushes into the cut (there the
+            // cables, not the gain, limit the correction)
             if let Some((state, _)) = astc_next {
                 let cut = c.wrench_demand - c.wrench;
                 let n = &mut self.astc_next;
@@ -732,16 +733,18 @@ impl Controller {
                 });
             }
         }
-        if c.tension.len() != robot.cables()
-            || c.tension
-                .iter()
-                .any(|t| *t < robot.tension_min || *t > robot.tension_max)
-        {
+        let within = |t: &[f64]| {
+            t.len() == robot.cables()
+                && t.iter()
+                    .all(|t| *t >= robot.tension_min && *t <= robot.tension_max)
+        };
+        if !within(&c.tension) || !within(&self.applied) || self.scratch.len() != robot.cables() {
             return Err(bad(
                 "tension",
                 format!(
-                    "the last command's {} tensions are not {} values within [{}, {}] N",
+                    "the last command's {} tensions (or the {} applied before) are not {} values within [{}, {}] N",
                     c.tension.len(),
+                    self.applied.len(),
                     robot.cables(),
                     robot.tension_min,
                     robot.tension_max
