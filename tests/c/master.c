@@ -22,8 +22,14 @@
  * dlclose valgrind reports them as "definitely lost"; kept loaded they are "still
  * reachable", and what remains "definitely lost" is lost by the instances themselves.
  *
+ * --timing: instead of the loop above, the step sequences of tests/fmpy/test_timing.py (0.5 ms,
+ * 2.5 ms, irregular 0.3/0.7/1.0/1.5 ms, a stop time off the grid, an event-split step) for the
+ * loop and for the plant and the reference alone, over --duration (default 2 s), and the
+ * invalid-parameter cases; see "--timing" below.
+ *
  * Usage: master [--duration T] [--step H] [--law N] [--out FILE] [--compare FILE]
- *               [--tol TOL] [--log] [--keep-loaded] PLANT_DIR CONTROLLER_DIR REFERENCE_DIR
+ *               [--tol TOL] [--log] [--keep-loaded] [--timing]
+ *               PLANT_DIR CONTROLLER_DIR REFERENCE_DIR
  */
 #include <math.h>
 #include <stdarg.h>
@@ -97,6 +103,8 @@ typedef fmi2Status (*fmi2SetRealTYPE)(fmi2Component, const fmi2ValueReference *,
                                       const fmi2Real *);
 typedef fmi2Status (*fmi2SetIntegerTYPE)(fmi2Component, const fmi2ValueReference *, size_t,
                                          const fmi2Integer *);
+typedef fmi2Status (*fmi2GetIntegerTYPE)(fmi2Component, const fmi2ValueReference *, size_t,
+                                         fmi2Integer *);
 typedef fmi2Status (*fmi2DoStepTYPE)(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
 
 /* ---- errors ---------------------------------------------------------------------------- */
@@ -105,6 +113,7 @@ static int failures = 0;
 static void fail(const char *fmt, ...) {
     va_list ap;
     va_start(ap, fmt);
+    fflush(stdout);
     fprintf(stderr, "master: ");
     vfprintf(stderr, fmt, ap);
     fprintf(stderr, "\n");
@@ -114,18 +123,36 @@ static void fail(const char *fmt, ...) {
 
 static int log_all = 0, keep_loaded = 0;
 
+/* The messages logged since clear_log() (the invalid-parameter cases look for theirs); while
+ * `expecting` they are not printed (the cases print what they checked). */
+static char logged[16384];
+static size_t logged_len = 0;
+static int expecting = 0;
+
+static void clear_log(void) {
+    logged_len = 0;
+    logged[0] = '\0';
+}
+
 /* The logger callback: warnings and errors always, everything with --log. */
 static void logger(fmi2ComponentEnvironment env, fmi2String instance, fmi2Status status,
                    fmi2String category, fmi2String message, ...) {
     (void)env;
-    if (status == fmi2OK && !log_all) return;
+    char text[4096];
     va_list ap;
     va_start(ap, message);
-    fprintf(stderr, "[%s] %s (status %d): ", instance ? instance : "?",
-            category ? category : "", (int)status);
-    vfprintf(stderr, message ? message : "", ap);
-    fprintf(stderr, "\n");
+    vsnprintf(text, sizeof text, message ? message : "", ap);
     va_end(ap);
+    size_t len = strlen(text);
+    if (logged_len + len + 2 < sizeof logged) {
+        memcpy(logged + logged_len, text, len);
+        logged_len += len;
+        logged[logged_len++] = '\n';
+        logged[logged_len] = '\0';
+    }
+    if ((status == fmi2OK && !log_all) || (expecting && !log_all)) return;
+    fprintf(stderr, "[%s] %s (status %d): %s\n", instance ? instance : "?",
+            category ? category : "", (int)status, text);
 }
 
 /* ---- one FMU --------------------------------------------------------------------------- */
@@ -137,11 +164,13 @@ typedef struct {
     fmi2InstantiateTYPE instantiate;
     fmi2FreeInstanceTYPE freeInstance;
     fmi2SetupExperimentTYPE setupExperiment;
-    fmi2ComponentTYPE enterInitializationMode, exitInitializationMode, terminate;
+    fmi2ComponentTYPE enterInitializationMode, exitInitializationMode, terminate, reset;
     fmi2GetRealTYPE getReal;
     fmi2SetRealTYPE setReal;
     fmi2SetIntegerTYPE setInteger;
+    fmi2GetIntegerTYPE getInteger;
     fmi2DoStepTYPE doStep;
+    char guid[256], uri[4200]; /* for further instances (--timing) */
 } Fmu;
 
 static char *read_file(const char *path) {
@@ -213,7 +242,8 @@ static const fmi2CallbackFunctions callbacks = {logger, calloc, free, NULL, NULL
 
 /* Load DIR/binaries/<platform>/<modelIdentifier><suffix> and instantiate it (Co-Simulation). */
 static int load(Fmu *f, const char *name, const char *dir) {
-    char path[4096], id[256], guid[256], uri[4200], abs[4096];
+    char path[4096], id[256], abs[4096];
+    char *guid = f->guid, *uri = f->uri;
     memset(f, 0, sizeof *f);
     f->name = name;
     snprintf(path, sizeof path, "%s/modelDescription.xml", dir);
@@ -224,7 +254,7 @@ static int load(Fmu *f, const char *name, const char *dir) {
     const char *cs = strstr(f->xml, "<CoSimulation ");
     const char *root = strstr(f->xml, "<fmiModelDescription ");
     if (!cs || !root || !attribute(cs, "modelIdentifier", id, sizeof id) ||
-        !attribute(root, "guid", guid, sizeof guid)) {
+        !attribute(root, "guid", guid, sizeof f->guid)) {
         fail("%s: no CoSimulation modelIdentifier or guid", path);
         return 0;
     }
@@ -242,12 +272,14 @@ static int load(Fmu *f, const char *name, const char *dir) {
     f->getReal = (fmi2GetRealTYPE)symbol(f, "fmi2GetReal");
     f->setReal = (fmi2SetRealTYPE)symbol(f, "fmi2SetReal");
     f->setInteger = (fmi2SetIntegerTYPE)symbol(f, "fmi2SetInteger");
+    f->getInteger = (fmi2GetIntegerTYPE)symbol(f, "fmi2GetInteger");
+    f->reset = (fmi2ComponentTYPE)symbol(f, "fmi2Reset");
     f->doStep = (fmi2DoStepTYPE)symbol(f, "fmi2DoStep");
     if (failures) return 0;
     /* fmuResourceLocation: file URI of DIR/resources (file:///C:/... on Windows) */
     snprintf(path, sizeof path, "%s/resources", dir);
     if (!absolute_path(dir, abs, sizeof abs)) strcpy(abs, dir);
-    snprintf(uri, sizeof uri, "file://%s%s/resources", abs[0] == '/' ? "" : "/", abs);
+    snprintf(uri, sizeof f->uri, "file://%s%s/resources", abs[0] == '/' ? "" : "/", abs);
     for (char *p = uri; *p; p++)
         if (*p == '\\') *p = '/';
     f->c = f->instantiate(name, fmi2CoSimulation, guid, uri, &callbacks, 0, log_all);
@@ -392,16 +424,479 @@ static void compare(const double *rows, int nrows, const Table *native, double t
     }
 }
 
+/* ---- --timing: any step sequence (docs/fmu.md, "Off-grid communication points") --------
+ * The step sequences of tests/fmpy/test_timing.py, here with no Python in the process:
+ * every FMU stepped by 1 ms, 0.5 ms, 2.5 ms, irregular steps 0.3/0.7/1.0/1.5 ms repeating, a
+ * stop time off the grid (the last step 0.5 ms) and an input event split at 10.5 ms,
+ * 100.5 ms, ...; at every communication point the controller's sample_time must be exactly
+ * k * 1e-3 and sample_count k + 1 (k = the last grid point at or before t), and the loop must
+ * track. Then: the controller stepped at 0.5 ms with the plant and the reference at 1 ms equals
+ * the 1 ms loop bit for bit at every grid point; all three at 0.5 ms equal the 1 ms loop to
+ * 1e-9 before the first disturbance pulse (noise off); the plant (constant tensions, noise
+ * off) with every sequence equals a plant stepped at 0.1 ms, the reference its closed form;
+ * and the invalid-parameter cases (statuses and what the instance does afterwards). */
+enum { NSCHED = 6 };
+static const char *schedules[NSCHED] = {"1ms", "0.5ms", "2.5ms", "irregular", "stop-off-grid",
+                                        "event-split"};
+static const double TE = 1e-3;
+static const double IRREGULAR[4] = {0.3e-3, 0.7e-3, 1.0e-3, 1.5e-3};
+
+/* The communication steps covering `duration` with the named pattern (malloc'ed, *n of them). */
+static double *schedule(const char *name, double duration, long *n) {
+    long m = lround(duration / TE), k = 0;
+    double *h = malloc(sizeof(double) * (size_t)(4 * m + 8));
+    if (strcmp(name, "1ms") == 0)
+        for (long i = 0; i < m; i++) h[k++] = TE;
+    else if (strcmp(name, "0.5ms") == 0)
+        for (long i = 0; i < lround(duration / (0.5 * TE)); i++) h[k++] = 0.5 * TE;
+    else if (strcmp(name, "2.5ms") == 0)
+        for (long i = 0; i < lround(duration / (2.5 * TE)); i++) h[k++] = 2.5 * TE;
+    else if (strcmp(name, "irregular") == 0)
+        for (long i = 0; i < lround(duration / 3.5e-3); i++)
+            for (int j = 0; j < 4; j++) h[k++] = IRREGULAR[j];
+    else if (strcmp(name, "stop-off-grid") == 0) {
+        for (long i = 0; i < m; i++) h[k++] = TE;
+        h[k++] = 0.5 * TE;
+    } else if (strcmp(name, "event-split") == 0)
+        for (long i = 0; i < m; i++) {
+            if (i % 90 == 10) {
+                h[k++] = 0.5 * TE;
+                h[k++] = 0.5 * TE;
+            } else
+                h[k++] = TE;
+        }
+    *n = k;
+    return h;
+}
+
+/* A fresh instance of f (the previous one, if any, freed). */
+static int fresh(Fmu *f) {
+    if (f->c) f->freeInstance(f->c);
+    f->c = f->instantiate(f->name, fmi2CoSimulation, f->guid, f->uri, &callbacks, 0, log_all);
+    if (!f->c) fail("%s: fmi2Instantiate failed", f->name);
+    return f->c != NULL;
+}
+
+static void set1(Fmu *f, const char *name, double v) {
+    fmi2ValueReference vr = vr_of(f, name);
+    check(f->setReal(f->c, &vr, 1, &v), f, name);
+}
+
+static double get1(Fmu *f, const char *name) {
+    fmi2ValueReference vr = vr_of(f, name);
+    double v = NAN;
+    check(f->getReal(f->c, &vr, 1, &v), f, name);
+    return v;
+}
+
+static void get_group(Fmu *f, const char *group, int n, double *out) {
+    fmi2ValueReference vr[CABLES];
+    vrs_of(f, group, n, vr);
+    check(f->getReal(f->c, vr, (size_t)n, out), f, group);
+}
+
+static void set_group(Fmu *f, const char *group, int n, const double *v) {
+    fmi2ValueReference vr[CABLES];
+    vrs_of(f, group, n, vr);
+    check(f->setReal(f->c, vr, (size_t)n, v), f, group);
+}
+
+static void noise_off(Fmu *plant) {
+    char name[64];
+    for (int j = 1; j <= AXES; j++) {
+        snprintf(name, sizeof name, "noise_std_pose[%d]", j);
+        set1(plant, name, 0.0);
+        snprintf(name, sizeof name, "noise_std_pose_dot[%d]", j);
+        set1(plant, name, 0.0);
+    }
+}
+
+/* fmi2SetupExperiment, fmi2EnterInitializationMode, fmi2ExitInitializationMode. */
+static void initialize(Fmu *f) {
+    check(f->setupExperiment(f->c, 0, 0.0, 0.0, 0, 0.0), f, "fmi2SetupExperiment");
+    check(f->enterInitializationMode(f->c), f, "fmi2EnterInitializationMode");
+    check(f->exitInitializationMode(f->c), f, "fmi2ExitInitializationMode");
+}
+
+/* One closed-loop run: per communication point the time, pose, reference pose, tension. */
+typedef struct {
+    long n;
+    double *time, *pose, *ref, *tension;
+} Run;
+
+static void free_run(Run *r) {
+    free(r->time);
+    free(r->pose);
+    free(r->ref);
+    free(r->tension);
+}
+
+/* The loop of docs/fmu.md with fresh instances. `steps` (n of them) are the plant's and the
+ * reference's communication steps; the controller is stepped by the same steps, or, with
+ * `ctrl_halves`, by two steps of h/2 each (its inputs set again at the midpoint, from the
+ * outputs held there). sample_time / sample_count are checked at every point the controller
+ * is at; returns the number of mismatches. */
+static long run_loop(Fmu *plant, Fmu *ctrl, Fmu *ref, const double *steps, long n, int quiet,
+                     int ctrl_halves, Run *out) {
+    static const char *rgroups[3] = {"pose_ref", "pose_dot_ref", "pose_ddot_ref"};
+    long mismatches = 0;
+    memset(out, 0, sizeof *out);
+    if (!fresh(plant) || !fresh(ctrl) || !fresh(ref)) return 1;
+    if (quiet) noise_off(plant);
+    initialize(plant);
+    initialize(ctrl);
+    initialize(ref);
+    fmi2ValueReference vr_time = vr_of(ctrl, "sample_time"), vr_count = vr_of(ctrl, "sample_count");
+    out->time = malloc(sizeof(double) * (size_t)(n + 1));
+    out->pose = malloc(sizeof(double) * AXES * (size_t)(n + 1));
+    out->ref = malloc(sizeof(double) * AXES * (size_t)(n + 1));
+    out->tension = malloc(sizeof(double) * CABLES * (size_t)(n + 1));
+    double t = 0.0;
+    for (long i = 0; i <= n && !failures; i++) {
+        double r[4][AXES], meas[AXES], dmeas[AXES], tension[CABLES];
+        for (int g = 0; g < 3; g++) get_group(ref, rgroups[g], AXES, r[g]);
+        get_group(ref, "wrench_ext", AXES, r[3]);
+        get_group(plant, "pose_meas", AXES, meas);
+        get_group(plant, "pose_dot_meas", AXES, dmeas);
+        int halves = ctrl_halves && i < n ? 2 : 1;
+        for (int half = 0; half < halves; half++) {
+            double tc = half ? t + 0.5 * steps[i] : t;
+            set_group(ctrl, "pose_meas", AXES, meas);
+            set_group(ctrl, "pose_dot_meas", AXES, dmeas);
+            for (int g = 0; g < 3; g++) set_group(ctrl, rgroups[g], AXES, r[g]);
+            double tc_tension[CABLES];
+            get_group(ctrl, "tension", CABLES, half ? tc_tension : tension);
+            /* the sample the outputs come from: the last grid point at or before tc */
+            long k = (long)floor(tc / TE + 1e-6);
+            double st = NAN;
+            fmi2Integer sc = -1;
+            check(ctrl->getReal(ctrl->c, &vr_time, 1, &st), ctrl, "fmi2GetReal(sample_time)");
+            check(ctrl->getInteger(ctrl->c, &vr_count, 1, &sc), ctrl, "fmi2GetInteger(sample_count)");
+            if (st != (double)k * TE || sc != k + 1) {
+                if (mismatches++ < 5)
+                    fail("at t = %.17g: sample_time %.17g, sample_count %d; want %.17g, %ld", tc,
+                         st, (int)sc, (double)k * TE, k + 1);
+            }
+            if (half && memcmp(tc_tension, tension, sizeof tension) != 0 && mismatches++ < 5)
+                fail("at t = %.17g (between grid points) the tension changed", tc);
+            if (i == n) break;
+            if (halves == 2) check(ctrl->doStep(ctrl->c, tc, 0.5 * steps[i], 1), ctrl, "fmi2DoStep");
+        }
+        out->time[i] = t;
+        get_group(plant, "pose", AXES, out->pose + AXES * i);
+        memcpy(out->ref + AXES * i, r[0], sizeof r[0]);
+        memcpy(out->tension + CABLES * i, tension, sizeof tension);
+        out->n = i + 1;
+        if (i == n) break;
+        set_group(plant, "tension", CABLES, tension);
+        set_group(plant, "wrench_ext", AXES, r[3]);
+        check(ref->doStep(ref->c, t, steps[i], 1), ref, "fmi2DoStep");
+        if (halves == 1) check(ctrl->doStep(ctrl->c, t, steps[i], 1), ctrl, "fmi2DoStep");
+        check(plant->doStep(plant->c, t, steps[i], 1), plant, "fmi2DoStep");
+        t += steps[i];
+    }
+    return mismatches;
+}
+
+typedef struct {
+    double rms_pos, max_pos, max_rot;
+} Tracking;
+
+/* RMS and largest |e_pos| (m), largest |e_rot| component (rad) after the first 0.2 s. */
+static Tracking tracking(const Run *r) {
+    Tracking tr = {0, 0, 0};
+    long m = 0;
+    double sum = 0.0;
+    for (long i = 0; i < r->n; i++) {
+        if (r->time[i] < 0.2) continue;
+        double e2 = 0.0;
+        for (int j = 0; j < AXES; j++) {
+            double e = fabs(r->pose[AXES * i + j] - r->ref[AXES * i + j]);
+            if (j < 3) {
+                e2 += e * e;
+                if (e > tr.max_pos || e != e) tr.max_pos = e;
+            } else if (e > tr.max_rot || e != e)
+                tr.max_rot = e;
+        }
+        sum += e2;
+        m++;
+    }
+    tr.rms_pos = m ? sqrt(sum / (double)m) : NAN;
+    return tr;
+}
+
+static int all_finite(const double *v, long n) {
+    for (long i = 0; i < n; i++)
+        if (!isfinite(v[i])) return 0;
+    return 1;
+}
+
+/* The plant (noise off, constant tensions) and the reference alone with `steps`: the plant
+ * against a plant stepped at 0.1 ms at the common instants, the reference's x against its
+ * closed form 1.5 sin(2 pi t / 10). */
+static void plant_and_reference(Fmu *plant, Fmu *ref, const char *name, const double *steps,
+                                long n) {
+    static const double tensions[CABLES] = {5100, 4900, 5050, 4950, 5000, 5000, 5020, 4980};
+    Fmu fine = *plant;
+    fine.c = NULL;
+    fine.name = "plant-fine";
+    if (!fresh(plant) || !fresh(&fine) || !fresh(ref)) return;
+    noise_off(plant);
+    noise_off(&fine);
+    initialize(plant);
+    initialize(&fine);
+    initialize(ref);
+    set_group(plant, "tension", CABLES, tensions);
+    set_group(&fine, "tension", CABLES, tensions);
+    double t = 0.0, tf = 0.0, worst_plant = 0.0, worst_ref = 0.0;
+    long nfine = 0;
+    for (long i = 0; i < n && !failures; i++) {
+        double x = get1(ref, "pose_ref[1]");
+        double e = fabs(x - 1.5 * sin(2.0 * 3.14159265358979323846 * t / 10.0));
+        if (e > worst_ref || e != e) worst_ref = e;
+        check(plant->doStep(plant->c, t, steps[i], 1), plant, "fmi2DoStep");
+        check(ref->doStep(ref->c, t, steps[i], 1), ref, "fmi2DoStep");
+        t += steps[i];
+        for (; nfine < lround(t / 1e-4); nfine++, tf += 1e-4)
+            check(fine.doStep(fine.c, tf, 1e-4, 1), &fine, "fmi2DoStep");
+        double a[AXES], b[AXES];
+        get_group(plant, "pose", AXES, a);
+        get_group(&fine, "pose", AXES, b);
+        for (int j = 0; j < AXES; j++) {
+            double d = fabs(a[j] - b[j]);
+            if (d > worst_plant || d != d) worst_plant = d;
+        }
+    }
+    fine.freeInstance(fine.c);
+    int ok = worst_plant < 1e-9 && worst_ref < 1e-12;
+    printf("  %-14s plant vs 0.1 ms plant %.3e m, reference vs closed form %.3e m, %ld steps  %s\n",
+           name, worst_plant, worst_ref, n, ok ? "ok" : "TOO LARGE");
+    if (!ok) fail("%s: plant %.3e (limit 1e-9), reference %.3e (limit 1e-12)", name, worst_plant,
+                  worst_ref);
+}
+
+/* ---- invalid parameters and refused calls (docs/fmu.md, "Errors") ------------------------ */
+static int cases_failed = 0;
+
+/* A call's status is `want` and, when `needle`, the log since the call names it. */
+static void expect(const char *what, fmi2Status got, fmi2Status want, const char *needle) {
+    int ok = got == want && (!needle || strstr(logged, needle));
+    printf("  %-62s status %d (want %d)%s%s%s  %s\n", what, (int)got, (int)want,
+           needle ? ", log \"" : "", needle ? needle : "", needle ? "\"" : "", ok ? "ok" : "WRONG");
+    if (!ok) {
+        cases_failed++;
+        fflush(stdout);
+        fprintf(stderr, "master: %s: status %d, want %d; log:\n%s", what, (int)got, (int)want, logged);
+    }
+    clear_log();
+}
+
+static void expect_true(const char *what, int cond) {
+    printf("  %-62s %s\n", what, cond ? "ok" : "WRONG");
+    if (!cond) cases_failed++;
+}
+
+static void invalid_cases(Fmu *plant, Fmu *ctrl) {
+    fmi2ValueReference te = vr_of(ctrl, "sample_period"), tmax = vr_of(ctrl, "tension_max"),
+                       tension1 = vr_of(ctrl, "tension[1]"), law = vr_of(ctrl, "law"),
+                       meas1 = vr_of(ctrl, "pose_meas[1]"), count = vr_of(ctrl, "sample_count"),
+                       alpha1 = vr_of(ctrl, "alpha[1]"), mass = vr_of(plant, "mass");
+    fmi2ValueReference ptension[CABLES];
+    vrs_of(plant, "tension", CABLES, ptension);
+    double v, before, after;
+    fmi2Integer iv;
+    expecting = 1;
+    clear_log();
+
+    /* 1. sample_period < 0: set accepted (finite), refused at fmi2ExitInitializationMode; the
+     * instance is in the error state (no step) until fmi2Reset, then works */
+    if (!fresh(ctrl)) return;
+    v = -1e-3;
+    expect("controller sample_period = -1e-3: fmi2SetReal", ctrl->setReal(ctrl->c, &te, 1, &v),
+           fmi2OK, NULL);
+    check(ctrl->setupExperiment(ctrl->c, 0, 0.0, 0.0, 0, 0.0), ctrl, "fmi2SetupExperiment");
+    expect("  fmi2EnterInitializationMode", ctrl->enterInitializationMode(ctrl->c), fmi2OK, NULL);
+    expect("  fmi2ExitInitializationMode", ctrl->exitInitializationMode(ctrl->c), fmi2Error,
+           "sample_period: must be finite and >= ");
+    expect("  fmi2DoStep in the error state", ctrl->doStep(ctrl->c, 0.0, 1e-3, 1), fmi2Error,
+           "not allowed in state Error");
+    expect("  fmi2Reset", ctrl->reset(ctrl->c), fmi2OK, NULL);
+    v = 1e-3;
+    check(ctrl->setReal(ctrl->c, &te, 1, &v), ctrl, "fmi2SetReal");
+    initialize(ctrl);
+    expect("  after fmi2Reset, sample_period = 1e-3: fmi2DoStep",
+           ctrl->doStep(ctrl->c, 0.0, 1e-3, 1), fmi2OK, NULL);
+
+    /* 2. tension_max < tension_min: refused at the first read of a computed value */
+    if (!fresh(ctrl)) return;
+    v = 5.0;
+    expect("controller tension_max = 5 < tension_min = 10: fmi2SetReal",
+           ctrl->setReal(ctrl->c, &tmax, 1, &v), fmi2OK, NULL);
+    check(ctrl->setupExperiment(ctrl->c, 0, 0.0, 0.0, 0, 0.0), ctrl, "fmi2SetupExperiment");
+    check(ctrl->enterInitializationMode(ctrl->c), ctrl, "fmi2EnterInitializationMode");
+    expect("  fmi2GetReal(tension[1]) in initialization mode",
+           ctrl->getReal(ctrl->c, &tension1, 1, &v), fmi2Error, "tension_max: must be > tension_min");
+    expect("  fmi2ExitInitializationMode in the error state", ctrl->exitInitializationMode(ctrl->c),
+           fmi2Error, NULL);
+
+    /* 3. refused values change nothing and leave the instance usable: parameters before
+     * initialization (fixed parameters cannot be set afterwards), then an input and steps */
+    if (!fresh(ctrl)) return;
+    v = NAN;
+    expect("controller sample_period = NaN: fmi2SetReal", ctrl->setReal(ctrl->c, &te, 1, &v),
+           fmi2Error, "is not finite; nothing was set");
+    iv = 7;
+    expect("controller law = 7: fmi2SetInteger", ctrl->setInteger(ctrl->c, &law, 1, &iv), fmi2Error,
+           "law = 7 is not a valid code");
+    initialize(ctrl);
+    check(ctrl->getInteger(ctrl->c, &law, 1, &iv), ctrl, "fmi2GetInteger");
+    check(ctrl->getReal(ctrl->c, &te, 1, &v), ctrl, "fmi2GetReal");
+    expect_true("  initialized: law still 1, sample_period still 1e-3", iv == 1 && v == 1e-3);
+    check(ctrl->getReal(ctrl->c, &tension1, 1, &before), ctrl, "fmi2GetReal");
+    v = NAN;
+    expect("controller pose_meas[1] = NaN: fmi2SetReal", ctrl->setReal(ctrl->c, &meas1, 1, &v),
+           fmi2Error, "is not finite; nothing was set");
+    check(ctrl->getReal(ctrl->c, &tension1, 1, &after), ctrl, "fmi2GetReal");
+    expect_true("  tension[1] unchanged", after == before);
+    v = NAN;
+    expect("controller fmi2DoStep(0, NaN)", ctrl->doStep(ctrl->c, 0.0, v, 1), fmi2Error,
+           "communicationStepSize must be finite and > 0");
+    expect("controller fmi2DoStep(0, -1e-3)", ctrl->doStep(ctrl->c, 0.0, -1e-3, 1), fmi2Error,
+           "communicationStepSize must be finite and > 0");
+    expect("  then fmi2DoStep(0, 1e-3)", ctrl->doStep(ctrl->c, 0.0, 1e-3, 1), fmi2OK, NULL);
+    check(ctrl->getInteger(ctrl->c, &count, 1, &iv), ctrl, "fmi2GetInteger");
+    expect_true("  sample_count 2", iv == 2);
+
+    /* 4. a step of more than 10^6 samples is refused and changes nothing */
+    if (!fresh(ctrl)) return;
+    v = 1e-6;
+    check(ctrl->setReal(ctrl->c, &te, 1, &v), ctrl, "fmi2SetReal");
+    initialize(ctrl);
+    check(ctrl->getReal(ctrl->c, &alpha1, 1, &before), ctrl, "fmi2GetReal");
+    expect("controller sample_period 1e-6: fmi2DoStep(0, 10) (1e7 samples)",
+           ctrl->doStep(ctrl->c, 0.0, 10.0, 1), fmi2Error, "at most 1000000");
+    check(ctrl->getReal(ctrl->c, &alpha1, 1, &after), ctrl, "fmi2GetReal");
+    expect_true("  alpha[1] unchanged", after == before);
+    expect("  then fmi2DoStep(0, 1e-3) (1000 samples)", ctrl->doStep(ctrl->c, 0.0, 1e-3, 1), fmi2OK,
+           NULL);
+    check(ctrl->getInteger(ctrl->c, &count, 1, &iv), ctrl, "fmi2GetInteger");
+    expect_true("  sample_count 1001", iv == 1001);
+
+    /* 5. the plant: mass < 0 refused at fmi2ExitInitializationMode; a negative tension refused
+     * by fmi2SetReal with nothing of the array set */
+    if (!fresh(plant)) return;
+    v = -1.0;
+    expect("plant mass = -1: fmi2SetReal", plant->setReal(plant->c, &mass, 1, &v), fmi2OK, NULL);
+    check(plant->setupExperiment(plant->c, 0, 0.0, 0.0, 0, 0.0), plant, "fmi2SetupExperiment");
+    check(plant->enterInitializationMode(plant->c), plant, "fmi2EnterInitializationMode");
+    expect("  fmi2ExitInitializationMode", plant->exitInitializationMode(plant->c), fmi2Error,
+           "mass: must be > 0 kg");
+    if (!fresh(plant)) return;
+    initialize(plant);
+    double t8[CABLES] = {5000, 5000, 5000, -1, 5000, 5000, 5000, 5000}, got[CABLES];
+    expect("plant tension[4] = -1: fmi2SetReal(tension[1..8])",
+           plant->setReal(plant->c, ptension, CABLES, t8), fmi2Error, "tension[4] = -1 N is negative");
+    check(plant->getReal(plant->c, ptension, CABLES, got), plant, "fmi2GetReal");
+    expect_true("  tension[1] not set (still 0)", got[0] == 0.0);
+    expect("  then fmi2DoStep(0, 1e-3)", plant->doStep(plant->c, 0.0, 1e-3, 1), fmi2OK, NULL);
+    expecting = 0;
+    if (cases_failed) fail("%d invalid-parameter checks failed", cases_failed);
+}
+
+static int timing(Fmu *plant, Fmu *ctrl, Fmu *ref, double duration) {
+    printf("master (" PLATFORM ") --timing: step sequences over %g s (docs/fmu.md, \"Off-grid "
+           "communication points\")\n", duration);
+    Run runs[NSCHED];
+    Tracking tr[NSCHED];
+    memset(runs, 0, sizeof runs);
+    for (int s = 0; s < NSCHED && !failures; s++) {
+        long n;
+        double *steps = schedule(schedules[s], duration, &n);
+        long bad = run_loop(plant, ctrl, ref, steps, n, 0, 0, &runs[s]);
+        tr[s] = tracking(&runs[s]);
+        int finite = all_finite(runs[s].tension, CABLES * runs[s].n);
+        int tracks = s == 2 ? tr[s].max_pos < 0.05 && tr[s].max_rot < 0.1
+                            : tr[s].max_pos < 3.0 * tr[0].max_pos + 1e-4 &&
+                                  tr[s].max_rot < 3.0 * tr[0].max_rot + 1e-4;
+        double end = runs[s].time[runs[s].n - 1];
+        int end_ok = strcmp(schedules[s], "stop-off-grid") != 0 || fabs(end - (duration + 0.5e-3)) < 1e-12;
+        printf("  %-14s %6ld points, end %.6f s: RMS |e_pos| %.3f mm, max axis |e_pos| %.3f mm, "
+               "max |e_rot| %.3f mrad; sample_time/count %s  %s\n",
+               schedules[s], runs[s].n, end, tr[s].rms_pos * 1e3, tr[s].max_pos * 1e3,
+               tr[s].max_rot * 1e3, bad ? "WRONG" : "exact at every point",
+               tracks && finite && end_ok && !bad ? "ok" : "FAILED");
+        if (!tracks || !finite || !end_ok) fail("%s: the loop does not track (or ends at %.17g)", schedules[s], end);
+        free(steps);
+    }
+
+    /* the controller at 0.5 ms, the plant and the reference at 1 ms: the 1 ms loop bit for bit */
+    if (!failures) {
+        long n;
+        double *steps = schedule("1ms", duration, &n);
+        Run half;
+        long bad = run_loop(plant, ctrl, ref, steps, n, 0, 1, &half);
+        long diff = 0;
+        for (long i = 0; i < half.n && i < runs[0].n; i++)
+            diff += memcmp(half.pose + AXES * i, runs[0].pose + AXES * i, sizeof(double) * AXES) != 0 ||
+                    memcmp(half.tension + CABLES * i, runs[0].tension + CABLES * i,
+                           sizeof(double) * CABLES) != 0;
+        printf("  controller at 0.5 ms, plant and reference at 1 ms: %ld of %ld grid points differ "
+               "from the 1 ms loop (bit for bit); sample_time/count %s  %s\n",
+               diff, half.n, bad ? "WRONG" : "exact", diff || bad || half.n != runs[0].n ? "FAILED" : "ok");
+        if (diff || half.n != runs[0].n) fail("the 0.5 ms controller differs from the 1 ms loop");
+        free_run(&half);
+        free(steps);
+    }
+
+    /* all three at 0.5 ms, noise off, before the first pulse (t < 0.3 s): equal to rounding */
+    if (!failures) {
+        double quiet = duration < 0.3 ? duration : 0.3;
+        long n1, n2;
+        double *s1 = schedule("1ms", quiet, &n1), *s2 = schedule("0.5ms", quiet, &n2);
+        Run a, b;
+        run_loop(plant, ctrl, ref, s1, n1, 1, 0, &a);
+        run_loop(plant, ctrl, ref, s2, n2, 1, 0, &b);
+        double d = 0.0;
+        for (long i = 0; i < a.n && 2 * i < b.n; i++)
+            for (int j = 0; j < AXES; j++) {
+                double e = fabs(b.pose[AXES * 2 * i + j] - a.pose[AXES * i + j]);
+                if (e > d || e != e) d = e;
+            }
+        int ok = d < 1e-9 && 2 * (a.n - 1) == b.n - 1;
+        printf("  all three at 0.5 ms vs 1 ms, noise off, t < %g s: max |pose difference| %.3e  %s\n",
+               quiet, d, ok ? "ok" : "TOO LARGE");
+        if (!ok) fail("0.5 ms vs 1 ms (no disturbance yet): %.3e", d);
+        free_run(&a);
+        free_run(&b);
+        free(s1);
+        free(s2);
+    }
+    for (int s = 0; s < NSCHED; s++) free_run(&runs[s]);
+
+    /* the plant and the reference alone, every sequence */
+    printf("plant and reference alone (noise off, constant tensions):\n");
+    for (int s = 0; s < NSCHED && !failures; s++) {
+        long n;
+        double *steps = schedule(schedules[s], duration < 0.35 ? duration : 0.35, &n);
+        plant_and_reference(plant, ref, schedules[s], steps, n);
+        free(steps);
+    }
+
+    printf("invalid parameters and refused calls (docs/fmu.md, \"Errors\"):\n");
+    if (!failures) invalid_cases(plant, ctrl);
+    return failures == 0;
+}
+
 /* ---- main ------------------------------------------------------------------------------ */
 static void usage(void) {
     fprintf(stderr, "usage: master [--duration T] [--step H] [--law N] [--out FILE] "
-                    "[--compare FILE] [--tol TOL] [--log] [--keep-loaded] PLANT_DIR CONTROLLER_DIR "
-                    "REFERENCE_DIR\n");
+                    "[--compare FILE] [--tol TOL] [--log] [--keep-loaded] [--timing] PLANT_DIR "
+                    "CONTROLLER_DIR REFERENCE_DIR\n");
 }
 
 int main(int argc, char **argv) {
-    double duration = 10.0, te = 1e-3, tol = 1e-9;
-    int law = 1;
+    double duration = -1.0, te = 1e-3, tol = 1e-9;
+    int law = 1, timing_mode = 0;
     const char *out = NULL, *native_csv = NULL, *dirs[3];
     int ndirs = 0;
     for (int i = 1; i < argc; i++) {
@@ -415,12 +910,14 @@ int main(int argc, char **argv) {
         else if (strcmp(a, "--tol") == 0 && has) tol = atof(argv[++i]);
         else if (strcmp(a, "--log") == 0) log_all = 1;
         else if (strcmp(a, "--keep-loaded") == 0) keep_loaded = 1;
+        else if (strcmp(a, "--timing") == 0) timing_mode = 1;
         else if (a[0] != '-' && ndirs < 3) dirs[ndirs++] = a;
         else {
             usage();
             return 2;
         }
     }
+    if (duration < 0) duration = timing_mode ? 2.0 : 10.0;
     if (ndirs != 3 || !(te > 0) || !(duration >= 0)) {
         usage();
         return 2;
@@ -429,6 +926,18 @@ int main(int argc, char **argv) {
     Fmu plant, ctrl, ref;
     int loaded = load(&plant, "plant", dirs[0]) & load(&ctrl, "controller", dirs[1]) &
                  load(&ref, "reference", dirs[2]);
+    if (timing_mode) {
+        int ok = loaded && timing(&plant, &ctrl, &ref, duration);
+        unload(&plant);
+        unload(&ctrl);
+        unload(&ref);
+        if (!ok || failures) {
+            fprintf(stderr, "master: FAILED (%d errors)\n", failures);
+            return 1;
+        }
+        printf("master: ok\n");
+        return 0;
+    }
     long n = lround(duration / te);
     int stride = ncols();
     double *rows = NULL;

@@ -47,6 +47,9 @@ mod vr {
 /// The GUID of the example (checked by fmi2Instantiate).
 pub const GUID: &str = "{8c4e810f-3df3-4a00-8276-176fa3c9f000}";
 
+/// At most this many RK4 substeps per fmi2DoStep (a longer step is refused, nothing changes).
+const MAX_SUBSTEPS: usize = 1_000_000;
+
 /// The oscillator: all of its state.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Oscillator {
@@ -311,7 +314,16 @@ impl Model for Oscillator {
         if self.panic_on_step {
             panic!("deliberate test panic in do_step at t = {t} (panic_on_step = true)");
         }
-        let n = (h / self.max_step).ceil().max(1.0) as usize;
+        // bounded work per call, like the cdpr FMUs: a tiny max_step (down to 5e-324) or a
+        // huge h would otherwise run for hours
+        let n = (h / self.max_step).ceil().max(1.0);
+        if !(n <= MAX_SUBSTEPS as f64) {
+            return Err(ModelError::rejected(format!(
+                "a step of {h} s with max_step {} s would take {n:e} substeps; at most {MAX_SUBSTEPS} are allowed per step",
+                self.max_step
+            )));
+        }
+        let n = n as usize;
         let dt = h / n as f64;
         for _ in 0..n {
             self.sub_step(dt);

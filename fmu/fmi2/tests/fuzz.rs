@@ -15,16 +15,14 @@
 //! libraries); the seed is `CDPR_FUZZ_SEED` (default fixed, so CI is reproducible) and is
 //! printed with the counts. Run with `--nocapture` to see them.
 //!
-//! Known limits, tolerated on purpose until the library rules of issue 11.2 / 11.4 (another
-//! branch) are merged, and only these:
-//! * the parameters that set a number of substeps or samples (`max_step`, `sample_period`)
-//!   are drawn from [1e-4, 1] s and communication steps h from [1e-4, 1] s: smaller step
-//!   parameters or larger h make one fmi2DoStep run for hours (issue 11.2); with
-//!   `CDPR_FUZZ_ALL=1` they are drawn from the whole pool like every other value;
-//! * after fmi2SetFMUstate of a bit-flipped state was accepted, the instance is not stepped
-//!   any more (a restored step parameter of 1e-300 hangs, issue 11.4), and a Fatal with a
-//!   panic in such an instance is counted as `restored_fatal`, not failed (a restored
-//!   tension_max < tension_min panics in the tension solver, issue 11.4).
+//! Step-like values are not bounded any more: `max_step`, `sample_period` and the
+//! communication step h are drawn from the whole hostile pool (down to 5e-324 and 1e-300,
+//! up to f64::MAX, NaN, ±Inf), half of the time, and from [1e-4, 1] s the other half (so that
+//! steps also succeed); the layer's bounded work per call (at most 10^6 substeps or samples
+//! per fmi2DoStep) keeps every call short. After fmi2SetFMUstate of a bit-flipped state was
+//! accepted the instance goes on being stepped: restored states are validated with the
+//! rules of initialization, so no tolerance is left for them. `CDPR_FUZZ_NARROW=1` restores
+//! the old narrow draws ([1e-4, 1] s only), e.g. to compare coverage.
 
 mod common;
 
@@ -83,9 +81,10 @@ impl Rng {
             _ => (self.unit() - 0.5) * 10f64.powi(self.below(40) as i32 - 20),
         }
     }
-    /// A step-like value: bounded (see the module documentation) unless `all`.
-    fn bounded(&mut self, all: bool) -> f64 {
-        if all {
+    /// A step-like value: with `all`, from the whole pool half of the time; else (and the
+    /// other half) from [1e-4, 1] (see the module documentation).
+    fn step_like(&mut self, all: bool) -> f64 {
+        if all && self.chance(0.5) {
             self.value()
         } else {
             10f64.powf(-4.0 + 4.0 * self.unit())
@@ -102,7 +101,10 @@ struct Counts {
     discard: u64,
     error: u64,
     fatal_by_design: u64,
-    restored_fatal: u64,
+    steps_after_flipped: u64,
+    /// calls that ran longer than 1 s (bounded, legal work: e.g. 10^6 controller samples)
+    slow_calls: u64,
+    longest_call_ms: u64,
     states_flipped: u64,
     flipped_accepted: u64,
 }
@@ -144,8 +146,11 @@ impl Watchdog {
         let now = self.origin.elapsed().as_millis() as u64;
         self.started.store(now.max(1), Ordering::SeqCst);
     }
-    fn leave(&self) {
-        self.started.store(0, Ordering::SeqCst);
+    /// The call is over: how long it ran.
+    fn leave(&self) -> Duration {
+        let t = self.started.swap(0, Ordering::SeqCst);
+        let now = self.origin.elapsed().as_millis() as u64;
+        Duration::from_millis(now.saturating_sub(t))
     }
 }
 
@@ -155,6 +160,8 @@ struct Fuzzer<'a> {
     dog: &'a Watchdog,
     all: bool,
     failures: Vec<String>,
+    /// The end of the current library's share of the time budget (checked between calls).
+    deadline: Instant,
 }
 
 /// What the instance under test is in: used to apply the documented tolerances.
@@ -190,7 +197,7 @@ impl Fuzzer<'_> {
             .map(|v| v.name.as_str())
             .unwrap_or("");
         if name == "max_step" || name == "sample_period" {
-            self.rng.bounded(self.all)
+            self.rng.step_like(self.all)
         } else {
             self.rng.value()
         }
@@ -205,11 +212,8 @@ impl Fuzzer<'_> {
             fmi2Status::Discard => self.counts.discard += 1,
             fmi2Status::Error => self.counts.error += 1,
             fmi2Status::Fatal => {
-                let panicked = case.comp.has("panic in");
                 if case.panic_armed && case.comp.fmu.name.contains("oscillator") {
                     self.counts.fatal_by_design += 1;
-                } else if case.restored_flipped && panicked {
-                    self.counts.restored_fatal += 1;
                 } else {
                     self.failures.push(format!(
                         "{} seq {}: {f} returned fmi2Fatal: {}",
@@ -234,7 +238,6 @@ impl Fuzzer<'_> {
         }
         if case.comp.has("panic in")
             && !(case.panic_armed && case.comp.fmu.name.contains("oscillator"))
-            && !case.restored_flipped
         {
             self.failures.push(format!(
                 "{} seq {}: a panic after {f}: {}",
@@ -354,26 +357,31 @@ impl Fuzzer<'_> {
                 }
                 11..=13 => {
                     if case.restored_flipped {
-                        ("(no step after a flipped state)", fmi2Status::Ok, vec![])
-                    } else {
-                        const REFUSED: [f64; 6] =
-                            [0.0, -0.0, -1e-3, f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
-                        let h = if self.rng.chance(0.1) {
-                            REFUSED[self.rng.below(REFUSED.len())]
-                        } else {
-                            self.rng.bounded(self.all)
-                        };
-                        let t = if self.rng.chance(0.9) {
-                            case.time
-                        } else {
-                            self.rng.value()
-                        };
-                        let s = (api.fmi2DoStep)(c, t, h, fmi2True);
-                        if s == fmi2Status::Ok {
-                            case.time = t + h;
-                        }
-                        ("fmi2DoStep", s, vec![])
+                        self.counts.steps_after_flipped += 1;
                     }
+                    const REFUSED: [f64; 6] =
+                        [0.0, -0.0, -1e-3, f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
+                    let h = if self.rng.chance(0.1) {
+                        REFUSED[self.rng.below(REFUSED.len())]
+                    } else {
+                        self.rng.step_like(self.all)
+                    };
+                    let t = if self.rng.chance(0.9) {
+                        case.time
+                    } else {
+                        self.rng.value()
+                    };
+                    self.dog.enter(|| {
+                        format!(
+                            "{} seq {}: fmi2DoStep(t = {t:e}, h = {h:e})",
+                            fmu.name, case.seq
+                        )
+                    });
+                    let s = (api.fmi2DoStep)(c, t, h, fmi2True);
+                    if s == fmi2Status::Ok {
+                        case.time = t + h;
+                    }
+                    ("fmi2DoStep", s, vec![])
                 }
                 14 => {
                     let mut v = 0.0;
@@ -516,7 +524,11 @@ impl Fuzzer<'_> {
                 }
             }
         };
-        self.dog.leave();
+        let took = self.dog.leave();
+        if took > Duration::from_secs(1) {
+            self.counts.slow_calls += 1;
+        }
+        self.counts.longest_call_ms = self.counts.longest_call_ms.max(took.as_millis() as u64);
         self.check(case, f, s, &out);
     }
 
@@ -544,6 +556,9 @@ impl Fuzzer<'_> {
             self.check(&mut case, "initialization", s, &[]);
         }
         for _ in 0..calls {
+            if Instant::now() > self.deadline {
+                break;
+            }
             self.call(&mut case);
         }
         // half the states are left to fmi2FreeInstance
@@ -574,13 +589,15 @@ fn fuzz_the_c_api_of_the_example_and_the_three_fmus() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(8000);
-    let all = std::env::var_os("CDPR_FUZZ_ALL").is_some();
+    let all = std::env::var_os("CDPR_FUZZ_NARROW").is_none();
+    // the slowest last: the time the others leave over goes to it
     let libs = [
         example_library(),
+        workspace_library("cdpr-fmu-reference", "cdpr_fmu_reference"),
         workspace_library("cdpr-fmu-plant", "cdpr_fmu_plant"),
         workspace_library("cdpr-fmu-controller", "cdpr_fmu_controller"),
-        workspace_library("cdpr-fmu-reference", "cdpr_fmu_reference"),
     ];
+    let start = Instant::now();
     let dog = Watchdog::start(Duration::from_secs(30));
     let mut fuzzer = Fuzzer {
         rng: Rng(seed),
@@ -588,16 +605,18 @@ fn fuzz_the_c_api_of_the_example_and_the_three_fmus() {
         dog: &dog,
         all,
         failures: Vec::new(),
+        deadline: Instant::now(),
     };
     println!("fuzz: seed {seed} (CDPR_FUZZ_SEED), budget {budget} s, all values: {all}");
-    for lib in &libs {
+    for (i, lib) in libs.iter().enumerate() {
         let fmu = Fmu::load(lib);
+        // this library's share: what is left of the budget over the libraries left
+        let share = (budget - start.elapsed().as_secs_f64()).max(0.0) / (libs.len() - i) as f64;
         let before = fuzzer.counts.calls;
         let t0 = Instant::now();
+        fuzzer.deadline = t0 + Duration::from_secs_f64(share);
         let mut seq = 0;
-        while seq < max_sequences / libs.len() as u64
-            && t0.elapsed().as_secs_f64() < budget / libs.len() as f64
-        {
+        while seq < max_sequences / libs.len() as u64 && Instant::now() < fuzzer.deadline {
             let calls = 5 + fuzzer.rng.below(40);
             fuzzer.sequence(&fmu, seq, calls);
             seq += 1;
