@@ -15,6 +15,13 @@
 //! libraries); the seed is `CDPR_FUZZ_SEED` (default fixed, so CI is reproducible) and is
 //! printed with the counts. Run with `--nocapture` to see them.
 //!
+//! Known limit, found by this fuzzer with `CDPR_FUZZ_SEED=2 CDPR_FUZZ_SECONDS=60
+//! CDPR_FUZZ_SEQUENCES=40000` and not fixed here (it needs a change of the core's
+//! `MAX_SAMPLES_PER_STEP`): CdprController's bound is 10^6 samples per fmi2DoStep, and a
+//! sample whose tension distribution is infeasible (inputs like pose_meas = 1e5 m) costs
+//! about 70 µs instead of 0.5 µs, so one legal step of that kind (h = 216 s at
+//! sample_period 1 ms) ran longer than the 30 s watchdog; the default seed does not draw it.
+//!
 //! Step-like values are not bounded any more: `max_step`, `sample_period` and the
 //! communication step h are drawn from the whole hostile pool (down to 5e-324 and 1e-300,
 //! up to f64::MAX, NaN, ±Inf), half of the time, and from [1e-4, 1] s the other half (so that
@@ -610,6 +617,9 @@ fn fuzz_the_c_api_of_the_example_and_the_three_fmus() {
     println!("fuzz: seed {seed} (CDPR_FUZZ_SEED), budget {budget} s, all values: {all}");
     for (i, lib) in libs.iter().enumerate() {
         let fmu = Fmu::load(lib);
+        // each library its own stream: what it is fed does not depend on how far the
+        // libraries before it got in their time
+        fuzzer.rng = Rng(seed ^ (i as u64 + 1).wrapping_mul(0x9e37_79b9_7f4a_7c15));
         // this library's share: what is left of the budget over the libraries left
         let share = (budget - start.elapsed().as_secs_f64()).max(0.0) / (libs.len() - i) as f64;
         let before = fuzzer.counts.calls;
