@@ -159,7 +159,9 @@ def libcosim_loop(ssp, duration=10.0, step=None, start=None, fmus=None):
     ex.add_observer(obs)
     refs = {c: {g: _vr(fmus[c], [f"{g}[{i}]" for i in range(1, n + 1)])
                 for g, n in RECORDED[c]} for c in COMPONENTS}
-    rec = {"time": [], "pose": [], "pose_ref": [], "tension": []}
+    vr_time, vr_count = _vr(fmus["controller"], ["sample_time", "sample_count"])
+    rec = {"time": [], "pose": [], "pose_ref": [], "tension": [], "sample_time": [],
+           "sample_count": []}
     h = None
     ok = True
     while True:
@@ -172,6 +174,8 @@ def libcosim_loop(ssp, duration=10.0, step=None, start=None, fmus=None):
         rec["pose"].append(obs.last_real_values(index["plant"], refs["plant"]["pose"]))
         rec["pose_ref"].append(obs.last_real_values(index["reference"], refs["reference"]["pose_ref"]))
         rec["tension"].append(obs.last_real_values(index["controller"], refs["controller"]["tension"]))
+        rec["sample_time"].append(obs.last_real_values(index["controller"], [vr_time])[0])
+        rec["sample_count"].append(obs.last_integer_values(index["controller"], [vr_count])[0])
         if t >= duration - 0.5 * h:
             break
     state = ex.status().state
@@ -197,11 +201,14 @@ def ecos_loop(ssp, duration=10.0, step=1e-3, start=None, log_level=None):
             else:
                 sim.set_real(f"{c}::{name}", float(value))
     sim.init()
-    rec = {"time": [], "pose": [], "pose_ref": [], "tension": []}
+    rec = {"time": [], "pose": [], "pose_ref": [], "tension": [], "sample_time": [],
+           "sample_count": []}
     n = int(round(duration / step))
     for _ in range(n):
         sim.step()
         rec["time"].append(sim.get_time())
+        rec["sample_time"].append(sim.get_real("controller::sample_time"))
+        rec["sample_count"].append(sim.get_integer("controller::sample_count"))
         rec["pose"].append([sim.get_real(f"plant::pose[{j}]") for j in range(1, 7)])
         rec["pose_ref"].append([sim.get_real(f"reference::pose_ref[{j}]") for j in range(1, 7)])
         rec["tension"].append([sim.get_real(f"controller::tension[{i}]") for i in range(1, 9)])
@@ -231,3 +238,29 @@ def run_in_child(function, tmp_path, **kwargs):
         return None, f"exit code {proc.returncode}\n{log}"
     with np.load(out) as z:
         return {k: z[k] for k in z.files}, log
+
+
+def libcosim_until(ssp, stop):
+    """libcosim's simulate_until(stop) from the SSP's own step: the time it ends at."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+
+    log_output_level(CosimLogLevel.WARNING)
+    ex = CosimExecution.from_ssp_file(str(ssp))
+    ok = ex.simulate_until(int(round(stop * 1e9)))
+    return {"ok": np.array(bool(ok)), "end": np.array(ex.status().current_time * 1e-9)}
+
+
+def ecos_until(ssp, stop, step=1e-3):
+    """Ecos's step_until(stop) and then step_for(step / 2) at `step`: the times it ends at."""
+    from ecospy import EcosSimulation
+
+    sim = EcosSimulation(ssp_path=str(ssp), step_size=step)
+    sim.init()
+    sim.step_until(stop)
+    end = sim.get_time()
+    sim.step_for(0.5 * step)
+    after = sim.get_time()
+    sim.terminate()
+    sim.free()
+    return {"end": np.array(end), "after_half_step": np.array(after)}

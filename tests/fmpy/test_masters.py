@@ -100,6 +100,71 @@ def test_ecos_runs_the_ssp_and_equals_the_fmpy_jacobi_loop(closed_loop_ssp, jaco
     assert_equal_runs(run, jacobi(law, inputs_first=True), f"Ecos, {LAWS[law]}")
 
 
+# Issue 13 in libcosim and Ecos: both are fixed-step masters (docs/fmu.md, "Importing the
+# FMUs"): the base steps of 0.5 ms and 2.5 ms run, a stop time off the grid cannot be reached
+# (libcosim stops at the next grid point after it, Ecos at the last one before it); irregular
+# or event-split steps cannot be expressed through their APIs.
+BASE_STEPS_DURATION = 2.0
+
+
+def assert_samples_on_the_grid(run, what):
+    """After each step the controller's outputs come from the last grid point at or before
+    the time: sample_time = k * 1 ms exactly, sample_count = k + 1."""
+    k = np.floor(run["time"] / TE + 1e-6).astype(np.int64)
+    bad = np.flatnonzero((run["sample_time"] != k * TE) | (run["sample_count"] != k + 1))
+    assert bad.size == 0, (what, run["time"][bad[:5]], run["sample_time"][bad[:5]],
+                           run["sample_count"][bad[:5]])
+
+
+@pytest.mark.parametrize("step", [0.5e-3, 2.5e-3])
+def test_libcosim_and_ecos_with_base_steps_off_the_controller_period(closed_loop_ssp, fmus,
+                                                                    tmp_path, step):
+    """The SSP run at a base step of 0.5 ms and 2.5 ms (sample_period stays 1 ms): libcosim
+    equals the fmpy Jacobi loop at that step, Ecos too (read as Ecos reads); the samples
+    are at exactly the grid instants; the loop tracks at 0.5 ms and stays bounded at 2.5 ms
+    (above the 2 ms Jacobi limit of docs/fmu.md)."""
+    ref = jacobi_loop(fmus, BASE_STEPS_DURATION, step)
+    ref_ecos = jacobi_loop(fmus, BASE_STEPS_DURATION, step, inputs_first=True)
+    n = int(round(BASE_STEPS_DURATION / step))
+    for master, run, log, want in [
+        ("libcosim", *run_in_child("libcosim_loop", tmp_path, ssp=str(closed_loop_ssp),
+                                   duration=BASE_STEPS_DURATION, step=step, fmus=fmus), ref),
+        ("Ecos", *run_in_child("ecos_loop", tmp_path, ssp=str(closed_loop_ssp),
+                               duration=BASE_STEPS_DURATION, step=step), ref_ecos),
+    ]:
+        assert run is not None, log
+        assert bool(run["ok"]), log
+        what = f"{master}, base step {step * 1e3} ms"
+        m = metrics(run)
+        print_metrics(what, m)
+        assert len(run["time"]) == n, what
+        np.testing.assert_allclose(run["time"], (np.arange(n) + 1) * step, rtol=0, atol=1e-9)
+        assert_samples_on_the_grid(run, what)
+        for key in ["pose", "tension"]:
+            size = max(1.0, float(np.abs(want[key]).max()))
+            d = float(np.abs(run[key] - want[key]).max())
+            print(f"{what}: max |{key} - fmpy Jacobi| = {d:.3g}")
+            assert d <= 1e-9 * size, (what, key, d)
+        assert np.all(np.isfinite(run["tension"]))
+        assert TENSION_MIN - 1e-9 <= m["tension_min"] and m["tension_max"] <= TENSION_MAX + 1e-9
+        assert m["rms_e_pos"] < (1e-3 if step < TE else 5e-3), (what, m)
+
+
+def test_a_stop_time_off_the_grid_in_libcosim_and_ecos(closed_loop_ssp, tmp_path):
+    """Neither shortens the last step: libcosim's simulate_until(10.5 ms) at 1 ms ends at
+    11 ms, Ecos's step_until(10.5 ms) at 10 ms and its step_for(0.5 ms) does nothing."""
+    lc, log = run_in_child("libcosim_until", tmp_path, ssp=str(closed_loop_ssp), stop=0.0105)
+    assert lc is not None and bool(lc["ok"]), log
+    ec, log = run_in_child("ecos_until", tmp_path, ssp=str(closed_loop_ssp), stop=0.0105)
+    assert ec is not None, log
+    print(f"stop time 10.5 ms: libcosim ends at {float(lc['end']) * 1e3:.6f} ms, Ecos at "
+          f"{float(ec['end']) * 1e3:.6f} ms (then step_for(0.5 ms): "
+          f"{float(ec['after_half_step']) * 1e3:.6f} ms)")
+    assert abs(float(lc["end"]) - 0.011) < 1e-12
+    assert abs(float(ec["end"]) - 0.010) < 1e-12
+    assert abs(float(ec["after_half_step"]) - 0.010) < 1e-12
+
+
 def test_invalid_parameters_are_reported_at_the_first_computed_read_in_fmpy(plant_fmu):
     """docs/fmu.md, Errors: the first fmi2GetReal of a computed value in initialization mode
     reports every bad parameter; reading a parameter does not check."""
