@@ -3,7 +3,8 @@
 //! three cdpr adapters) leave the heap in use (glibc `mallinfo2`) and the resident set
 //! flat; FMU states the importer did not free are released by fmi2FreeInstance.
 //!
-//! One test in this binary, so no other test allocates while it measures.
+//! One test in this binary, so no other test allocates while it measures; it runs in a
+//! child process with glibc's tcache off (see [`NO_TCACHE`]).
 
 mod common;
 
@@ -102,9 +103,9 @@ mod linux {
                 dheap as f64 / n as f64,
                 drss / 1024
             );
-            // before the fix every cycle kept the tables: 100-290 kB each (5-15 MB over
-            // 50 cycles); what is left now is a few kB per cycle at most
-            if dheap > 256 * 1024 || drss > 1024 * 1024 {
+            // before the UnloadCell fix every cycle kept the tables: 100-290 kB each (5-15
+            // MB over 50 cycles); measured now (glibc's tcache off): 0 B
+            if dheap > 1024 || drss > 1024 * 1024 {
                 failures.push(format!(
                     "{}: heap {dheap:+} B, RSS {drss:+} B",
                     lib.display()
@@ -139,8 +140,32 @@ mod linux {
     }
 }
 
+/// glibc's per-thread cache of freed blocks (tcache: up to 7 blocks in each of 64 size
+/// classes, at most about 235 kB) is counted as in use by `mallinfo2`: with it, the first
+/// cycles seem to keep a few kB each (the plant: +2.45 kB per cycle over 50 cycles, +0.9 kB
+/// over 200) until the cache is full. No block is kept (valgrind: no growth from 4 to 14
+/// cycles); so the measurement runs in a child with the cache off.
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
+const NO_TCACHE: &str = "glibc.malloc.tcache_count=0";
+
 #[test]
 #[cfg(all(target_os = "linux", target_env = "gnu"))]
 fn nothing_is_left_after_unload() {
-    linux::run();
+    if std::env::var("GLIBC_TUNABLES").is_ok_and(|v| v.contains(NO_TCACHE)) {
+        linux::run();
+        return;
+    }
+    let out = std::process::Command::new(std::env::current_exe().expect("current_exe"))
+        .args([
+            "--exact",
+            "nothing_is_left_after_unload",
+            "--nocapture",
+            "--test-threads=1",
+        ])
+        .env("GLIBC_TUNABLES", NO_TCACHE)
+        .output()
+        .expect("run the test in a child");
+    println!("{}", String::from_utf8_lossy(&out.stdout));
+    eprintln!("{}", String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "the child failed: {}", out.status);
 }
