@@ -317,7 +317,7 @@ impl Model for Oscillator {
         // bounded work per call, like the cdpr FMUs: a tiny max_step (down to 5e-324) or a
         // huge h would otherwise run for hours
         let n = (h / self.max_step).ceil().max(1.0);
-        if !(n <= MAX_SUBSTEPS as f64) {
+        if n.is_nan() || n > MAX_SUBSTEPS as f64 {
             return Err(ModelError::rejected(format!(
                 "a step of {h} s with max_step {} s would take {n:e} substeps; at most {MAX_SUBSTEPS} are allowed per step",
                 self.max_step
