@@ -15,12 +15,14 @@
 //! libraries); the seed is `CDPR_FUZZ_SEED` (default fixed, so CI is reproducible) and is
 //! printed with the counts. Run with `--nocapture` to see them.
 //!
-//! Known limit, found by this fuzzer with `CDPR_FUZZ_SEED=2 CDPR_FUZZ_SECONDS=60
-//! CDPR_FUZZ_SEQUENCES=40000` and not fixed here (it needs a change of the core's
+//! Known limit, found by this fuzzer and not fixed here (it needs a change of the core's
 //! `MAX_SAMPLES_PER_STEP`): CdprController's bound is 10^6 samples per fmi2DoStep, and a
-//! sample whose tension distribution is infeasible (inputs like pose_meas = 1e5 m) costs
-//! about 70 µs instead of 0.5 µs, so one legal step of that kind (h = 216 s at
-//! sample_period 1 ms) ran longer than the 30 s watchdog; the default seed does not draw it.
+//! sample whose tension distribution is infeasible (inputs like pose_meas[1] = 1e5 m) costs
+//! about 70 µs instead of 0.5 µs, so one legal step of that kind ran longer than the 30 s
+//! watchdog (`fmi2DoStep(t = 0, h = 216.2 s)` at sample_period 1 ms: 216 247 samples; seed 2,
+//! `CDPR_FUZZ_SECONDS=60 CDPR_FUZZ_SEQUENCES=40000`, with the single random stream of
+//! commit 6377888; the per-library streams of now do not draw it for seeds 1-3 or the
+//! default).
 //!
 //! Step-like values are not bounded any more: `max_step`, `sample_period` and the
 //! communication step h are drawn from the whole hostile pool (down to 5e-324 and 1e-300,
