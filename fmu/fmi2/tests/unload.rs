@@ -142,8 +142,8 @@ mod linux {
 
 /// glibc's per-thread cache of freed blocks (tcache: up to 7 blocks in each of 64 size
 /// classes, at most about 235 kB) is counted as in use by `mallinfo2`: with it, the first
-/// cycles seem to keep a few kB each (the plant: +2.45 kB per cycle over 50 cycles, +0.9 kB
-/// over 200) until the cache is full. No block is kept (valgrind: no growth from 4 to 14
+/// cycles seem to keep a few kB each (the plant: +2.45 kB per cycle over 50 cycles here; in a
+/// C harness +176 kB after 50 cycles and the same after 200) until the cache is full. No block is kept (valgrind: no growth from 4 to 14
 /// cycles); so the measurement runs in a child with the cache off.
 #[cfg(all(target_os = "linux", target_env = "gnu"))]
 const NO_TCACHE: &str = "glibc.malloc.tcache_count=0";
