@@ -110,6 +110,21 @@ fn main() {
             },
         );
     }
+    // The worst sample a master can ask for: a measurement far outside the workspace
+    // (x = 1e5 m), where no tensions give the demanded wrench (saturation, fallbacks).
+    let mut absurd = meas;
+    absurd.pose[0] = 1e5;
+    for law in Law::ALL {
+        let mut c = Controller::new(law, &s.nominal, &s.gains, s.sample_period).unwrap();
+        time(
+            &format!("  same, measured x = 1e5 m (infeasible), {}", law.id()),
+            200,
+            || {
+                let _ = black_box(c.command(black_box(&absurd), black_box(&r)));
+                c.advance();
+            },
+        );
+    }
     let mut cables = CableState::new(&s.plant);
     time("cable kinematics + structure matrix", 100_000, || {
         cables.update(&s.plant, black_box(&r.pose)).unwrap();
