@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CdprController" guid="{607846ab-dfd2-fcfa-6c1e-c2908920fcb3}" description="Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)" version="0.1.0" generationTool="cdpr-fmi2" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CdprController" guid="{613b0cd1-dd92-cd21-791d-3cdfdaef64f8}" description="Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)" version="0.1.0" generationTool="cdpr-fmi2" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CdprController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -330,12 +330,12 @@
       <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="sample_period" valueReference="68" description="sampling period Te of the controller&apos;s own grid t0 + k Te; any communication step is accepted, the outputs hold the last command between grid points" causality="parameter" variability="fixed">
-      <Real unit="s" start="0.001"/>
+    <ScalarVariable name="sample_period" valueReference="68" description="sampling period Te of the controller&apos;s own grid t0 + k Te (&gt;= 1e-9 s); any communication step is accepted, the outputs hold the last command between grid points" causality="parameter" variability="fixed">
+      <Real unit="s" min="1e-9" start="0.001"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="mass" valueReference="69" description="nominal platform mass" causality="parameter" variability="fixed">
-      <Real unit="kg" start="50.0"/>
+    <ScalarVariable name="mass" valueReference="69" description="nominal platform mass (&gt; 0)" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0.0" start="50.0"/>
     </ScalarVariable>
     <!-- index 73 -->
     <ScalarVariable name="com[1]" valueReference="70" description="nominal centre of mass, x in the platform frame" causality="parameter" variability="fixed">
@@ -374,8 +374,8 @@
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="gravity" valueReference="79" description="gravitational acceleration, acting along -z of the world frame" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="9.81"/>
+    <ScalarVariable name="gravity" valueReference="79" description="gravitational acceleration, acting along -z of the world frame (&gt;= 0)" causality="parameter" variability="fixed">
+      <Real unit="m/s2" min="0.0" start="9.81"/>
     </ScalarVariable>
     <!-- index 83 -->
     <ScalarVariable name="world_anchor[1,1]" valueReference="80" description="cable 1 exit point a_1, x in the world frame" causality="parameter" variability="fixed">
@@ -570,12 +570,12 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="tension_min" valueReference="128" description="lowest admissible cable tension" causality="parameter" variability="fixed">
-      <Real unit="N" start="10.0"/>
+    <ScalarVariable name="tension_min" valueReference="128" description="lowest admissible cable tension (&gt;= 0)" causality="parameter" variability="fixed">
+      <Real unit="N" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="tension_max" valueReference="129" description="highest admissible cable tension" causality="parameter" variability="fixed">
-      <Real unit="N" start="10000.0"/>
+    <ScalarVariable name="tension_max" valueReference="129" description="highest admissible cable tension (&gt; tension_min)" causality="parameter" variability="fixed">
+      <Real unit="N" min="0.0" start="10000.0"/>
     </ScalarVariable>
     <!-- index 133 -->
     <ScalarVariable name="astc_lambda[1]" valueReference="130" description="ASTC Λ, sliding surface σ = ė + Λ e, component 1" causality="parameter" variability="fixed">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CdprPlant" guid="{adcacc5c-270d-cd6c-5ec7-3ef6d414858b}" description="Cable-driven parallel robot (6 DoF, 8 cables): rigid-body dynamics in regular-form coordinates under cable tensions and an external wrench, with seeded measurement noise (Schenk et al., ICSTCC 2015)" version="0.1.0" generationTool="cdpr-fmi2" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CdprPlant" guid="{dac44287-31bf-3099-0980-3dee8179cfda}" description="Cable-driven parallel robot (6 DoF, 8 cables): rigid-body dynamics in regular-form coordinates under cable tensions and an external wrench, with seeded measurement noise (Schenk et al., ICSTCC 2015)" version="0.1.0" generationTool="cdpr-fmi2" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="CdprPlant" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="CdprPlant" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
@@ -51,36 +51,36 @@
   <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="tension[1]" valueReference="0" description="tension of cable 1 (held over a communication step)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="tension[1]" valueReference="0" description="tension of cable 1 (held over a communication step; &gt;= 0, a cable can only pull)" causality="input" variability="continuous">
+      <Real unit="N" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="tension[2]" valueReference="1" description="tension of cable 2 (held over a communication step)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="tension[2]" valueReference="1" description="tension of cable 2 (held over a communication step; &gt;= 0, a cable can only pull)" causality="input" variability="continuous">
+      <Real unit="N" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="tension[3]" valueReference="2" description="tension of cable 3 (held over a communication step)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="tension[3]" valueReference="2" description="tension of cable 3 (held over a communication step; &gt;= 0, a cable can only pull)" causality="input" variability="continuous">
+      <Real unit="N" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="tension[4]" valueReference="3" description="tension of cable 4 (held over a communication step)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="tension[4]" valueReference="3" description="tension of cable 4 (held over a communication step; &gt;= 0, a cable can only pull)" causality="input" variability="continuous">
+      <Real unit="N" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="tension[5]" valueReference="4" description="tension of cable 5 (held over a communication step)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="tension[5]" valueReference="4" description="tension of cable 5 (held over a communication step; &gt;= 0, a cable can only pull)" causality="input" variability="continuous">
+      <Real unit="N" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="tension[6]" valueReference="5" description="tension of cable 6 (held over a communication step)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="tension[6]" valueReference="5" description="tension of cable 6 (held over a communication step; &gt;= 0, a cable can only pull)" causality="input" variability="continuous">
+      <Real unit="N" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="tension[7]" valueReference="6" description="tension of cable 7 (held over a communication step)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="tension[7]" valueReference="6" description="tension of cable 7 (held over a communication step; &gt;= 0, a cable can only pull)" causality="input" variability="continuous">
+      <Real unit="N" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="tension[8]" valueReference="7" description="tension of cable 8 (held over a communication step)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="tension[8]" valueReference="7" description="tension of cable 8 (held over a communication step; &gt;= 0, a cable can only pull)" causality="input" variability="continuous">
+      <Real unit="N" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="wrench_ext[1]" valueReference="8" description="external wrench on the platform, Fx (force in the world frame, torque about the platform origin in the world frame)" causality="input" variability="continuous">
@@ -303,8 +303,8 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="mass" valueReference="63" description="true platform mass" causality="parameter" variability="fixed">
-      <Real unit="kg" start="40.0"/>
+    <ScalarVariable name="mass" valueReference="63" description="true platform mass (&gt; 0)" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0.0" start="40.0"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="com[1]" valueReference="64" description="true centre of mass, x in the platform frame" causality="parameter" variability="fixed">
@@ -343,8 +343,8 @@
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="gravity" valueReference="73" description="gravitational acceleration, acting along -z of the world frame" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="9.81"/>
+    <ScalarVariable name="gravity" valueReference="73" description="gravitational acceleration, acting along -z of the world frame (&gt;= 0)" causality="parameter" variability="fixed">
+      <Real unit="m/s2" min="0.0" start="9.81"/>
     </ScalarVariable>
     <!-- index 75 -->
     <ScalarVariable name="world_anchor[1,1]" valueReference="74" description="cable 1 exit point a_1, x in the world frame" causality="parameter" variability="fixed">
@@ -587,60 +587,60 @@
       <Real unit="rad/s" start="0.05026548245743669"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="noise_std_pose[1]" valueReference="134" description="standard deviation of the noise on pose_meas, x (0 = none)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0001"/>
+    <ScalarVariable name="noise_std_pose[1]" valueReference="134" description="standard deviation of the noise on pose_meas, x (&gt;= 0; 0 = none)" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.0001"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="noise_std_pose[2]" valueReference="135" description="standard deviation of the noise on pose_meas, y (0 = none)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0001"/>
+    <ScalarVariable name="noise_std_pose[2]" valueReference="135" description="standard deviation of the noise on pose_meas, y (&gt;= 0; 0 = none)" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.0001"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="noise_std_pose[3]" valueReference="136" description="standard deviation of the noise on pose_meas, z (0 = none)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0001"/>
+    <ScalarVariable name="noise_std_pose[3]" valueReference="136" description="standard deviation of the noise on pose_meas, z (&gt;= 0; 0 = none)" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.0001"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="noise_std_pose[4]" valueReference="137" description="standard deviation of the noise on pose_meas, roll φ (0 = none)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0001"/>
+    <ScalarVariable name="noise_std_pose[4]" valueReference="137" description="standard deviation of the noise on pose_meas, roll φ (&gt;= 0; 0 = none)" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0001"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="noise_std_pose[5]" valueReference="138" description="standard deviation of the noise on pose_meas, pitch θ (0 = none)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0001"/>
+    <ScalarVariable name="noise_std_pose[5]" valueReference="138" description="standard deviation of the noise on pose_meas, pitch θ (&gt;= 0; 0 = none)" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0001"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="noise_std_pose[6]" valueReference="139" description="standard deviation of the noise on pose_meas, yaw ψ (0 = none)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.0001"/>
+    <ScalarVariable name="noise_std_pose[6]" valueReference="139" description="standard deviation of the noise on pose_meas, yaw ψ (&gt;= 0; 0 = none)" causality="parameter" variability="fixed">
+      <Real unit="rad" min="0.0" start="0.0001"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="noise_std_pose_dot[1]" valueReference="140" description="standard deviation of the noise on pose_dot_meas, x (0 = none)" causality="parameter" variability="fixed">
-      <Real unit="m/s" start="0.001"/>
+    <ScalarVariable name="noise_std_pose_dot[1]" valueReference="140" description="standard deviation of the noise on pose_dot_meas, x (&gt;= 0; 0 = none)" causality="parameter" variability="fixed">
+      <Real unit="m/s" min="0.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="noise_std_pose_dot[2]" valueReference="141" description="standard deviation of the noise on pose_dot_meas, y (0 = none)" causality="parameter" variability="fixed">
-      <Real unit="m/s" start="0.001"/>
+    <ScalarVariable name="noise_std_pose_dot[2]" valueReference="141" description="standard deviation of the noise on pose_dot_meas, y (&gt;= 0; 0 = none)" causality="parameter" variability="fixed">
+      <Real unit="m/s" min="0.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="noise_std_pose_dot[3]" valueReference="142" description="standard deviation of the noise on pose_dot_meas, z (0 = none)" causality="parameter" variability="fixed">
-      <Real unit="m/s" start="0.001"/>
+    <ScalarVariable name="noise_std_pose_dot[3]" valueReference="142" description="standard deviation of the noise on pose_dot_meas, z (&gt;= 0; 0 = none)" causality="parameter" variability="fixed">
+      <Real unit="m/s" min="0.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="noise_std_pose_dot[4]" valueReference="143" description="standard deviation of the noise on pose_dot_meas, roll φ (0 = none)" causality="parameter" variability="fixed">
-      <Real unit="rad/s" start="0.001"/>
+    <ScalarVariable name="noise_std_pose_dot[4]" valueReference="143" description="standard deviation of the noise on pose_dot_meas, roll φ (&gt;= 0; 0 = none)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" min="0.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="noise_std_pose_dot[5]" valueReference="144" description="standard deviation of the noise on pose_dot_meas, pitch θ (0 = none)" causality="parameter" variability="fixed">
-      <Real unit="rad/s" start="0.001"/>
+    <ScalarVariable name="noise_std_pose_dot[5]" valueReference="144" description="standard deviation of the noise on pose_dot_meas, pitch θ (&gt;= 0; 0 = none)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" min="0.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="noise_std_pose_dot[6]" valueReference="145" description="standard deviation of the noise on pose_dot_meas, yaw ψ (0 = none)" causality="parameter" variability="fixed">
-      <Real unit="rad/s" start="0.001"/>
+    <ScalarVariable name="noise_std_pose_dot[6]" valueReference="145" description="standard deviation of the noise on pose_dot_meas, yaw ψ (&gt;= 0; 0 = none)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" min="0.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 147 -->
-    <ScalarVariable name="max_step" valueReference="146" description="largest internal RK4 step in Co-Simulation; a communication step h is split into ceil(h / max_step) equal steps" causality="parameter" variability="fixed">
-      <Real unit="s" start="0.0001"/>
+    <ScalarVariable name="max_step" valueReference="146" description="largest internal RK4 step in Co-Simulation (&gt;= 1e-9 s); a communication step h is split into ceil(h / max_step) equal steps" causality="parameter" variability="fixed">
+      <Real unit="s" min="1e-9" start="0.0001"/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="noise_seed" valueReference="0" description="seed of the noise generator (Xoshiro256++); equal seeds give identical noise" causality="parameter" variability="fixed">
-      <Integer start="1"/>
+    <ScalarVariable name="noise_seed" valueReference="0" description="seed of the noise generator (Xoshiro256++, &gt;= 0); equal seeds give identical noise" causality="parameter" variability="fixed">
+      <Integer min="0" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CdprReference" guid="{7e7f6bd1-e587-7c8b-5b92-e14fccddc96c}" description="Reference trajectory (pose, rate, acceleration) and external-wrench profile of the paper scenario (Schenk et al., ICSTCC 2015, Sec. IV)" version="0.1.0" generationTool="cdpr-fmi2" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CdprReference" guid="{b4be9b6c-f5fd-8efa-130b-626629126705}" description="Reference trajectory (pose, rate, acceleration) and external-wrench profile of the paper scenario (Schenk et al., ICSTCC 2015, Sec. IV)" version="0.1.0" generationTool="cdpr-fmi2" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CdprReference" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -163,7 +163,7 @@
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="period[1]" valueReference="28" description="period of the sinusoid, x (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="s" start="10.0"/>
+      <Real unit="s" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="phase[1]" valueReference="29" description="phase of the sinusoid, x" causality="parameter" variability="fixed">
@@ -179,7 +179,7 @@
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="period[2]" valueReference="32" description="period of the sinusoid, y (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="s" start="5.0"/>
+      <Real unit="s" min="0.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="phase[2]" valueReference="33" description="phase of the sinusoid, y" causality="parameter" variability="fixed">
@@ -195,7 +195,7 @@
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="period[3]" valueReference="36" description="period of the sinusoid, z (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="s" start="10.0"/>
+      <Real unit="s" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="phase[3]" valueReference="37" description="phase of the sinusoid, z" causality="parameter" variability="fixed">
@@ -211,7 +211,7 @@
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="period[4]" valueReference="40" description="period of the sinusoid, roll φ (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="s" start="10.0"/>
+      <Real unit="s" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="phase[4]" valueReference="41" description="phase of the sinusoid, roll φ" causality="parameter" variability="fixed">
@@ -227,7 +227,7 @@
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="period[5]" valueReference="44" description="period of the sinusoid, pitch θ (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="s" start="5.0"/>
+      <Real unit="s" min="0.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="phase[5]" valueReference="45" description="phase of the sinusoid, pitch θ" causality="parameter" variability="fixed">
@@ -243,7 +243,7 @@
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable name="period[6]" valueReference="48" description="period of the sinusoid, yaw ψ (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="s" start="10.0"/>
+      <Real unit="s" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="phase[6]" valueReference="49" description="phase of the sinusoid, yaw ψ" causality="parameter" variability="fixed">
@@ -379,7 +379,7 @@
     </ScalarVariable>
     <!-- index 83 -->
     <ScalarVariable name="pulse_edge" valueReference="82" description="duration of the raised-cosine edges of every pulse (&gt;= 0)" causality="parameter" variability="fixed">
-      <Real unit="s" start="0.05"/>
+      <Real unit="s" min="0.0" start="0.05"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -10,7 +10,7 @@ use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
 use crate::control::{Gains, Law};
-use crate::reference::{Axis, Disturbance, Pulse, Trajectory};
+use crate::reference::{Axis, Disturbance, Pulse, ReferenceField, Trajectory};
 use crate::robot::{DescriptionError, Problem, Robot};
 
 /// How the plant sees the external wrench between control samples.
@@ -177,6 +177,27 @@ pub struct Scenario {
     pub gains: Gains,
 }
 
+/// The key in a scenario file of a value [`Trajectory::validate`] or
+/// [`Disturbance::validate`] refuses (`reference.roll.terms[1].period`, `disturbance[2].edge`).
+fn reference_key(field: ReferenceField) -> String {
+    use ReferenceField as F;
+    const AXES: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
+    let term =
+        |j: usize, k: usize, what: &str| format!("reference.{}.terms[{}].{what}", AXES[j], k + 1);
+    match field {
+        F::TrajectoryScale => "reference.scale".into(),
+        F::Offset(j) => format!("reference.{}.offset", AXES[j]),
+        F::Amplitude(j, k) => term(j, k, "amplitude"),
+        F::Period(j, k) => term(j, k, "period"),
+        F::Phase(j, k) => term(j, k, "phase"),
+        F::DisturbanceScale => "disturbance_scale".into(),
+        F::PulseStart(i) => format!("disturbance[{}].start", i + 1),
+        F::PulseEnd(i) => format!("disturbance[{}].end", i + 1),
+        F::PulseEdge(i) => format!("disturbance[{}].edge", i + 1),
+        F::PulseWrench(i, j) => format!("disturbance[{}].wrench[{}]", i + 1, j + 1),
+    }
+}
+
 /// Default plant substep [s].
 pub const DEFAULT_PLANT_STEP: f64 = 1e-4;
 
@@ -274,58 +295,23 @@ impl Scenario {
                 );
             }
         }
+        // the reference and the disturbance by the library's own rules
+        // (Trajectory::validate, Disturbance::validate), named by their keys in the file
         let r = f.reference;
-        let axes = [r.x, r.y, r.z, r.roll, r.pitch, r.yaw];
-        let names = ["x", "y", "z", "roll", "pitch", "yaw"];
-        for (a, n) in axes.iter().zip(names) {
-            if let Some(a) = a {
-                if !a.offset.is_finite() {
-                    bad(
-                        &format!("reference.{n}.offset"),
-                        format!("must be finite, got {}", a.offset),
-                    );
-                }
-                for (k, t) in a.terms.iter().enumerate() {
-                    if !positive(t.period) {
-                        bad(
-                            &format!("reference.{n}.terms[{}].period", k + 1),
-                            format!("must be finite and > 0 s, got {}", t.period),
-                        );
-                    }
-                    if !t.amplitude.is_finite() || !t.phase.is_finite() {
-                        bad(
-                            &format!("reference.{n}.terms[{}]", k + 1),
-                            "amplitude and phase must be finite".into(),
-                        );
-                    }
-                }
-            }
-        }
-        let scale = r.scale.unwrap_or(1.0);
-        if !scale.is_finite() {
-            bad("reference.scale", format!("must be finite, got {scale}"));
-        }
-        for (i, p) in f.disturbance.iter().enumerate() {
-            let key = format!("disturbance[{}]", i + 1);
-            if !(p.start.is_finite() && p.end.is_finite() && p.end >= p.start) {
-                bad(
-                    &key,
-                    format!("needs finite start <= end, got {} .. {}", p.start, p.end),
-                );
-            }
-            if !(p.edge.is_finite() && p.edge >= 0.0) {
-                bad(
-                    &format!("{key}.edge"),
-                    format!("must be finite and >= 0 s, got {}", p.edge),
-                );
-            }
-            if p.wrench.iter().any(|w| !w.is_finite()) {
-                bad(&format!("{key}.wrench"), "must be finite".into());
-            }
-        }
-        let dscale = f.disturbance_scale.unwrap_or(1.0);
-        if !dscale.is_finite() {
-            bad("disturbance_scale", format!("must be finite, got {dscale}"));
+        let reference = Trajectory {
+            axes: [r.x, r.y, r.z, r.roll, r.pitch, r.yaw].map(|a| a.unwrap_or_default()),
+            scale: r.scale.unwrap_or(1.0),
+        };
+        let disturbance = Disturbance {
+            pulses: f.disturbance,
+            scale: f.disturbance_scale.unwrap_or(1.0),
+        };
+        for q in [reference.validate(), disturbance.validate()]
+            .into_iter()
+            .filter_map(Result::err)
+            .flatten()
+        {
+            bad(&reference_key(q.field), q.message);
         }
         if let Some(n) = &f.noise {
             for (k, v) in n.pose_std.iter().chain(n.pose_dot_std.iter()).enumerate() {
@@ -370,7 +356,6 @@ impl Scenario {
                 problems,
             });
         }
-        let axes = axes.map(|a| a.unwrap_or_default());
         Ok(Scenario {
             name: f.name.unwrap_or_else(|| "scenario".into()),
             description: f.description.unwrap_or_default(),
@@ -382,11 +367,8 @@ impl Scenario {
             laws,
             plant: plant.expect("checked"),
             nominal: nominal.expect("checked"),
-            reference: Trajectory { axes, scale },
-            disturbance: Disturbance {
-                pulses: f.disturbance,
-                scale: dscale,
-            },
+            reference,
+            disturbance,
             noise: f.noise,
             initial_pose: init.pose.map(Vector6::from),
             initial_rates: init.pose_dot.map(Vector6::from),

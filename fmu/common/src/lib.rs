@@ -1,16 +1,15 @@
-//! What the cdpr FMU adapters share: a variable [`Table`] that assigns value references and
-//! maps them back to the adapter's own variable kinds, the robot parameter block
-//! ([`RobotKey`]) of the plant and the controller, and the SI unit definitions.
+//! What the cdpr FMU adapters share: the robot parameter block of the plant and the
+//! controller ([`declare_robot`]), the SI units, the component names, the messages that name
+//! FMU variables, and the model header with its GUID ([`cdpr_vars`]).
 //!
 //! FMI names follow the structured convention: arrays are `name[i]`, matrices
 //! `name[i,k]`, 1-based.
 
 #![warn(missing_docs)]
-// Parallel arrays indexed by axis or cable read clearer with an index.
-#![allow(clippy::needless_range_loop)]
 
 use cdpr::robot::{Robot, RobotParams};
-use cdpr_fmi2::{Causality, UnitDef, ValueRef, Variability, Variable};
+use cdpr_fmi2::declare::Vars;
+use cdpr_fmi2::{ModelInfo, UnitDef};
 
 /// The number of cables of the built FMUs (FMI 2.0 variable lists are static).
 pub const CABLES: usize = 8;
@@ -72,213 +71,53 @@ pub fn wrench_unit(j: usize) -> &'static str {
 /// Names of the pose components, for descriptions.
 pub const AXES: [&str; 6] = ["x", "y", "z", "roll φ", "pitch θ", "yaw ψ"];
 
-/// A variable table: the variables in declaration order, and per value-reference class the
-/// adapter's key of each value reference (value references are 0-based per class).
-#[derive(Debug, Clone)]
-pub struct Table<K: Copy> {
-    /// The variables, in modelDescription order.
-    pub vars: Vec<Variable>,
-    real: Vec<K>,
-    integer: Vec<K>,
-    boolean: Vec<K>,
-}
-
-impl<K: Copy> Default for Table<K> {
-    fn default() -> Self {
-        Self {
-            vars: Vec::new(),
-            real: Vec::new(),
-            integer: Vec::new(),
-            boolean: Vec::new(),
-        }
-    }
-}
-
-impl<K: Copy> Table<K> {
-    /// An empty table.
-    pub fn new() -> Self {
-        Self::default()
-    }
-
-    /// Add a Real variable built by `make(vr)`; returns its value reference.
-    pub fn real(&mut self, key: K, make: impl FnOnce(ValueRef) -> Variable) -> ValueRef {
-        let vr = self.real.len() as ValueRef;
-        self.real.push(key);
-        self.vars.push(make(vr));
-        vr
-    }
-
-    /// Add an Integer or Enumeration variable built by `make(vr)`.
-    pub fn integer(&mut self, key: K, make: impl FnOnce(ValueRef) -> Variable) -> ValueRef {
-        let vr = self.integer.len() as ValueRef;
-        self.integer.push(key);
-        self.vars.push(make(vr));
-        vr
-    }
-
-    /// Add a Boolean variable built by `make(vr)`.
-    pub fn boolean(&mut self, key: K, make: impl FnOnce(ValueRef) -> Variable) -> ValueRef {
-        let vr = self.boolean.len() as ValueRef;
-        self.boolean.push(key);
-        self.vars.push(make(vr));
-        vr
-    }
-
-    /// The key of a Real value reference.
-    pub fn real_key(&self, vr: ValueRef) -> Option<K> {
-        self.real.get(vr as usize).copied()
-    }
-    /// The key of an Integer value reference.
-    pub fn integer_key(&self, vr: ValueRef) -> Option<K> {
-        self.integer.get(vr as usize).copied()
-    }
-    /// The key of a Boolean value reference.
-    pub fn boolean_key(&self, vr: ValueRef) -> Option<K> {
-        self.boolean.get(vr as usize).copied()
-    }
-
-    /// The value reference of the variable named `name`.
-    pub fn vr(&self, name: &str) -> Option<ValueRef> {
-        self.vars.iter().find(|v| v.name == name).map(|v| v.vr)
-    }
-}
-
-/// A parameter of the robot block.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum RobotKey {
-    /// Platform mass [kg].
-    Mass,
-    /// CoM component (0-based) in the platform frame [m].
-    Com(usize),
-    /// Inertia component (0-based: Ixx, Iyy, Izz, Ixy, Ixz, Iyz) about the CoM [kg m²].
-    Inertia(usize),
-    /// Gravity [m/s²].
-    Gravity,
-    /// World anchor (cable, coordinate), 0-based [m].
-    WorldAnchor(usize, usize),
-    /// Platform anchor (cable, coordinate), 0-based [m].
-    PlatformAnchor(usize, usize),
-    /// Minimum tension [N].
-    TensionMin,
-    /// Maximum tension [N].
-    TensionMax,
-}
+/// Names of the wrench components, for descriptions.
+pub const WRENCH: [&str; 6] = ["Fx", "Fy", "Fz", "Tx", "Ty", "Tz"];
 
 const INERTIA_NAMES: [&str; 6] = ["Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz"];
 
-/// Declare the robot parameter block with `robot`'s values as start values. `wrap` turns a
-/// [`RobotKey`] into the adapter's key; `limits` adds `tension_min`/`tension_max`; `what`
-/// says whose parameters they are (e.g. "true" or "nominal").
-pub fn declare_robot<K: Copy>(
-    table: &mut Table<K>,
-    wrap: impl Fn(RobotKey) -> K,
-    robot: &Robot,
-    limits: bool,
-    what: &str,
-) {
+/// A model that holds the robot parameter block.
+pub trait HasRobot: 'static {
+    /// The robot parameters (set by the master before initialization).
+    fn robot(&mut self) -> &mut RobotParams;
+}
+
+/// Declare the robot parameter block with `robot`'s values as start values; `limits` adds
+/// `tension_min`/`tension_max`; `what` says whose parameters they are ("true" or
+/// "nominal"). Min is declared where the robot description refuses values below it
+/// (checked at fmi2ExitInitializationMode by [`build_robot`]).
+#[rustfmt::skip] // a table: one variable per statement
+pub fn declare_robot<M: HasRobot>(v: &mut Vars<M>, robot: &Robot, limits: bool, what: &str) {
     let p = robot.to_params();
-    table.real(wrap(RobotKey::Mass), |vr| {
-        Variable::parameter("mass", vr, p.mass, Some("kg"))
-            .describe(format!("{what} platform mass"))
-    });
-    for k in 0..3 {
-        table.real(wrap(RobotKey::Com(k)), |vr| {
-            Variable::parameter(format!("com[{}]", k + 1), vr, p.com[k], Some("m")).describe(
-                format!("{what} centre of mass, {} in the platform frame", AXES[k]),
-            )
-        });
-    }
-    for k in 0..6 {
-        table.real(wrap(RobotKey::Inertia(k)), |vr| {
-            Variable::parameter(
-                format!("inertia[{}]", k + 1),
-                vr,
-                p.inertia[k],
-                Some("kg.m2"),
-            )
-            .describe(format!(
-                "{what} inertia about the centre of mass, platform frame: {}",
-                INERTIA_NAMES[k]
-            ))
-        });
-    }
-    table.real(wrap(RobotKey::Gravity), |vr| {
-        Variable::parameter("gravity", vr, p.gravity, Some("m/s2"))
-            .describe("gravitational acceleration, acting along -z of the world frame")
-    });
-    for i in 0..CABLES {
-        for k in 0..3 {
-            table.real(wrap(RobotKey::WorldAnchor(i, k)), |vr| {
-                Variable::parameter(
-                    format!("world_anchor[{},{}]", i + 1, k + 1),
-                    vr,
-                    p.world_anchors[i][k],
-                    Some("m"),
-                )
-                .describe(format!(
-                    "cable {} exit point a_{}, {} in the world frame",
-                    i + 1,
-                    i + 1,
-                    AXES[k]
-                ))
-            });
-        }
-    }
-    for i in 0..CABLES {
-        for k in 0..3 {
-            table.real(wrap(RobotKey::PlatformAnchor(i, k)), |vr| {
-                Variable::parameter(
-                    format!("platform_anchor[{},{}]", i + 1, k + 1),
-                    vr,
-                    p.platform_anchors[i][k],
-                    Some("m"),
-                )
-                .describe(format!(
-                    "cable {} attachment point b_{}, {} in the platform frame",
-                    i + 1,
-                    i + 1,
-                    AXES[k]
-                ))
-            });
-        }
-    }
+    v.real("mass").parameter().unit("kg").start(p.mass).min(0.0)
+        .about(&format!("{what} platform mass (> 0)"))
+        .field(|m| &mut m.robot().mass);
+    v.real("com").array(3).parameter().unit("m").starts(&p.com)
+        .about_each(|k| format!("{what} centre of mass, {} in the platform frame", AXES[k]))
+        .fields(|m| &mut m.robot().com[..]);
+    v.real("inertia").array(6).parameter().unit("kg.m2").starts(&p.inertia)
+        .about_each(|k| format!("{what} inertia about the centre of mass, platform frame: {}", INERTIA_NAMES[k]))
+        .fields(|m| &mut m.robot().inertia[..]);
+    v.real("gravity").parameter().unit("m/s2").start(p.gravity).min(0.0)
+        .about("gravitational acceleration, acting along -z of the world frame (>= 0)")
+        .field(|m| &mut m.robot().gravity);
+    v.real("world_anchor").matrix(CABLES, 3).parameter().unit("m")
+        .start_each(|e| p.world_anchors[e / 3][e % 3])
+        .about_each(|e| format!("cable {i} exit point a_{i}, {} in the world frame", AXES[e % 3], i = e / 3 + 1))
+        .access(|m, e| Ok(m.robot().world_anchors[e / 3][e % 3]),
+                |m, e, x| { m.robot().world_anchors[e / 3][e % 3] = x; Ok(()) });
+    v.real("platform_anchor").matrix(CABLES, 3).parameter().unit("m")
+        .start_each(|e| p.platform_anchors[e / 3][e % 3])
+        .about_each(|e| format!("cable {i} attachment point b_{i}, {} in the platform frame", AXES[e % 3], i = e / 3 + 1))
+        .access(|m, e| Ok(m.robot().platform_anchors[e / 3][e % 3]),
+                |m, e, x| { m.robot().platform_anchors[e / 3][e % 3] = x; Ok(()) });
     if limits {
-        table.real(wrap(RobotKey::TensionMin), |vr| {
-            Variable::parameter("tension_min", vr, p.tension_min, Some("N"))
-                .describe("lowest admissible cable tension")
-        });
-        table.real(wrap(RobotKey::TensionMax), |vr| {
-            Variable::parameter("tension_max", vr, p.tension_max, Some("N"))
-                .describe("highest admissible cable tension")
-        });
-    }
-}
-
-/// Read a robot parameter.
-pub fn get_robot(p: &RobotParams, key: RobotKey) -> f64 {
-    match key {
-        RobotKey::Mass => p.mass,
-        RobotKey::Com(k) => p.com[k],
-        RobotKey::Inertia(k) => p.inertia[k],
-        RobotKey::Gravity => p.gravity,
-        RobotKey::WorldAnchor(i, k) => p.world_anchors[i][k],
-        RobotKey::PlatformAnchor(i, k) => p.platform_anchors[i][k],
-        RobotKey::TensionMin => p.tension_min,
-        RobotKey::TensionMax => p.tension_max,
-    }
-}
-
-/// Write a robot parameter.
-pub fn set_robot(p: &mut RobotParams, key: RobotKey, v: f64) {
-    match key {
-        RobotKey::Mass => p.mass = v,
-        RobotKey::Com(k) => p.com[k] = v,
-        RobotKey::Inertia(k) => p.inertia[k] = v,
-        RobotKey::Gravity => p.gravity = v,
-        RobotKey::WorldAnchor(i, k) => p.world_anchors[i][k] = v,
-        RobotKey::PlatformAnchor(i, k) => p.platform_anchors[i][k] = v,
-        RobotKey::TensionMin => p.tension_min = v,
-        RobotKey::TensionMax => p.tension_max = v,
+        v.real("tension_min").parameter().unit("N").start(p.tension_min).min(0.0)
+            .about("lowest admissible cable tension (>= 0)")
+            .field(|m| &mut m.robot().tension_min);
+        v.real("tension_max").parameter().unit("N").start(p.tension_max).min(0.0)
+            .about("highest admissible cable tension (> tension_min)")
+            .field(|m| &mut m.robot().tension_max);
     }
 }
 
@@ -368,18 +207,13 @@ pub fn variables_in_message(message: &str) -> String {
     out
 }
 
-/// A Real output with `unit`, discrete variability (changes only at communication points).
-pub fn discrete_output(name: String, vr: ValueRef, unit: Option<&str>) -> Variable {
-    Variable::real(name, vr, Causality::Output, Variability::Discrete, unit)
-}
-
 /// Set the GUID of `info` from a hash of its whole modelDescription.xml (written with an
 /// empty GUID): it changes whenever anything in the description changes (variables,
 /// units, ModelStructure, capabilities), so an FMU never accepts another build's
 /// modelDescription.xml.
-pub fn with_guid(mut info: cdpr_fmi2::ModelInfo) -> cdpr_fmi2::ModelInfo {
+pub fn set_guid(info: &mut ModelInfo) {
     info.guid = String::new();
-    let text = cdpr_fmi2::xml::model_description(&info);
+    let text = cdpr_fmi2::xml::model_description(info);
     // FNV-1a, 64 bit, twice with different offsets: 128 bits.
     let fnv = |offset: u64| {
         let mut h = offset;
@@ -398,42 +232,27 @@ pub fn with_guid(mut info: cdpr_fmi2::ModelInfo) -> cdpr_fmi2::ModelInfo {
         b >> 48,
         b & 0xffff_ffff_ffff
     );
-    info
 }
 
-/// The unit of component j of a 6-vector group.
-pub type UnitFn = fn(usize) -> &'static str;
-
-/// A group of six variables: name, key constructor, unit of each component, description.
-pub type Group<K> = (&'static str, fn(usize) -> K, UnitFn, &'static str);
-
-/// The description of one of the cdpr FMUs: Co-Simulation (and Model Exchange when it has
-/// `states`), variable communication steps, the paper's default experiment (0-10 s at
-/// 1 ms), the SI units, no event indicators, and the GUID from [`with_guid`].
-pub fn cdpr_model_info(
+/// The declaration of one of the cdpr FMUs: Co-Simulation (and Model Exchange when it
+/// declares states), variable communication steps, the paper's default experiment (0-10 s
+/// at 1 ms), the SI units, no event indicators; `declare` adds the variables, then the GUID
+/// is set from the whole description ([`set_guid`]).
+pub fn cdpr_vars<M: 'static>(
     name: &str,
     description: &str,
-    variables: Vec<Variable>,
-    states: Vec<ValueRef>,
-    enumerations: Vec<cdpr_fmi2::Enumeration>,
-) -> cdpr_fmi2::ModelInfo {
-    with_guid(cdpr_fmi2::ModelInfo {
-        model_name: name.into(),
-        model_identifier: name.into(),
-        guid: String::new(),
-        description: description.into(),
-        version: env!("CARGO_PKG_VERSION").into(),
-        co_simulation: true,
-        model_exchange: !states.is_empty(),
-        can_handle_variable_step: true,
-        default_experiment: Some((0.0, 10.0, 1e-3)),
-        units: units(),
-        enumerations,
-        log_categories: vec![],
-        variables,
-        states,
-        event_indicators: 0,
-    })
+    declare: impl FnOnce(&mut Vars<M>),
+) -> Vars<M> {
+    let mut info = ModelInfo::named(name, description);
+    info.version = env!("CARGO_PKG_VERSION").into();
+    info.default_experiment = Some((0.0, 10.0, 1e-3));
+    info.units = units();
+    let mut v = Vars::new(info);
+    declare(&mut v);
+    let info = v.info_mut();
+    info.model_exchange = !info.states.is_empty();
+    set_guid(info);
+    v
 }
 
 #[cfg(test)]

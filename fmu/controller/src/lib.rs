@@ -1,6 +1,6 @@
 //! CdprController: the ASTC+FF, ASTC and ATSMC controllers with the tension distribution,
-//! as an FMI 2.0 Co-Simulation FMU sampled at `sample_period`. The variable table and the
-//! mapping of value references to [`cdpr::control::Controller`].
+//! as an FMI 2.0 Co-Simulation FMU sampled at `sample_period`: the declaration of its
+//! variables (one statement each) on [`cdpr::control::sampled::SampledController`].
 //!
 //! Timing (docs/model.md §5, [`cdpr::control::sampled`]): the controller samples on its own grid
 //! t_k = t0 + k·`sample_period` and accepts any communication step. At a communication point
@@ -13,465 +13,181 @@
 #![allow(clippy::needless_range_loop)]
 
 use cdpr::control::astc::{AlphaLaw, AstcGains, MuLaw};
-use cdpr::control::atsmc::{AtsmcGains, N_PARAMS};
-use cdpr::control::sampled::{SampledController, SampledError};
+use cdpr::control::atsmc::N_PARAMS;
+use cdpr::control::sampled::{SampledController, SampledError, MIN_SAMPLE_PERIOD};
 use cdpr::control::{Gains, Law, Measurement};
 use cdpr::nalgebra::Vector6;
 use cdpr::reference::RefPoint;
 use cdpr::robot::{Robot, RobotParams};
-use cdpr_fmi2::{
-    Causality, InstanceContext, Log, Model, ModelError, ModelInfo, ModelResult, Start, ValueRef,
-    Variability, Variable,
-};
+use cdpr_fmi2::declare::{Code, Vars};
+use cdpr_fmi2::{Causality, InstanceContext, Log, Model, ModelError, ModelResult};
 use cdpr_fmu_common::{
-    accel_unit, build_robot, cdpr_model_info, declare_robot, discrete_output, get_robot, pose_unit,
-    rate_unit, set_robot, wrench_unit, Group, RobotKey, Table, AXES, CABLES,
+    accel_unit, build_robot, cdpr_vars, declare_robot, pose_unit, rate_unit, wrench_unit, HasRobot,
+    AXES, CABLES, WRENCH,
 };
 use serde::{Deserialize, Serialize};
 
-/// A gain of the controllers.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Gain {
-    /// ASTC Λ_j.
-    Lambda(usize),
-    /// ASTC ω_α.
-    OmegaAlpha,
-    /// ASTC γ.
-    Gamma,
-    /// ASTC α_min,j.
-    AlphaMin(usize),
-    /// ASTC α_j(0).
-    AlphaInit(usize),
-    /// ASTC ū_j.
-    UBar(usize),
-    /// ASTC k_β.
-    BetaFactor,
-    /// ASTC μ_j (constant law).
-    Mu(usize),
-    /// ASTC k_μ (proportional law).
-    MuFactor,
-    /// ASTC η (literal law).
-    Eta,
-    /// ATSMC K1_j.
-    K1(usize),
-    /// ATSMC K2_j.
-    K2(usize),
-    /// ATSMC β.
-    Beta,
-    /// ATSMC γ.
-    AtsmcGamma,
-    /// ATSMC ρ.
-    Rho,
-    /// ATSMC Λ_i.
-    Adaptation(usize),
-}
-
-/// What a value reference stands for.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Key {
-    /// Input: measured pose j.
-    PoseMeas(usize),
-    /// Input: measured rate j.
-    PoseDotMeas(usize),
-    /// Input: reference pose j.
-    PoseRef(usize),
-    /// Input: reference rate j.
-    PoseDotRef(usize),
-    /// Input: reference acceleration j.
-    PoseDdotRef(usize),
-    /// Output: tension i.
-    Tension(usize),
-    /// Output: wrench j.
-    Wrench(usize),
-    /// Output: feedforward / model part j.
-    WrenchFf(usize),
-    /// Output: sliding-mode / robust part j.
-    WrenchSm(usize),
-    /// Output: sliding variable j.
-    Sigma(usize),
-    /// Output: adaptive gain j.
-    Alpha(usize),
-    /// Output: tension-solver status (Integer).
-    TensionStatus,
-    /// Output: the time of the sample the outputs show.
-    SampleTime,
-    /// Output: the number of samples computed, the one shown included (Integer).
-    SampleCount,
-    /// Parameter: the law (Integer code, [`LAW_CODES`]).
-    Law,
-    /// Parameter: the ASTC μ law (Integer code, [`MU_LAW_CODES`]).
-    MuLaw,
-    /// Parameter: the ASTC α law (Integer code, [`ALPHA_LAW_CODES`]).
-    AlphaLaw,
-    /// Parameter: sampling period.
-    SamplePeriod,
-    /// Nominal robot parameter.
-    Robot(RobotKey),
-    /// A gain.
-    Gain(Gain),
-}
-
-/// The variable table, built once.
-pub fn table() -> &'static Table<Key> {
-    static T: cdpr_fmi2::UnloadCell<Table<Key>> = cdpr_fmi2::UnloadCell::new();
-    T.get_or_init(build_table)
-}
-
-fn law_code(l: Law) -> i32 {
-    match l {
-        Law::AstcFf => 1,
-        Law::Astc => 2,
-        Law::Atsmc => 3,
-    }
-}
-
-/// The codes of `law` (an Integer parameter: masters such as libcosim and Ecos drop FMI 2.0
-/// Enumerations), with what each selects.
-pub const LAW_CODES: &[(i32, &str, &str)] = &[
-    (
-        1,
+/// The codes of the Integer parameter `law` (an Integer: masters such as libcosim and Ecos
+/// drop FMI 2.0 Enumerations), with what each selects.
+pub const LAWS: &[Code<Law>] = &[
+    Code::new(
+        Law::AstcFf,
         "astc_ff",
         "adaptive super-twisting + feedforward dynamic inversion (the paper's controller)",
     ),
-    (2, "astc", "adaptive super-twisting alone"),
-    (
-        3,
+    Code::new(Law::Astc, "astc", "adaptive super-twisting alone"),
+    Code::new(
+        Law::Atsmc,
         "atsmc",
         "adaptive terminal sliding mode (the paper's baseline, ref. [2])",
     ),
 ];
 
-/// The codes of `astc_mu_law`.
-pub const MU_LAW_CODES: &[(i32, &str, &str)] = &[
-    (1, "constant", "μ = astc_mu (default; works at Te = 1 ms)"),
-    (
-        2,
+/// The codes of the Integer parameter `astc_mu_law`.
+pub const MU_LAWS: &[Code<MuLaw>] = &[
+    Code::new(
+        MuLaw::Constant,
+        "constant",
+        "μ = astc_mu (default; works at Te = 1 ms)",
+    ),
+    Code::new(
+        MuLaw::Proportional,
         "proportional",
         "μ = astc_mu_factor · α · Te (paper eq. 26; for fast sampling)",
     ),
 ];
 
-/// The codes of `astc_alpha_law`.
-pub const ALPHA_LAW_CODES: &[(i32, &str, &str)] = &[
-    (1, "floor", "α ← max(α_min, α + Te α̇) (default)"),
-    (
-        2,
+/// The codes of the Integer parameter `astc_alpha_law`.
+pub const ALPHA_LAWS: &[Code<AlphaLaw>] = &[
+    Code::new(
+        AlphaLaw::Floor,
+        "floor",
+        "α ← max(α_min, α + Te α̇) (default)",
+    ),
+    Code::new(
+        AlphaLaw::Literal,
         "literal",
         "paper eq. 24b: α̇ = η while α <= α_min (overshoots below zero at Te = 1 ms)",
     ),
 ];
 
-/// "1 = astc_ff, 2 = astc, 3 = atsmc".
-fn code_list(codes: &[(i32, &str, &str)]) -> String {
-    codes
-        .iter()
-        .map(|(c, n, _)| format!("{c} = {n}"))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
-/// An Integer parameter selecting one of `codes` (min and max declared, every code spelled
-/// out in the description).
-fn code_parameter(name: &str, vr: ValueRef, codes: &[(i32, &str, &str)], what: &str) -> Variable {
-    let items: Vec<String> = codes
-        .iter()
-        .map(|(c, n, d)| format!("{c} = {n}: {d}"))
-        .collect();
-    Variable::integer(name, vr, Causality::Parameter, Variability::Fixed)
-        .with_min_max(codes[0].0, codes[codes.len() - 1].0)
-        .with_start(Start::Integer(codes[0].0))
-        .describe(format!("{what} (Integer code): {}", items.join("; ")))
-}
-
-fn build_table() -> Table<Key> {
+/// The variables: one statement each (name, size, causality, unit, start, min, description
+/// and the field or getter/setter), value references in this order.
+#[rustfmt::skip] // a table: one variable per statement
+fn declare(v: &mut Vars<ControllerFmu>) {
     let nominal = Robot::paper(50.0, 50.0);
     let g = Gains::default();
-    let mut t = Table::new();
-    // Outputs declare no dependency list: they depend on every input (direct feedthrough)
-    // and, during initialization, on the parameters too (the FMI default).
-    let groups: [Group<Key>; 5] = [
-        ("pose_meas", Key::PoseMeas, pose_unit, "measured pose z1"),
-        (
-            "pose_dot_meas",
-            Key::PoseDotMeas,
-            rate_unit,
-            "measured rate z2",
-        ),
-        ("pose_ref", Key::PoseRef, pose_unit, "reference pose z1,d"),
-        (
-            "pose_dot_ref",
-            Key::PoseDotRef,
-            rate_unit,
-            "reference rate z2,d",
-        ),
-        (
-            "pose_ddot_ref",
-            Key::PoseDdotRef,
-            accel_unit,
-            "reference acceleration ż2,d",
-        ),
-    ];
-    for (name, key, unit, what) in groups {
-        for j in 0..6 {
-            let start = if name == "pose_meas" || name == "pose_ref" {
-                if j == 2 {
-                    5.5
-                } else {
-                    0.0
-                }
-            } else {
-                0.0
-            };
-            t.real(key(j), |vr| {
-                Variable::real(
-                    format!("{name}[{}]", j + 1),
-                    vr,
-                    Causality::Input,
-                    Variability::Discrete,
-                    Some(unit(j)),
-                )
-                .with_start(Start::Real(start))
-                .describe(format!("{what}, {}", AXES[j]))
-            });
-        }
-    }
-    for i in 0..CABLES {
-        t.real(Key::Tension(i), |vr| {
-            discrete_output(format!("tension[{}]", i + 1), vr, Some("N")).describe(format!(
-                "commanded tension of cable {}, within [tension_min, tension_max]",
-                i + 1
-            ))
-        });
-    }
-    let outs: [Group<Key>; 3] = [
-        (
-            "wrench",
-            Key::Wrench,
-            wrench_unit,
-            "commanded wrench u = u_SM + u_FF",
-        ),
-        (
-            "wrench_ff",
-            Key::WrenchFf,
-            wrench_unit,
-            "feedforward (ASTC+FF) or model-based Y θ̂ (ATSMC) part of u",
-        ),
-        (
-            "wrench_sm",
-            Key::WrenchSm,
-            wrench_unit,
-            "sliding-mode (ASTC) or robust (ATSMC) part of u",
-        ),
-    ];
-    for (name, key, unit, what) in outs {
-        for j in 0..6 {
-            t.real(key(j), |vr| {
-                discrete_output(format!("{name}[{}]", j + 1), vr, Some(unit(j))).describe(format!(
-                    "{what}, {}",
-                    ["Fx", "Fy", "Fz", "Tx", "Ty", "Tz"][j]
-                ))
-            });
-        }
-    }
-    for j in 0..6 {
-        t.real(Key::Sigma(j), |vr| {
-            discrete_output(format!("sigma[{}]", j + 1), vr, Some(rate_unit(j)))
-                .describe(format!("sliding variable, {} (ASTC: σ = ė + Λ e; ATSMC: s = e + |ė|^γ sign(ė)/β, in the units of e)", AXES[j]))
-        });
-    }
-    for j in 0..6 {
-        t.real(Key::Alpha(j), |vr| {
-            discrete_output(format!("alpha[{}]", j + 1), vr, None).describe(format!(
-                "adaptive super-twisting gain α, {} (0 for ATSMC)",
-                AXES[j]
-            ))
-        });
-    }
-    t.integer(Key::TensionStatus, |vr| {
-        Variable::integer("tension_status", vr, Causality::Output, Variability::Discrete)
-            .describe("tension solver: 0 = exact closed form, 1 = QP within bounds, 2 = infeasible wrench (nearest feasible tensions), 3 = solver failure (closed form clamped)")
-    });
-    t.integer(Key::Law, |vr| {
-        code_parameter("law", vr, LAW_CODES, "control law")
-    });
-    t.real(Key::SamplePeriod, |vr| {
-        Variable::parameter("sample_period", vr, 1e-3, Some("s"))
-            .describe("sampling period Te of the controller's own grid t0 + k Te; any communication step is accepted, the outputs hold the last command between grid points")
-    });
-    declare_robot(&mut t, Key::Robot, &nominal, true, "nominal");
-    let a = &g.astc;
-    let arr = |t: &mut Table<Key>,
-               name: &str,
-               key: fn(usize) -> Gain,
-               vals: &[f64],
-               unit: fn(usize) -> Option<&'static str>,
-               what: &str| {
-        for (j, v) in vals.iter().enumerate() {
-            t.real(Key::Gain(key(j)), |vr| {
-                Variable::parameter(format!("{name}[{}]", j + 1), vr, *v, unit(j))
-                    .describe(format!("{what}, component {}", j + 1))
-            });
-        }
-    };
-    let scalar =
-        |t: &mut Table<Key>, name: &str, key: Gain, v: f64, unit: Option<&str>, what: &str| {
-            t.real(Key::Gain(key), |vr| {
-                Variable::parameter(name, vr, v, unit).describe(what)
-            });
-        };
-    arr(
-        &mut t,
-        "astc_lambda",
-        Gain::Lambda,
-        &a.lambda,
-        |_| Some("1/s"),
-        "ASTC Λ, sliding surface σ = ė + Λ e",
-    );
-    scalar(
-        &mut t,
-        "astc_omega_alpha",
-        Gain::OmegaAlpha,
-        a.omega_alpha,
-        None,
-        "ASTC ω_α, gain adaptation rate (Table II)",
-    );
-    scalar(
-        &mut t,
-        "astc_gamma",
-        Gain::Gamma,
-        a.gamma,
-        None,
-        "ASTC γ of the adaptation law (Table II)",
-    );
-    arr(
-        &mut t,
-        "astc_alpha_min",
-        Gain::AlphaMin,
-        &a.alpha_min,
-        |_| None,
-        "ASTC α_min (Table II)",
-    );
-    arr(
-        &mut t,
-        "astc_alpha_init",
-        Gain::AlphaInit,
-        &a.alpha_min,
-        |_| None,
-        "ASTC α(0)",
-    );
-    arr(
-        &mut t,
-        "astc_u_bar",
-        Gain::UBar,
-        &a.u_bar,
-        |j| Some(wrench_unit(j)),
-        "ASTC ū, bound of |u_SM| above which v leaks",
-    );
-    scalar(
-        &mut t,
-        "astc_beta_factor",
-        Gain::BetaFactor,
-        a.beta_factor,
-        None,
-        "ASTC k_β in β = k_β α (eq. 25: 2)",
-    );
-    t.integer(Key::MuLaw, |vr| {
-        code_parameter("astc_mu_law", vr, MU_LAW_CODES, "ASTC boundary-layer law")
-    });
-    arr(
-        &mut t,
-        "astc_mu",
-        Gain::Mu,
-        &a.mu,
-        |j| Some(rate_unit(j)),
-        "ASTC μ for the constant law",
-    );
-    scalar(
-        &mut t,
-        "astc_mu_factor",
-        Gain::MuFactor,
-        a.mu_factor,
-        None,
-        "ASTC k_μ for the proportional law (eq. 26: 4)",
-    );
-    t.integer(Key::AlphaLaw, |vr| {
-        code_parameter(
-            "astc_alpha_law",
-            vr,
-            ALPHA_LAW_CODES,
-            "ASTC lower branch of the gain adaptation",
-        )
-    });
-    scalar(
-        &mut t,
-        "astc_eta",
-        Gain::Eta,
-        a.eta,
-        None,
-        "ASTC η for the literal law",
-    );
-    let b = &g.atsmc;
-    arr(
-        &mut t,
-        "atsmc_k1",
-        Gain::K1,
-        &b.k1,
-        |_| None,
-        "ATSMC K1 (Table III)",
-    );
-    arr(
-        &mut t,
-        "atsmc_k2",
-        Gain::K2,
-        &b.k2,
-        |_| None,
-        "ATSMC K2 (Table III)",
-    );
-    scalar(
-        &mut t,
-        "atsmc_beta",
-        Gain::Beta,
-        b.beta,
-        None,
-        "ATSMC β (Table III)",
-    );
-    scalar(
-        &mut t,
-        "atsmc_gamma",
-        Gain::AtsmcGamma,
-        b.gamma,
-        None,
-        "ATSMC γ (Table III)",
-    );
-    scalar(
-        &mut t,
-        "atsmc_rho",
-        Gain::Rho,
-        b.rho,
-        None,
-        "ATSMC ρ (Table III)",
-    );
-    arr(
-        &mut t,
-        "atsmc_adaptation",
-        Gain::Adaptation,
-        &b.adaptation,
-        |_| None,
-        "ATSMC Λ, adaptation rate of (m, m c_E, I_O)",
-    );
-    t.real(Key::SampleTime, |vr| {
-        discrete_output("sample_time".into(), vr, Some("s"))
-            .depends_on(vec![])
-            .describe("time t0 + k Te of the sample whose command the outputs show (the grid point at or before the communication point)")
-    });
-    t.integer(Key::SampleCount, |vr| {
-        Variable::integer("sample_count", vr, Causality::Output, Variability::Discrete)
-            .depends_on(vec![])
-            .describe(
-                "number of samples computed so far, the one the outputs show included (k + 1)",
-            )
-    });
-    t
+    let (a, b) = (&g.astc, &g.atsmc);
+    let home = |j: usize| if j == 2 { 5.5 } else { 0.0 };
+    // Inputs. Outputs declare no dependency list: they depend on every input (direct
+    // feedthrough) and, during initialization, on the parameters too (the FMI default).
+    v.real("pose_meas").array(6).input().discrete().unit_each(pose_unit).start_each(home)
+        .about_each(|j| format!("measured pose z1, {}", AXES[j]))
+        .fields(|m| m.meas.pose.as_mut_slice());
+    v.real("pose_dot_meas").array(6).input().discrete().unit_each(rate_unit).start(0.0)
+        .about_each(|j| format!("measured rate z2, {}", AXES[j]))
+        .fields(|m| m.meas.rates.as_mut_slice());
+    v.real("pose_ref").array(6).input().discrete().unit_each(pose_unit).start_each(home)
+        .about_each(|j| format!("reference pose z1,d, {}", AXES[j]))
+        .fields(|m| m.reference.pose.as_mut_slice());
+    v.real("pose_dot_ref").array(6).input().discrete().unit_each(rate_unit).start(0.0)
+        .about_each(|j| format!("reference rate z2,d, {}", AXES[j]))
+        .fields(|m| m.reference.rates.as_mut_slice());
+    v.real("pose_ddot_ref").array(6).input().discrete().unit_each(accel_unit).start(0.0)
+        .about_each(|j| format!("reference acceleration ż2,d, {}", AXES[j]))
+        .fields(|m| m.reference.accel.as_mut_slice());
+    // Outputs
+    v.real("tension").array(CABLES).output().discrete().unit("N")
+        .about_each(|i| format!("commanded tension of cable {}, within [tension_min, tension_max]", i + 1))
+        .get(|m, i| Ok(m.command()?.tension[i]));
+    v.real("wrench").array(6).output().discrete().unit_each(wrench_unit)
+        .about_each(|j| format!("commanded wrench u = u_SM + u_FF, {}", WRENCH[j]))
+        .get(|m, j| Ok(m.command()?.wrench[j]));
+    v.real("wrench_ff").array(6).output().discrete().unit_each(wrench_unit)
+        .about_each(|j| format!("feedforward (ASTC+FF) or model-based Y θ̂ (ATSMC) part of u, {}", WRENCH[j]))
+        .get(|m, j| Ok(m.command()?.wrench_ff[j]));
+    v.real("wrench_sm").array(6).output().discrete().unit_each(wrench_unit)
+        .about_each(|j| format!("sliding-mode (ASTC) or robust (ATSMC) part of u, {}", WRENCH[j]))
+        .get(|m, j| Ok(m.command()?.wrench_sm[j]));
+    v.real("sigma").array(6).output().discrete().unit_each(rate_unit)
+        .about_each(|j| format!("sliding variable, {} (ASTC: σ = ė + Λ e; ATSMC: s = e + |ė|^γ sign(ė)/β, in the units of e)", AXES[j]))
+        .get(|m, j| Ok(m.command()?.sigma[j]));
+    v.real("alpha").array(6).output().discrete()
+        .about_each(|j| format!("adaptive super-twisting gain α, {} (0 for ATSMC)", AXES[j]))
+        .get(|m, j| Ok(m.command()?.alpha[j]));
+    v.integer("tension_status").output().discrete()
+        .about("tension solver: 0 = exact closed form, 1 = QP within bounds, 2 = infeasible wrench (nearest feasible tensions), 3 = solver failure (closed form clamped)")
+        .get(|m, _| Ok(m.command()?.tension_status.code()));
+    // Parameters
+    v.integer("law").parameter().codes(LAWS).start(Code::of(LAWS, Law::AstcFf))
+        .about("control law")
+        .access(|m, _| Ok(Code::of(LAWS, m.law)), |m, _, c| { m.law = Code::at(LAWS, c); Ok(()) });
+    v.real("sample_period").parameter().unit("s").start(1e-3).min(MIN_SAMPLE_PERIOD)
+        .about("sampling period Te of the controller's own grid t0 + k Te (>= 1e-9 s); any communication step is accepted, the outputs hold the last command between grid points")
+        .field(|m| &mut m.sample_period);
+    declare_robot(v, &nominal, true, "nominal");
+    v.real("astc_lambda").array(6).parameter().unit("1/s").starts(&a.lambda)
+        .about_each(|j| format!("ASTC Λ, sliding surface σ = ė + Λ e, component {}", j + 1))
+        .fields(|m| &mut m.gains.astc.lambda[..]);
+    v.real("astc_omega_alpha").parameter().start(a.omega_alpha)
+        .about("ASTC ω_α, gain adaptation rate (Table II)")
+        .field(|m| &mut m.gains.astc.omega_alpha);
+    v.real("astc_gamma").parameter().start(a.gamma)
+        .about("ASTC γ of the adaptation law (Table II)")
+        .field(|m| &mut m.gains.astc.gamma);
+    v.real("astc_alpha_min").array(6).parameter().starts(&a.alpha_min)
+        .about_each(|j| format!("ASTC α_min (Table II), component {}", j + 1))
+        .fields(|m| &mut m.gains.astc.alpha_min[..]);
+    v.real("astc_alpha_init").array(6).parameter().starts(&a.alpha_min)
+        .about_each(|j| format!("ASTC α(0), component {}", j + 1))
+        .fields(|m| m.gains.astc.alpha_init.get_or_insert(AstcGains::default().alpha_min));
+    v.real("astc_u_bar").array(6).parameter().unit_each(wrench_unit).starts(&a.u_bar)
+        .about_each(|j| format!("ASTC ū, bound of |u_SM| above which v leaks, component {}", j + 1))
+        .fields(|m| &mut m.gains.astc.u_bar[..]);
+    v.real("astc_beta_factor").parameter().start(a.beta_factor)
+        .about("ASTC k_β in β = k_β α (eq. 25: 2)")
+        .field(|m| &mut m.gains.astc.beta_factor);
+    v.integer("astc_mu_law").parameter().codes(MU_LAWS).start(Code::of(MU_LAWS, a.mu_law))
+        .about("ASTC boundary-layer law")
+        .access(|m, _| Ok(Code::of(MU_LAWS, m.gains.astc.mu_law)), |m, _, c| { m.gains.astc.mu_law = Code::at(MU_LAWS, c); Ok(()) });
+    v.real("astc_mu").array(6).parameter().unit_each(rate_unit).starts(&a.mu)
+        .about_each(|j| format!("ASTC μ for the constant law, component {}", j + 1))
+        .fields(|m| &mut m.gains.astc.mu[..]);
+    v.real("astc_mu_factor").parameter().start(a.mu_factor)
+        .about("ASTC k_μ for the proportional law (eq. 26: 4)")
+        .field(|m| &mut m.gains.astc.mu_factor);
+    v.integer("astc_alpha_law").parameter().codes(ALPHA_LAWS).start(Code::of(ALPHA_LAWS, a.alpha_law))
+        .about("ASTC lower branch of the gain adaptation")
+        .access(|m, _| Ok(Code::of(ALPHA_LAWS, m.gains.astc.alpha_law)), |m, _, c| { m.gains.astc.alpha_law = Code::at(ALPHA_LAWS, c); Ok(()) });
+    v.real("astc_eta").parameter().start(a.eta)
+        .about("ASTC η for the literal law")
+        .field(|m| &mut m.gains.astc.eta);
+    v.real("atsmc_k1").array(6).parameter().starts(&b.k1)
+        .about_each(|j| format!("ATSMC K1 (Table III), component {}", j + 1))
+        .fields(|m| &mut m.gains.atsmc.k1[..]);
+    v.real("atsmc_k2").array(6).parameter().starts(&b.k2)
+        .about_each(|j| format!("ATSMC K2 (Table III), component {}", j + 1))
+        .fields(|m| &mut m.gains.atsmc.k2[..]);
+    v.real("atsmc_beta").parameter().start(b.beta)
+        .about("ATSMC β (Table III)")
+        .field(|m| &mut m.gains.atsmc.beta);
+    v.real("atsmc_gamma").parameter().start(b.gamma)
+        .about("ATSMC γ (Table III)")
+        .field(|m| &mut m.gains.atsmc.gamma);
+    v.real("atsmc_rho").parameter().start(b.rho)
+        .about("ATSMC ρ (Table III)")
+        .field(|m| &mut m.gains.atsmc.rho);
+    v.real("atsmc_adaptation").array(N_PARAMS).parameter().starts(&b.adaptation)
+        .about_each(|j| format!("ATSMC Λ, adaptation rate of (m, m c_E, I_O), component {}", j + 1))
+        .fields(|m| &mut m.gains.atsmc.adaptation[..]);
+    // the sample the outputs show
+    v.real("sample_time").output().discrete().unit("s").depends(|_| vec![])
+        .about("time t0 + k Te of the sample whose command the outputs show (the grid point at or before the communication point)")
+        .get(|m, _| Ok(m.controller()?.sample_time()));
+    v.integer("sample_count").output().discrete().depends(|_| vec![])
+        .about("number of samples computed so far, the one the outputs show included (k + 1)")
+        .get(|m, _| i32::try_from(m.controller()?.sample_count())
+            .map_err(|_| ModelError::error("sample_count exceeds the Integer range")));
 }
 
 /// The controller FMU instance.
@@ -500,50 +216,6 @@ pub const LONGEST_TRACKING_STEP: f64 = 2e-3;
 
 /// The longest communication step (s) at which the paper loop tracks in an exact master.
 pub const LONGEST_EXACT_STEP: f64 = 3e-3;
-
-fn get_gain(g: &Gains, k: Gain) -> f64 {
-    let (a, b) = (&g.astc, &g.atsmc);
-    match k {
-        Gain::Lambda(j) => a.lambda[j],
-        Gain::OmegaAlpha => a.omega_alpha,
-        Gain::Gamma => a.gamma,
-        Gain::AlphaMin(j) => a.alpha_min[j],
-        Gain::AlphaInit(j) => a.alpha_init.unwrap_or(AstcGains::default().alpha_min)[j],
-        Gain::UBar(j) => a.u_bar[j],
-        Gain::BetaFactor => a.beta_factor,
-        Gain::Mu(j) => a.mu[j],
-        Gain::MuFactor => a.mu_factor,
-        Gain::Eta => a.eta,
-        Gain::K1(j) => b.k1[j],
-        Gain::K2(j) => b.k2[j],
-        Gain::Beta => b.beta,
-        Gain::AtsmcGamma => b.gamma,
-        Gain::Rho => b.rho,
-        Gain::Adaptation(i) => b.adaptation[i],
-    }
-}
-
-fn set_gain(g: &mut Gains, k: Gain, v: f64) {
-    let (a, b): (&mut AstcGains, &mut AtsmcGains) = (&mut g.astc, &mut g.atsmc);
-    match k {
-        Gain::Lambda(j) => a.lambda[j] = v,
-        Gain::OmegaAlpha => a.omega_alpha = v,
-        Gain::Gamma => a.gamma = v,
-        Gain::AlphaMin(j) => a.alpha_min[j] = v,
-        Gain::AlphaInit(j) => a.alpha_init.get_or_insert(AstcGains::default().alpha_min)[j] = v,
-        Gain::UBar(j) => a.u_bar[j] = v,
-        Gain::BetaFactor => a.beta_factor = v,
-        Gain::Mu(j) => a.mu[j] = v,
-        Gain::MuFactor => a.mu_factor = v,
-        Gain::Eta => a.eta = v,
-        Gain::K1(j) => b.k1[j] = v,
-        Gain::K2(j) => b.k2[j] = v,
-        Gain::Beta => b.beta = v,
-        Gain::AtsmcGamma => b.gamma = v,
-        Gain::Rho => b.rho = v,
-        Gain::Adaptation(i) => b.adaptation[i] = v,
-    }
-}
 
 const _: () = assert!(N_PARAMS == 10);
 
@@ -616,26 +288,18 @@ impl ControllerFmu {
     }
 }
 
-fn check_code(name: &str, v: i32, codes: &[(i32, &str, &str)]) -> ModelResult<()> {
-    if codes.iter().any(|(c, _, _)| *c == v) {
-        Ok(())
-    } else {
-        Err(ModelError::rejected(format!(
-            "{name} = {v} is not a valid code (valid: {}); the value was not set",
-            code_list(codes)
-        )))
+impl HasRobot for ControllerFmu {
+    fn robot(&mut self) -> &mut RobotParams {
+        &mut self.robot
     }
 }
 
 impl Model for ControllerFmu {
-    fn info() -> ModelInfo {
-        let t = table();
-        cdpr_model_info(
+    fn declare() -> Vars<Self> {
+        cdpr_vars(
             "CdprController",
             "Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)",
-            t.vars.clone(),
-            vec![],
-            vec![],
+            declare,
         )
     }
 
@@ -658,97 +322,11 @@ impl Model for ControllerFmu {
         })
     }
 
-    fn get_real(&mut self, vr: ValueRef) -> ModelResult<f64> {
-        let key = table()
-            .real_key(vr)
-            .ok_or_else(|| ModelError::error(format!("no Real {vr}")))?;
-        Ok(match key {
-            Key::PoseMeas(j) => self.meas.pose[j],
-            Key::PoseDotMeas(j) => self.meas.rates[j],
-            Key::PoseRef(j) => self.reference.pose[j],
-            Key::PoseDotRef(j) => self.reference.rates[j],
-            Key::PoseDdotRef(j) => self.reference.accel[j],
-            Key::SamplePeriod => self.sample_period,
-            Key::Robot(k) => get_robot(&self.robot, k),
-            Key::Gain(g) => get_gain(&self.gains, g),
-            Key::Tension(i) => self.command()?.tension[i],
-            Key::Wrench(j) => self.command()?.wrench[j],
-            Key::WrenchFf(j) => self.command()?.wrench_ff[j],
-            Key::WrenchSm(j) => self.command()?.wrench_sm[j],
-            Key::Sigma(j) => self.command()?.sigma[j],
-            Key::Alpha(j) => self.command()?.alpha[j],
-            Key::SampleTime => self.controller()?.sample_time(),
-            Key::TensionStatus | Key::SampleCount | Key::Law | Key::MuLaw | Key::AlphaLaw => {
-                return Err(ModelError::error(format!("variable {vr} is not a Real")))
-            }
-        })
-    }
-
-    fn set_real(&mut self, vr: ValueRef, value: f64) -> ModelResult<()> {
-        let key = table()
-            .real_key(vr)
-            .ok_or_else(|| ModelError::error(format!("no Real {vr}")))?;
-        match key {
-            Key::PoseMeas(j) => self.meas.pose[j] = value,
-            Key::PoseDotMeas(j) => self.meas.rates[j] = value,
-            Key::PoseRef(j) => self.reference.pose[j] = value,
-            Key::PoseDotRef(j) => self.reference.rates[j] = value,
-            Key::PoseDdotRef(j) => self.reference.accel[j] = value,
-            Key::SamplePeriod => {
-                self.sample_period = value;
-                self.controller = None;
-            }
-            Key::Robot(k) => {
-                set_robot(&mut self.robot, k, value);
-                self.controller = None;
-            }
-            Key::Gain(g) => {
-                set_gain(&mut self.gains, g, value);
-                self.controller = None;
-            }
-            _ => return Err(ModelError::error(format!("variable {vr} cannot be set"))),
+    fn changed(&mut self, causality: Causality) {
+        // a parameter changes the controller; the inputs are read at the next sample
+        if causality == Causality::Parameter {
+            self.controller = None;
         }
-        Ok(())
-    }
-
-    fn get_integer(&mut self, vr: ValueRef) -> ModelResult<i32> {
-        match table().integer_key(vr) {
-            Some(Key::TensionStatus) => Ok(self.command()?.tension_status.code()),
-            Some(Key::SampleCount) => i32::try_from(self.controller()?.sample_count())
-                .map_err(|_| ModelError::error("sample_count exceeds the Integer range")),
-            Some(Key::Law) => Ok(law_code(self.law)),
-            Some(Key::MuLaw) => Ok(match self.gains.astc.mu_law {
-                MuLaw::Constant => 1,
-                MuLaw::Proportional => 2,
-            }),
-            Some(Key::AlphaLaw) => Ok(match self.gains.astc.alpha_law {
-                AlphaLaw::Floor => 1,
-                AlphaLaw::Literal => 2,
-            }),
-            _ => Err(ModelError::error(format!("no Integer {vr}"))),
-        }
-    }
-
-    fn set_integer(&mut self, vr: ValueRef, value: i32) -> ModelResult<()> {
-        match table().integer_key(vr) {
-            Some(Key::Law) => {
-                check_code("law", value, LAW_CODES)?;
-                self.law = [Law::AstcFf, Law::Astc, Law::Atsmc][(value - 1) as usize];
-            }
-            Some(Key::MuLaw) => {
-                check_code("astc_mu_law", value, MU_LAW_CODES)?;
-                self.gains.astc.mu_law =
-                    [MuLaw::Constant, MuLaw::Proportional][(value - 1) as usize];
-            }
-            Some(Key::AlphaLaw) => {
-                check_code("astc_alpha_law", value, ALPHA_LAW_CODES)?;
-                self.gains.astc.alpha_law =
-                    [AlphaLaw::Floor, AlphaLaw::Literal][(value - 1) as usize];
-            }
-            _ => return Err(ModelError::error(format!("no settable Integer {vr}"))),
-        }
-        self.controller = None;
-        Ok(())
     }
 
     fn enter_initialization(&mut self, start_time: f64, _log: &mut dyn Log) -> ModelResult<()> {

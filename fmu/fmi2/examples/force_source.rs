@@ -2,14 +2,9 @@
 //! Its output `F` has the name of the oscillator's input, so the two connect by equal names
 //! (used by the SSP tests). Build: `cargo build -p cdpr-fmi2 --example force_source`.
 
-use cdpr_fmi2::{
-    InstanceContext, Log, Model, ModelError, ModelInfo, ModelResult, UnitDef, ValueRef, Variable,
-};
+use cdpr_fmi2::declare::Vars;
+use cdpr_fmi2::{InstanceContext, Log, Model, ModelInfo, ModelResult, UnitDef};
 use serde::{Deserialize, Serialize};
-
-const F: u32 = 0;
-const AMPLITUDE: u32 = 1;
-const OMEGA: u32 = 2;
 
 /// The source: parameters and the current time.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -20,33 +15,36 @@ pub struct ForceSource {
 }
 
 impl Model for ForceSource {
-    fn info() -> ModelInfo {
-        ModelInfo {
-            model_name: "ForceSource".into(),
-            model_identifier: "ForceSource".into(),
-            guid: "{0b8f6a51-5c51-4f0e-9a43-6f4be0d1f001}".into(),
-            description: "Sinusoidal force F = amplitude sin(omega t) (cdpr-fmi2 example)".into(),
-            version: "1.0".into(),
-            co_simulation: true,
-            model_exchange: false,
-            can_handle_variable_step: true,
-            default_experiment: Some((0.0, 10.0, 0.01)),
-            units: vec![
-                UnitDef::new("N", 1, 1, -2, 0),
-                UnitDef::new("rad/s", 0, 0, -1, 1),
-            ],
-            enumerations: vec![],
-            log_categories: vec![],
-            variables: vec![
-                Variable::output("F", F, Some("N"))
-                    .depends_on(vec![])
-                    .describe("the force"),
-                Variable::parameter("amplitude", AMPLITUDE, 1.0, Some("N")).tunable(),
-                Variable::parameter("omega", OMEGA, 1.0, Some("rad/s")),
-            ],
-            states: vec![],
-            event_indicators: 0,
-        }
+    fn declare() -> Vars<Self> {
+        let mut info = ModelInfo::named(
+            "ForceSource",
+            "Sinusoidal force F = amplitude sin(omega t) (cdpr-fmi2 example)",
+        );
+        info.guid = "{0b8f6a51-5c51-4f0e-9a43-6f4be0d1f001}".into();
+        info.default_experiment = Some((0.0, 10.0, 0.01));
+        info.units = vec![
+            UnitDef::new("N", 1, 1, -2, 0),
+            UnitDef::new("rad/s", 0, 0, -1, 1),
+        ];
+        let mut d: Vars<Self> = Vars::new(info);
+        d.real("F")
+            .output()
+            .unit("N")
+            .depends(|_| vec![])
+            .about("the force")
+            .get(|s, _| Ok(s.amplitude * (s.omega * s.time).sin()));
+        d.real("amplitude")
+            .parameter()
+            .tunable()
+            .unit("N")
+            .start(1.0)
+            .field(|s| &mut s.amplitude);
+        d.real("omega")
+            .parameter()
+            .unit("rad/s")
+            .start(1.0)
+            .field(|s| &mut s.omega);
+        d
     }
 
     fn instantiate(_ctx: &InstanceContext) -> ModelResult<Self> {
@@ -55,28 +53,6 @@ impl Model for ForceSource {
             omega: 1.0,
             time: 0.0,
         })
-    }
-
-    fn get_real(&mut self, vr: ValueRef) -> ModelResult<f64> {
-        match vr {
-            F => Ok(self.amplitude * (self.omega * self.time).sin()),
-            AMPLITUDE => Ok(self.amplitude),
-            OMEGA => Ok(self.omega),
-            _ => Err(ModelError::error(format!("no Real variable {vr}"))),
-        }
-    }
-
-    fn set_real(&mut self, vr: ValueRef, value: f64) -> ModelResult<()> {
-        match vr {
-            AMPLITUDE => self.amplitude = value,
-            OMEGA => self.omega = value,
-            _ => {
-                return Err(ModelError::error(format!(
-                    "Real variable {vr} cannot be set"
-                )))
-            }
-        }
-        Ok(())
     }
 
     fn enter_initialization(&mut self, start_time: f64, _log: &mut dyn Log) -> ModelResult<()> {

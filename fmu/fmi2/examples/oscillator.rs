@@ -16,33 +16,11 @@
 //!
 //! Build: `cargo build -p cdpr-fmi2 --example oscillator` → `target/debug/examples/liboscillator.so`.
 
+use cdpr_fmi2::declare::Vars;
 use cdpr_fmi2::{
-    Causality, Enumeration, InstanceContext, Log, Model, ModelError, ModelInfo, ModelResult, Start,
-    UnitDef, ValueRef, Variability, Variable,
+    Enumeration, Initial, InstanceContext, Log, Model, ModelError, ModelInfo, ModelResult, UnitDef,
 };
 use serde::{Deserialize, Serialize};
-
-/// Real value references.
-mod vr {
-    pub const TIME: u32 = 0;
-    pub const X: u32 = 1;
-    pub const DER_X: u32 = 2;
-    pub const V: u32 = 3;
-    pub const DER_V: u32 = 4;
-    pub const F: u32 = 5;
-    pub const M: u32 = 6;
-    pub const K: u32 = 7;
-    pub const C: u32 = 8;
-    pub const ENERGY: u32 = 9;
-    pub const MAX_STEP: u32 = 10;
-    // Integer class
-    pub const STEPS: u32 = 0;
-    pub const INTEGRATOR: u32 = 1;
-    // Boolean class
-    pub const PANIC_ON_STEP: u32 = 0;
-    // String class
-    pub const LABEL: u32 = 0;
-}
 
 /// The GUID of the example (checked by fmi2Instantiate).
 pub const GUID: &str = "{8c4e810f-3df3-4a00-8276-176fa3c9f000}";
@@ -92,73 +70,93 @@ impl Oscillator {
     }
 }
 
+/// Real value references that dependency lists name before the variable is declared
+/// (value references follow the declaration order per class: Real time = 0, x = 1,
+/// der(x) = 2, v = 3, der(v) = 4, F = 5, m = 6, k = 7, c = 8, energy = 9, max_step = 10;
+/// Integer steps = 0, integrator = 1; Boolean panic_on_step = 0; String label = 0).
+mod vr {
+    pub const X: u32 = 1;
+    pub const V: u32 = 3;
+    pub const F: u32 = 5;
+    pub const M: u32 = 6;
+    pub const K: u32 = 7;
+    pub const C: u32 = 8;
+}
+
+/// The declaration: every variable once, with its field or getter/setter.
+#[rustfmt::skip] // a table: one variable per statement
+fn declare(d: &mut Vars<Oscillator>) {
+    d.enumeration(Enumeration::new(
+        "Integrator",
+        &[("RK4", 1, "classical Runge-Kutta 4"), ("Euler", 2, "explicit Euler")],
+    ));
+    d.time("time", "simulation time");
+    let x = d.real("x").output().initial(Initial::Exact).unit("m").start(1.0).state()
+        .about("position (continuous state)").field(|o| &mut o.x);
+    d.real("der(x)").unit("m/s").derivative_of(&x).depends(|_| vec![vr::V])
+        .get(|o, _| Ok(o.v));
+    let v = d.real("v").initial(Initial::Exact).unit("m/s").start(0.0).state()
+        .about("velocity (continuous state)").field(|o| &mut o.v);
+    d.real("der(v)").unit("m/s2").derivative_of(&v)
+        .depends(|_| vec![vr::X, vr::V, vr::F, vr::M, vr::K, vr::C])
+        .get(|o, _| Ok(o.derivatives(o.x, o.v).1));
+    d.real("F").input().unit("N").start(0.0).about("external force").field(|o| &mut o.force);
+    d.real("m").parameter().unit("kg").start(1.0).min(0.0).about("mass (> 0)").field(|o| &mut o.m);
+    d.real("k").parameter().unit("N/m").start(4.0).min(0.0).about("spring stiffness (>= 0)").field(|o| &mut o.k);
+    d.real("c").parameter().tunable().unit("N.s/m").start(0.4).min(0.0)
+        .about("damping coefficient (>= 0, tunable)")
+        .access(|o, _| Ok(o.c), |o, _, c| {
+            if c < 0.0 {
+                return Err(ModelError::discard(format!("damping c must be >= 0, got {c}")));
+            }
+            o.c = c;
+            Ok(())
+        });
+    d.real("energy").output().unit("J").depends(|_| vec![vr::X, vr::V, vr::M, vr::K])
+        .about("kinetic + potential energy").get(|o, _| Ok(o.energy()));
+    d.real("max_step").parameter().unit("s").start(1e-3).min(0.0)
+        .about("CS: largest internal integration step (> 0)").field(|o| &mut o.max_step);
+    d.integer("steps").output().discrete().depends(|_| vec![])
+        .about("number of internal CS steps / completed ME integrator steps").get(|o, _| Ok(o.steps));
+    d.integer("integrator").parameter().enumeration("Integrator").start(1)
+        .about("CS integration method").field(|o| &mut o.integrator);
+    d.boolean("panic_on_step").parameter().tunable().start(false)
+        .about("TEST ONLY: when true, the next fmi2DoStep / fmi2GetDerivatives panics on purpose")
+        .field(|o| &mut o.panic_on_step);
+    d.string("label").parameter().start("oscillator".into())
+        .about("a free text, echoed in the log at initialization").field(|o| &mut o.label);
+}
+
 impl Model for Oscillator {
-    fn info() -> ModelInfo {
-        ModelInfo {
-            model_name: "Oscillator".into(),
-            model_identifier: "Oscillator".into(),
-            guid: GUID.into(),
-            description: "Damped mass-spring oscillator m x'' + c x' + k x = F (cdpr-fmi2 example)"
-                .into(),
-            version: "1.0".into(),
-            co_simulation: true,
-            model_exchange: true,
-            can_handle_variable_step: true,
-            default_experiment: Some((0.0, 10.0, 0.01)),
-            units: vec![
-                UnitDef::new("m", 0, 1, 0, 0),
-                UnitDef::new("m/s", 0, 1, -1, 0),
-                UnitDef::new("m/s2", 0, 1, -2, 0),
-                UnitDef::new("N", 1, 1, -2, 0),
-                UnitDef::new("kg", 1, 0, 0, 0),
-                UnitDef::new("N/m", 1, 0, -2, 0),
-                UnitDef::new("N.s/m", 1, 0, -1, 0),
-                UnitDef::new("J", 1, 2, -2, 0),
-                UnitDef::new("s", 0, 0, 1, 0),
-            ],
-            enumerations: vec![Enumeration::new(
-                "Integrator",
-                &[("RK4", 1, "classical Runge-Kutta 4"), ("Euler", 2, "explicit Euler")],
-            )],
-            log_categories: vec![("logOscillator".into(), "Messages of the oscillator model".into())],
-            variables: vec![
-                Variable::real("time", vr::TIME, Causality::Independent, Variability::Continuous, Some("s"))
-                    .describe("simulation time"),
-                Variable::real("x", vr::X, Causality::Output, Variability::Continuous, Some("m"))
-                    .with_initial(cdpr_fmi2::Initial::Exact)
-                    .with_start(Start::Real(1.0))
-                    .describe("position (continuous state)"),
-                Variable::derivative("der(x)", vr::DER_X, vr::X, Some("m/s")).depends_on(vec![vr::V]),
-                Variable::state("v", vr::V, 0.0, Some("m/s")).describe("velocity (continuous state)"),
-                Variable::derivative("der(v)", vr::DER_V, vr::V, Some("m/s2"))
-                    .depends_on(vec![vr::X, vr::V, vr::F, vr::M, vr::K, vr::C]),
-                Variable::input("F", vr::F, 0.0, Some("N")).describe("external force"),
-                Variable::parameter("m", vr::M, 1.0, Some("kg")).describe("mass (> 0)"),
-                Variable::parameter("k", vr::K, 4.0, Some("N/m")).describe("spring stiffness (>= 0)"),
-                Variable::parameter("c", vr::C, 0.4, Some("N.s/m"))
-                    .tunable()
-                    .describe("damping coefficient (>= 0, tunable)"),
-                Variable::output("energy", vr::ENERGY, Some("J"))
-                    .depends_on(vec![vr::X, vr::V, vr::M, vr::K])
-                    .describe("kinetic + potential energy"),
-                Variable::parameter("max_step", vr::MAX_STEP, 1e-3, Some("s"))
-                    .describe("CS: largest internal integration step (> 0)"),
-                Variable::integer("steps", vr::STEPS, Causality::Output, Variability::Discrete)
-                    .depends_on(vec![])
-                    .describe("number of internal CS steps / completed ME integrator steps"),
-                Variable::enumeration("integrator", vr::INTEGRATOR, "Integrator", Causality::Parameter, Variability::Fixed)
-                    .with_start(Start::Integer(1))
-                    .describe("CS integration method"),
-                Variable::boolean("panic_on_step", vr::PANIC_ON_STEP, Causality::Parameter, Variability::Tunable)
-                    .with_start(Start::Boolean(false))
-                    .describe("TEST ONLY: when true, the next fmi2DoStep / fmi2GetDerivatives panics on purpose"),
-                Variable::string("label", vr::LABEL, Causality::Parameter, Variability::Fixed)
-                    .with_start(Start::String("oscillator".into()))
-                    .describe("a free text, echoed in the log at initialization"),
-            ],
-            states: vec![vr::X, vr::V],
-            event_indicators: 0,
-        }
+    fn declare() -> Vars<Self> {
+        let mut info = ModelInfo::named(
+            "Oscillator",
+            "Damped mass-spring oscillator m x'' + c x' + k x = F (cdpr-fmi2 example)",
+        );
+        info.guid = GUID.into();
+        info.model_exchange = true;
+        info.default_experiment = Some((0.0, 10.0, 0.01));
+        info.units = [
+            ("m", 0, 1, 0),
+            ("m/s", 0, 1, -1),
+            ("m/s2", 0, 1, -2),
+            ("N", 1, 1, -2),
+            ("kg", 1, 0, 0),
+            ("N/m", 1, 0, -2),
+            ("N.s/m", 1, 0, -1),
+            ("J", 1, 2, -2),
+            ("s", 0, 0, 1),
+        ]
+        .into_iter()
+        .map(|(n, kg, m, s)| UnitDef::new(n, kg, m, s, 0))
+        .collect();
+        info.log_categories = vec![(
+            "logOscillator".into(),
+            "Messages of the oscillator model".into(),
+        )];
+        let mut d = Vars::new(info);
+        declare(&mut d);
+        d
     }
 
     fn instantiate(_ctx: &InstanceContext) -> ModelResult<Self> {
@@ -176,100 +174,6 @@ impl Model for Oscillator {
             panic_on_step: false,
             time: 0.0,
         })
-    }
-
-    fn get_real(&mut self, vr: ValueRef) -> ModelResult<f64> {
-        let (dx, dv) = self.derivatives(self.x, self.v);
-        Ok(match vr {
-            vr::X => self.x,
-            vr::DER_X => dx,
-            vr::V => self.v,
-            vr::DER_V => dv,
-            vr::F => self.force,
-            vr::M => self.m,
-            vr::K => self.k,
-            vr::C => self.c,
-            vr::ENERGY => self.energy(),
-            vr::MAX_STEP => self.max_step,
-            _ => return Err(ModelError::error(format!("no Real variable {vr}"))),
-        })
-    }
-
-    fn set_real(&mut self, vr: ValueRef, value: f64) -> ModelResult<()> {
-        match vr {
-            vr::X => self.x = value,
-            vr::V => self.v = value,
-            vr::F => self.force = value,
-            vr::M => self.m = value,
-            vr::K => self.k = value,
-            vr::C if value < 0.0 => {
-                return Err(ModelError::discard(format!(
-                    "damping c must be >= 0, got {value}"
-                )))
-            }
-            vr::C => self.c = value,
-            vr::MAX_STEP => self.max_step = value,
-            _ => {
-                return Err(ModelError::error(format!(
-                    "Real variable {vr} cannot be set"
-                )))
-            }
-        }
-        Ok(())
-    }
-
-    fn get_integer(&mut self, vr: ValueRef) -> ModelResult<i32> {
-        match vr {
-            vr::STEPS => Ok(self.steps),
-            vr::INTEGRATOR => Ok(self.integrator),
-            _ => Err(ModelError::error(format!("no Integer variable {vr}"))),
-        }
-    }
-
-    fn set_integer(&mut self, vr: ValueRef, value: i32) -> ModelResult<()> {
-        match vr {
-            vr::INTEGRATOR => {
-                self.integrator = value;
-                Ok(())
-            }
-            _ => Err(ModelError::error(format!(
-                "Integer variable {vr} cannot be set"
-            ))),
-        }
-    }
-
-    fn get_boolean(&mut self, vr: ValueRef) -> ModelResult<bool> {
-        match vr {
-            vr::PANIC_ON_STEP => Ok(self.panic_on_step),
-            _ => Err(ModelError::error(format!("no Boolean variable {vr}"))),
-        }
-    }
-
-    fn set_boolean(&mut self, vr: ValueRef, value: bool) -> ModelResult<()> {
-        match vr {
-            vr::PANIC_ON_STEP => {
-                self.panic_on_step = value;
-                Ok(())
-            }
-            _ => Err(ModelError::error(format!("no Boolean variable {vr}"))),
-        }
-    }
-
-    fn get_string(&mut self, vr: ValueRef) -> ModelResult<String> {
-        match vr {
-            vr::LABEL => Ok(self.label.clone()),
-            _ => Err(ModelError::error(format!("no String variable {vr}"))),
-        }
-    }
-
-    fn set_string(&mut self, vr: ValueRef, value: &str) -> ModelResult<()> {
-        match vr {
-            vr::LABEL => {
-                self.label = value.to_owned();
-                Ok(())
-            }
-            _ => Err(ModelError::error(format!("no String variable {vr}"))),
-        }
     }
 
     fn enter_initialization(&mut self, start_time: f64, _log: &mut dyn Log) -> ModelResult<()> {

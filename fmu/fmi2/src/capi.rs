@@ -63,10 +63,10 @@ impl Statics {
         }
     }
 
-    /// The model data of `M` (built from `M::info()` on first use).
+    /// The model data of `M` (built from `M::declare()` on first use, freed at unload with
+    /// its accessors).
     pub fn data<M: Model>(&'static self) -> &'static Arc<ModelData> {
-        self.data
-            .get_or_init(|| Arc::new(ModelData::new(M::info())))
+        self.data.get_or_init(|| Arc::new(ModelData::of::<M>()))
     }
 }
 

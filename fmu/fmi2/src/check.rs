@@ -242,6 +242,36 @@ pub fn check(info: &ModelInfo) -> Vec<String> {
                 ));
             }
         }
+        // min <= start <= max, of the variable's type (Real or Integer only)
+        let number = |s: &Start| match (&v.ty, s) {
+            (VarType::Real { .. }, Start::Real(x)) => Some(*x),
+            (VarType::Integer, Start::Integer(i)) => Some(f64::from(*i)),
+            _ => None,
+        };
+        let mut bounds = [None, None];
+        for (k, (what, bound)) in [("min", &v.min), ("max", &v.max)].into_iter().enumerate() {
+            if let Some(b) = bound {
+                match number(b) {
+                    Some(x) if x.is_finite() => bounds[k] = Some(x),
+                    _ => p.push(format!(
+                        "variable '{n}': {what} {b:?} is no finite value of its type (Real or Integer)"
+                    )),
+                }
+            }
+        }
+        let start = v.start.as_ref().and_then(number);
+        match (bounds, start) {
+            ([Some(lo), Some(hi)], _) if lo > hi => {
+                p.push(format!("variable '{n}': min {lo} is above max {hi}"))
+            }
+            ([Some(lo), _], Some(x)) if x < lo => {
+                p.push(format!("variable '{n}': start {x} is below min {lo}"))
+            }
+            ([_, Some(hi)], Some(x)) if x > hi => {
+                p.push(format!("variable '{n}': start {x} is above max {hi}"))
+            }
+            _ => {}
+        }
         match &v.ty {
             VarType::Real { unit: Some(u), .. } if !unit_names.contains(u.as_str()) => {
                 p.push(format!(

@@ -101,7 +101,7 @@ code {{ background: #f4f4f4; }}
     }
     h.push_str("</table>\n");
 
-    let _ = writeln!(h, "<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>initial</th><th>type</th><th>unit</th><th>start</th><th>description</th></tr>");
+    let _ = writeln!(h, "<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>initial</th><th>type</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>");
     for v in &info.variables {
         let mut desc = e(&v.description);
         if let Some(of) = v.derivative_of() {
@@ -117,7 +117,7 @@ code {{ background: #f4f4f4; }}
         }
         let _ = writeln!(
             h,
-            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
             e(&v.name),
             v.vr,
             v.causality.as_str(),
@@ -126,6 +126,8 @@ code {{ background: #f4f4f4; }}
             e(&type_name(&v.ty)),
             e(v.unit().unwrap_or("")),
             e(&start_text(&v.start)),
+            e(&start_text(&v.min)),
+            e(&start_text(&v.max)),
             desc
         );
     }
@@ -281,7 +283,9 @@ mod tests {
             enumerations: vec![],
             log_categories: vec![],
             variables: vec![
-                Variable::parameter("a<b", 3, 0.5, None).describe("x < y"),
+                Variable::parameter("a<b", 3, 0.5, None)
+                    .describe("x < y")
+                    .with_range(Some(Start::Real(0.0)), None),
                 Variable::output("out", 4, None),
                 Variable::string("label", 0, Causality::Parameter, Variability::Fixed)
                     .with_start(Start::String("hi".into())),
@@ -291,7 +295,7 @@ mod tests {
         };
         let h = html(&info);
         assert!(h.contains("<title>M&lt;1&gt;</title>"));
-        assert!(h.contains("<code>a&lt;b</code></td><td>3</td><td>parameter</td><td>fixed</td><td>exact</td><td>Real</td><td></td><td>0.5</td><td>x &lt; y</td>"), "{h}");
+        assert!(h.contains("<code>a&lt;b</code></td><td>3</td><td>parameter</td><td>fixed</td><td>exact</td><td>Real</td><td></td><td>0.5</td><td>0.0</td><td></td><td>x &lt; y</td>"), "{h}");
         assert!(h.contains("<code>out</code></td><td>4</td><td>output</td>"));
         assert!(h.contains("&quot;hi&quot;"));
         assert!(h.contains("<h2>Error behaviour</h2>"));

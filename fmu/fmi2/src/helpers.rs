@@ -165,7 +165,8 @@ impl Variable {
             },
             start: None,
             dependencies: None,
-            min_max: None,
+            min: None,
+            max: None,
         }
     }
 
@@ -279,8 +280,14 @@ impl Variable {
     }
 
     /// Declare the `min` and `max` of an Integer variable.
-    pub fn with_min_max(mut self, min: i32, max: i32) -> Self {
-        self.min_max = Some((min, max));
+    pub fn with_min_max(self, min: i32, max: i32) -> Self {
+        self.with_range(Some(Start::Integer(min)), Some(Start::Integer(max)))
+    }
+
+    /// Declare `min` and `max` (either may be `None`; Real or Integer, as the variable).
+    pub fn with_range(mut self, min: Option<Start>, max: Option<Start>) -> Self {
+        self.min = min;
+        self.max = max;
         self
     }
 
@@ -364,6 +371,28 @@ impl Enumeration {
 }
 
 impl ModelInfo {
+    /// A Co-Simulation model `name` (also its identifier) with this description, version
+    /// 1.0, variable communication steps, no GUID yet, and nothing declared.
+    pub fn named(name: &str, description: &str) -> Self {
+        ModelInfo {
+            model_name: name.into(),
+            model_identifier: name.into(),
+            guid: String::new(),
+            description: description.into(),
+            version: "1.0".into(),
+            co_simulation: true,
+            model_exchange: false,
+            can_handle_variable_step: true,
+            default_experiment: None,
+            units: vec![],
+            enumerations: vec![],
+            log_categories: vec![],
+            variables: vec![],
+            states: vec![],
+            event_indicators: 0,
+        }
+    }
+
     /// The variable with this value reference in this class.
     pub fn variable(&self, class: TypeClass, vr: ValueRef) -> Option<&Variable> {
         self.variables

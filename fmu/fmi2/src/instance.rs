@@ -22,13 +22,14 @@ use std::sync::Arc;
 use fmi_rs::fmi2::types::{fmi2EventInfo, fmi2False, fmi2Status};
 
 use crate::check::check;
+use crate::declare::{Access, Accessor, AnyAccess, Value};
 use crate::fmustate::{self, LayerState, Snapshot};
 use crate::guard;
 use crate::helpers::TypeClass;
 use crate::logging::{Logger, ModelLog, LOG_ALL, LOG_EVENTS};
 use crate::model::{
-    Causality, ErrorStatus, InstanceContext, Interface, Model, ModelError, ModelInfo, ModelResult,
-    ValueRef, Variable,
+    ErrorStatus, InstanceContext, Interface, Model, ModelError, ModelInfo, ModelResult, ValueRef,
+    Variable,
 };
 use crate::state::{settable, Function, State};
 
@@ -37,8 +38,8 @@ use crate::state::{settable, Function, State};
 pub const DO_STEP_TIME_TOLERANCE: f64 = 1e-9;
 
 /// The static description of a model type and the lookup tables derived from it; built once
-/// per model type (the export macro keeps it in a `OnceLock`) and shared by all instances.
-#[derive(Debug)]
+/// per model type (the export macro keeps it in an [`crate::UnloadCell`], so the
+/// declaration with its accessors is freed at unload) and shared by all instances.
 pub struct ModelData {
     /// The model's description.
     pub info: ModelInfo,
@@ -49,6 +50,17 @@ pub struct ModelData {
     lookup: [Vec<Option<usize>>; 4],
     /// Value references too large for the dense tables (a model with sparse numbering).
     sparse: HashMap<(TypeClass, ValueRef), usize>,
+    /// The accessor of each variable (`Vec<Access<M>>`, same order as `info.variables`).
+    access: AnyAccess,
+}
+
+impl std::fmt::Debug for ModelData {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ModelData")
+            .field("info", &self.info)
+            .field("problems", &self.problems)
+            .finish_non_exhaustive()
+    }
 }
 
 fn class_slot(class: TypeClass) -> usize {
@@ -61,8 +73,20 @@ fn class_slot(class: TypeClass) -> usize {
 }
 
 impl ModelData {
-    /// Build the lookup tables of `info` and check it.
+    /// The declaration of `M` ([`Model::declare`]): its description, checked, the lookup
+    /// tables and the accessors.
+    pub fn of<M: Model>() -> Self {
+        let (info, access) = M::declare().into_parts();
+        Self::build(info, Box::new(access))
+    }
+
+    /// The lookup tables of `info` and its check, without accessors (fmi2Get/Set on an
+    /// instance built from it fail): for tools that only inspect a description.
     pub fn new(info: ModelInfo) -> Self {
+        Self::build(info, Box::new(()))
+    }
+
+    fn build(info: ModelInfo, access: AnyAccess) -> Self {
         let problems = check(&info);
         let mut lookup: [Vec<Option<usize>>; 4] = Default::default();
         let mut sparse = HashMap::new();
@@ -84,6 +108,7 @@ impl ModelData {
             problems,
             lookup,
             sparse,
+            access,
         }
     }
 
@@ -566,27 +591,98 @@ impl<M: Model> Instance<M> {
 
     // ----------------------------------------------------------------- get / set
 
+    /// The accessor table of `M` (the model data was built by [`ModelData::of`]).
+    fn table(data: &ModelData) -> Step<&[Access<M>]> {
+        data.access
+            .downcast_ref::<Vec<Access<M>>>()
+            .map(Vec::as_slice)
+            .ok_or_else(|| {
+                Fail::error(format!(
+                    "the model data of '{}' has no accessors for this model type",
+                    data.info.model_name
+                ))
+            })
+    }
+
+    /// Read `vrs` of `class` through the declared accessors (`value` picks the accessor of
+    /// the class and reads it; the independent variable gets the layer's time); `check`
+    /// refuses a value handed out (the finiteness of Reals).
+    fn read<T>(
+        &mut self,
+        class: TypeClass,
+        vrs: &[ValueRef],
+        values: &mut [T],
+        value: fn(&mut M, &Access<M>, f64) -> Option<ModelResult<T>>,
+        check: fn(&Variable, &T) -> Step<()>,
+    ) -> Step<()> {
+        self.lookup(class, vrs)?;
+        let data = self.data.clone();
+        let table = Self::table(&data)?;
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            let i = self.index(class, *vr)?;
+            let r = value(&mut self.model, &table[i], self.layer.time)
+                .ok_or_else(|| Fail::error(format!("no {} accessor for vr {vr}", class.name())))?;
+            *out = self.model_result(r)?;
+            check(&data.info.variables[i], out)?;
+        }
+        Ok(())
+    }
+
+    /// Write `vrs` of `class` through the declared accessors, after the set rules, and the
+    /// ranges the declaration enforces, were checked for all of them (a refused array
+    /// changes nothing; a value the model's setter refuses rolls the whole call back,
+    /// [`Instance::call`]); [`Model::changed`] follows each value.
+    fn write<T: Value>(
+        &mut self,
+        class: TypeClass,
+        vrs: &[ValueRef],
+        values: &[T],
+        pick: fn(&Access<M>) -> Option<&Accessor<M, T>>,
+    ) -> Step<()> {
+        let data = self.data.clone();
+        let table = Self::table(&data)?;
+        let accessor = |s: &Self, vr: ValueRef| -> Step<(&Accessor<M, T>, usize)> {
+            let i = s.index(class, vr)?;
+            let a = pick(&table[i])
+                .ok_or_else(|| Fail::error(format!("no {} accessor for vr {vr}", class.name())))?;
+            Ok((a, i))
+        };
+        for (vr, v) in vrs.iter().zip(values) {
+            let (a, i) = accessor(self, *vr)?;
+            a.check(&data.info.variables[i], v).map_err(Fail::error)?;
+        }
+        for (vr, v) in vrs.iter().zip(values) {
+            let (a, i) = accessor(self, *vr)?;
+            let r = a.set(&mut self.model, v.clone());
+            self.model_result(r)?;
+            self.model.changed(data.info.variables[i].causality);
+        }
+        Ok(())
+    }
+
     /// fmi2GetReal (the independent variable is answered by the layer: the current time).
     pub fn get_real(&mut self, vrs: &[ValueRef], values: &mut [f64]) -> fmi2Status {
         self.call(Function::GetReal, |s| {
-            s.lookup(TypeClass::Real, vrs)?;
-            let data = s.data.clone();
-            for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-                let i = s.index(TypeClass::Real, *vr)?;
-                *out = if data.info.variables[i].causality == Causality::Independent {
-                    s.layer.time
-                } else {
-                    let r = s.model.get_real(*vr);
-                    s.model_result(r)?
-                };
-                if !out.is_finite() {
-                    let var = &data.info.variables[i];
-                    return Err(Fail::error(format!(
-                        "variable '{}' (vr {}) = {} is not finite; refused",
-                        var.name, var.vr, out
-                    )));
-                }
-            }
+            s.read(
+                TypeClass::Real,
+                vrs,
+                values,
+                |m, a, time| match a {
+                    Access::Time => Some(Ok(time)),
+                    Access::Real(a) => Some(a.get(m)),
+                    _ => None,
+                },
+                |var, out| {
+                    if out.is_finite() {
+                        Ok(())
+                    } else {
+                        Err(Fail::error(format!(
+                            "variable '{}' (vr {}) = {} is not finite; refused",
+                            var.name, var.vr, out
+                        )))
+                    }
+                },
+            )?;
             s.trace(|| format!("fmi2GetReal(vr={vrs:?}) -> {values:?}"));
             Ok(fmi2Status::Ok)
         })
@@ -595,11 +691,16 @@ impl<M: Model> Instance<M> {
     /// fmi2GetInteger (Integer and enumeration variables).
     pub fn get_integer(&mut self, vrs: &[ValueRef], values: &mut [i32]) -> fmi2Status {
         self.call(Function::GetInteger, |s| {
-            s.lookup(TypeClass::Integer, vrs)?;
-            for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-                let r = s.model.get_integer(*vr);
-                *out = s.model_result(r)?;
-            }
+            s.read(
+                TypeClass::Integer,
+                vrs,
+                values,
+                |m, a, _| match a {
+                    Access::Integer(a) => Some(a.get(m)),
+                    _ => None,
+                },
+                |_, _| Ok(()),
+            )?;
             s.trace(|| format!("fmi2GetInteger(vr={vrs:?}) -> {values:?}"));
             Ok(fmi2Status::Ok)
         })
@@ -608,11 +709,16 @@ impl<M: Model> Instance<M> {
     /// fmi2GetBoolean.
     pub fn get_boolean(&mut self, vrs: &[ValueRef], values: &mut [bool]) -> fmi2Status {
         self.call(Function::GetBoolean, |s| {
-            s.lookup(TypeClass::Boolean, vrs)?;
-            for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-                let r = s.model.get_boolean(*vr);
-                *out = s.model_result(r)?;
-            }
+            s.read(
+                TypeClass::Boolean,
+                vrs,
+                values,
+                |m, a, _| match a {
+                    Access::Boolean(a) => Some(a.get(m)),
+                    _ => None,
+                },
+                |_, _| Ok(()),
+            )?;
             s.trace(|| format!("fmi2GetBoolean(vr={vrs:?}) -> {values:?}"));
             Ok(fmi2Status::Ok)
         })
@@ -622,13 +728,21 @@ impl<M: Model> Instance<M> {
     /// or fmi2FreeInstance of this instance.
     pub fn get_string(&mut self, vrs: &[ValueRef], values: &mut [*const c_char]) -> fmi2Status {
         self.call(Function::GetString, |s| {
-            s.lookup(TypeClass::String, vrs)?;
-            let mut strings = Vec::with_capacity(vrs.len());
-            for vr in vrs {
-                let r = s.model.get_string(*vr);
-                let v = s.model_result(r)?;
-                strings.push(CString::new(v.replace('\0', "\\0")).unwrap_or_default());
-            }
+            let mut read = vec![String::new(); vrs.len()];
+            s.read(
+                TypeClass::String,
+                vrs,
+                &mut read,
+                |m, a, _| match a {
+                    Access::String(a) => Some(a.get(m)),
+                    _ => None,
+                },
+                |_, _| Ok(()),
+            )?;
+            let strings: Vec<CString> = read
+                .iter()
+                .map(|v| CString::new(v.replace('\0', "\\0")).unwrap_or_default())
+                .collect();
             s.trace(|| format!("fmi2GetString(vr={vrs:?}) -> {strings:?}"));
             s.strings = strings;
             for (out, c) in values.iter_mut().zip(&s.strings) {
@@ -638,8 +752,8 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    /// fmi2SetReal: all value references, set rules and finiteness are checked before any
-    /// value is applied, so a rejected array changes nothing.
+    /// fmi2SetReal: all value references, set rules, finiteness and declared ranges are
+    /// checked before any value is applied, so a rejected array changes nothing.
     pub fn set_real(&mut self, vrs: &[ValueRef], values: &[f64]) -> fmi2Status {
         self.call(Function::SetReal, |s| {
             s.trace(|| format!("fmi2SetReal(vr={vrs:?}, value={values:?})"));
@@ -653,16 +767,16 @@ impl<M: Model> Instance<M> {
                     )));
                 }
             }
-            for (vr, v) in vrs.iter().zip(values) {
-                let r = s.model.set_real(*vr, *v);
-                s.model_result(r)?;
-            }
+            s.write(TypeClass::Real, vrs, values, |a| match a {
+                Access::Real(a) => Some(a),
+                _ => None,
+            })?;
             Ok(fmi2Status::Ok)
         })
     }
 
     /// fmi2SetInteger (Integer and enumeration variables; an enumeration value must be one
-    /// of its items).
+    /// of its items, an Integer with codes one of its codes).
     pub fn set_integer(&mut self, vrs: &[ValueRef], values: &[i32]) -> fmi2Status {
         self.call(Function::SetInteger, |s| {
             s.trace(|| format!("fmi2SetInteger(vr={vrs:?}, value={values:?})"));
@@ -681,10 +795,10 @@ impl<M: Model> Instance<M> {
                     }
                 }
             }
-            for (vr, v) in vrs.iter().zip(values) {
-                let r = s.model.set_integer(*vr, *v);
-                s.model_result(r)?;
-            }
+            s.write(TypeClass::Integer, vrs, values, |a| match a {
+                Access::Integer(a) => Some(a),
+                _ => None,
+            })?;
             Ok(fmi2Status::Ok)
         })
     }
@@ -694,10 +808,10 @@ impl<M: Model> Instance<M> {
         self.call(Function::SetBoolean, |s| {
             s.trace(|| format!("fmi2SetBoolean(vr={vrs:?}, value={values:?})"));
             s.lookup_settable(TypeClass::Boolean, vrs)?;
-            for (vr, v) in vrs.iter().zip(values) {
-                let r = s.model.set_boolean(*vr, *v);
-                s.model_result(r)?;
-            }
+            s.write(TypeClass::Boolean, vrs, values, |a| match a {
+                Access::Boolean(a) => Some(a),
+                _ => None,
+            })?;
             Ok(fmi2Status::Ok)
         })
     }
@@ -716,10 +830,14 @@ impl<M: Model> Instance<M> {
                     )));
                 }
             }
-            for (vr, v) in vrs.iter().zip(values) {
-                let r = s.model.set_string(*vr, v.unwrap_or_default());
-                s.model_result(r)?;
-            }
+            let owned: Vec<String> = values
+                .iter()
+                .map(|v| v.unwrap_or_default().to_owned())
+                .collect();
+            s.write(TypeClass::String, vrs, &owned, |a| match a {
+                Access::String(a) => Some(a),
+                _ => None,
+            })?;
             Ok(fmi2Status::Ok)
         })
     }

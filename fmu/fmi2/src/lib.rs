@@ -1,8 +1,10 @@
 //! # cdpr-fmi2: one generic FMI 2.0 export layer
 //!
-//! An FMU adapter implements [`Model`] (the behaviour) and [`Model::info`] (the variable
-//! table, [`ModelInfo`]) and invokes [`export_fmu!`] once in its `cdylib`. The layer provides
-//! everything FMI-specific, written once for every model type:
+//! An FMU adapter implements [`Model`]: [`Model::declare`] declares each variable once
+//! (name, size, causality, type, unit, start, min/max, description and the field or
+//! getter/setter it maps to, [`declare`]), the other methods are the behaviour; it invokes
+//! [`export_fmu!`] once in its `cdylib`. The layer provides everything FMI-specific, written
+//! once for every model type:
 //!
 //! * every `fmi2…` symbol of FMI 2.0 Co-Simulation **and** Model Exchange ([`capi`]);
 //! * the call-sequence state machine and the set rules ([`state`]);
@@ -40,6 +42,8 @@
 
 pub mod capi;
 pub mod check;
+pub mod contract;
+pub mod declare;
 pub mod docs;
 pub mod fmustate;
 pub mod guard;

@@ -116,9 +116,13 @@ pub struct Variable {
     /// (parameters, exact states), so list parameter value references too if the initial value
     /// depends on them. A value reference is looked up among those candidates, Real first.
     pub dependencies: Option<Vec<ValueRef>>,
-    /// Integer only: the declared `min` and `max` (written to modelDescription.xml; the
-    /// model refuses values outside them itself).
-    pub min_max: Option<(i32, i32)>,
+    /// Declared minimum (`min`, Real and Integer; a start value of the variable's type).
+    /// Written to modelDescription.xml; declare it only where the model (or the layer, for
+    /// a declaration that asks it to, [`crate::declare::Var::refuse_outside`]) refuses
+    /// values below it.
+    pub min: Option<Start>,
+    /// Declared maximum (`max`, Real and Integer), like [`Variable::min`].
+    pub max: Option<Start>,
 }
 
 /// A unit definition: name and SI base-unit exponents.
@@ -276,60 +280,33 @@ pub trait Log {
 
 /// The behaviour of a model. The export layer has already checked the state machine,
 /// the pointers, the value references (they exist, have the right type, and may be set in
-/// the current state according to causality/variability) and that Real values are finite
-/// before any of these is called; the model checks the meaning of the values.
+/// the current state according to causality/variability), that Real values are finite and
+/// that values lie in a range the declaration asks it to enforce, before any accessor or
+/// method is called; the model checks the meaning of the values.
+///
+/// The variables and how each maps to the model are declared once in [`Model::declare`]
+/// ([`crate::declare`]); the layer resolves each value reference once and calls the
+/// declared field or getter/setter.
 ///
 /// The whole instance state is `Self`: fmi2GetFMUstate clones it, fmi2SerializeFMUstate
 /// serializes it (postcard), so state save/restore is exact by construction.
 pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
-    /// The static description (built once; the layer caches it).
-    fn info() -> ModelInfo;
+    /// The declaration: the static description and every variable with its accessor
+    /// (built once per model type; the layer caches it).
+    fn declare() -> crate::declare::Vars<Self>;
+
+    /// The static description (what goes into modelDescription.xml).
+    fn info() -> ModelInfo {
+        Self::declare().into_info()
+    }
 
     /// A new instance with every variable at its start value.
     fn instantiate(ctx: &InstanceContext) -> ModelResult<Self>;
 
-    /// Read a Real. `&mut` so that a model may compute outputs lazily (once per step).
-    /// Not called for the independent variable (time): the layer answers it with its own
-    /// time (fmi2SetTime / the last communication point).
-    fn get_real(&mut self, vr: ValueRef) -> ModelResult<f64>;
-    /// Write a Real (finite, already checked).
-    fn set_real(&mut self, vr: ValueRef, value: f64) -> ModelResult<()>;
-    /// Read an Integer or Enumeration.
-    fn get_integer(&mut self, vr: ValueRef) -> ModelResult<i32> {
-        Err(ModelError::error(format!(
-            "no Integer variable with value reference {vr}"
-        )))
-    }
-    /// Write an Integer or Enumeration.
-    fn set_integer(&mut self, vr: ValueRef, _value: i32) -> ModelResult<()> {
-        Err(ModelError::error(format!(
-            "no Integer variable with value reference {vr}"
-        )))
-    }
-    /// Read a Boolean.
-    fn get_boolean(&mut self, vr: ValueRef) -> ModelResult<bool> {
-        Err(ModelError::error(format!(
-            "no Boolean variable with value reference {vr}"
-        )))
-    }
-    /// Write a Boolean.
-    fn set_boolean(&mut self, vr: ValueRef, _value: bool) -> ModelResult<()> {
-        Err(ModelError::error(format!(
-            "no Boolean variable with value reference {vr}"
-        )))
-    }
-    /// Read a String.
-    fn get_string(&mut self, vr: ValueRef) -> ModelResult<String> {
-        Err(ModelError::error(format!(
-            "no String variable with value reference {vr}"
-        )))
-    }
-    /// Write a String.
-    fn set_string(&mut self, vr: ValueRef, _value: &str) -> ModelResult<()> {
-        Err(ModelError::error(format!(
-            "no String variable with value reference {vr}"
-        )))
-    }
+    /// Called after a value was set through a declared accessor, with the variable's
+    /// causality: the place to drop what was derived from it (a cached output, a built
+    /// object). The default does nothing.
+    fn changed(&mut self, _causality: Causality) {}
 
     /// fmi2EnterInitializationMode: `start_time` from fmi2SetupExperiment (0 if not called).
     fn enter_initialization(&mut self, _start_time: f64, _log: &mut dyn Log) -> ModelResult<()> {

@@ -349,14 +349,15 @@ fn write_variable(w: &mut Writer<Vec<u8>>, info: &ModelInfo, v: &Variable) -> io
                     }
                 }
             }
-            VarType::Integer => {
-                if let Some((min, max)) = v.min_max {
-                    el = el
-                        .with_attribute(("min", min.to_string().as_str()))
-                        .with_attribute(("max", max.to_string().as_str()));
-                }
-            }
             _ => {}
+        }
+        if matches!(v.ty, VarType::Real { .. } | VarType::Integer) {
+            if let Some(min) = &v.min {
+                el = el.with_attribute(("min", min.to_xml_string().as_str()));
+            }
+            if let Some(max) = &v.max {
+                el = el.with_attribute(("max", max.to_xml_string().as_str()));
+            }
         }
         if let Some(s) = &start {
             el = el.with_attribute(("start", s.as_str()));

@@ -1,5 +1,5 @@
 //! CdprPlant: the cable robot's rigid-body dynamics as an FMI 2.0 FMU (Co-Simulation and
-//! Model Exchange in one). The variable table and the mapping of value references to
+//! Model Exchange in one): the declaration of its variables (one statement each) on
 //! [`cdpr::plant::Plant`]; everything FMI-specific is the shared layer `cdpr-fmi2`.
 //!
 //! - inputs: `tension[1..8]` [N], `wrench_ext[1..6]` [N, N m]
@@ -14,273 +14,118 @@
 #![allow(clippy::needless_range_loop)]
 
 use cdpr::nalgebra::Vector6;
-use cdpr::plant::{IntegrationStep, Noise, NoiseError, Plant, PlantError};
+use cdpr::plant::{IntegrationStep, Noise, NoiseError, Plant, PlantError, MIN_INTEGRATION_STEP};
 use cdpr::robot::{Robot, RobotParams};
 use cdpr::scenario::Scenario;
+use cdpr_fmi2::declare::Vars;
 use cdpr_fmi2::{
-    Causality, Initial, InstanceContext, Interface, Log, Model, ModelError, ModelInfo, ModelResult,
-    Start, ValueRef, Variability, Variable,
+    Causality, Initial, InstanceContext, Interface, Log, Model, ModelError, ModelResult, ValueRef,
 };
 use cdpr_fmu_common::{
-    accel_unit, build_robot, cdpr_model_info, declare_robot, get_robot, pose_unit, rate_unit,
-    set_robot, wrench_unit, RobotKey, Table, AXES, CABLES,
+    accel_unit, build_robot, cdpr_vars, declare_robot, pose_unit, rate_unit, wrench_unit, HasRobot,
+    AXES, CABLES, WRENCH,
 };
 use serde::{Deserialize, Serialize};
-
-/// What a value reference stands for.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Key {
-    /// Input tension of cable i.
-    Tension(usize),
-    /// Input external wrench component j.
-    WrenchExt(usize),
-    /// State / output pose component j.
-    Pose(usize),
-    /// State / output rate component j (also der(pose[j])).
-    PoseDot(usize),
-    /// der(pose_dot[j]).
-    PoseDdot(usize),
-    /// Output angular velocity component k (world frame).
-    Omega(usize),
-    /// Output measured pose j.
-    PoseMeas(usize),
-    /// Output measured rate j.
-    PoseDotMeas(usize),
-    /// Output cable length i.
-    CableLength(usize),
-    /// Output cable speed i.
-    CableSpeed(usize),
-    /// Robot parameter.
-    Robot(RobotKey),
-    /// Parameter: start pose j.
-    PoseStart(usize),
-    /// Parameter: start rate j.
-    PoseDotStart(usize),
-    /// Parameter: noise standard deviation on pose j.
-    NoisePose(usize),
-    /// Parameter: noise standard deviation on rate j.
-    NoisePoseDot(usize),
-    /// Parameter: noise seed (Integer).
-    NoiseSeed,
-    /// Parameter: largest internal RK4 step in CS.
-    MaxStep,
-}
-
-/// The variable table, built once.
-pub fn table() -> &'static Table<Key> {
-    static T: cdpr_fmi2::UnloadCell<Table<Key>> = cdpr_fmi2::UnloadCell::new();
-    T.get_or_init(build_table)
-}
 
 fn defaults() -> (Robot, Scenario) {
     (Robot::paper(40.0, 40.0), Scenario::paper())
 }
 
-fn build_table() -> Table<Key> {
+/// The variables: one statement each (name, size, causality, unit, start, min, description
+/// and the field or getter/setter), value references in this order.
+#[rustfmt::skip] // a table: one variable per statement
+fn declare(v: &mut Vars<PlantFmu>) {
     let (robot, s) = defaults();
     let r0 = s.reference.eval(0.0);
     let noise = s.noise.clone().expect("paper scenario has noise");
-    let mut t = Table::new();
-    let tension: Vec<ValueRef> = (0..CABLES)
-        .map(|i| {
-            t.real(Key::Tension(i), |vr| {
-                Variable::input(format!("tension[{}]", i + 1), vr, 0.0, Some("N")).describe(
-                    format!(
-                        "tension of cable {} (held over a communication step)",
-                        i + 1
-                    ),
-                )
-            })
-        })
-        .collect();
-    let wrench: Vec<ValueRef> = (0..6)
-        .map(|j| {
-            t.real(Key::WrenchExt(j), |vr| {
-                Variable::input(format!("wrench_ext[{}]", j + 1), vr, 0.0, Some(wrench_unit(j)))
-                    .describe(format!(
-                        "external wrench on the platform, {} (force in the world frame, torque about the platform origin in the world frame)",
-                        ["Fx", "Fy", "Fz", "Tx", "Ty", "Tz"][j]
-                    ))
-            })
-        })
-        .collect();
-    let pose: Vec<ValueRef> = (0..6)
-        .map(|j| {
-            t.real(Key::Pose(j), |vr| {
-                Variable::real(
-                    format!("pose[{}]", j + 1),
-                    vr,
-                    Causality::Output,
-                    Variability::Continuous,
-                    Some(pose_unit(j)),
-                )
-                .with_initial(Initial::Calculated)
-                .describe(format!(
-                    "pose z1, {} (continuous state; starts at pose_start)",
-                    AXES[j]
-                ))
-            })
-        })
-        .collect();
-    let pose_dot: Vec<ValueRef> = (0..6)
-        .map(|j| {
-            t.real(Key::PoseDot(j), |vr| {
-                let mut v = Variable::real(
-                    format!("pose_dot[{}]", j + 1),
-                    vr,
-                    Causality::Output,
-                    Variability::Continuous,
-                    Some(rate_unit(j)),
-                )
-                .with_initial(Initial::Calculated)
-                .describe(format!(
-                    "rate z2 = d(pose)/dt, {} (continuous state; starts at pose_dot_start)",
-                    AXES[j]
-                ));
-                v.ty = cdpr_fmi2::VarType::Real {
-                    unit: Some(rate_unit(j).into()),
-                    derivative_of: Some(pose[j]),
-                };
-                v
-            })
-        })
-        .collect();
-    let states: Vec<ValueRef> = pose.iter().chain(&pose_dot).copied().collect();
-    let inputs: Vec<ValueRef> = tension.iter().chain(&wrench).copied().collect();
-    let all: Vec<ValueRef> = states.iter().chain(&inputs).copied().collect();
-    for j in 0..6 {
-        t.real(Key::PoseDdot(j), |vr| {
-            Variable::derivative(
-                format!("der(pose_dot[{}])", j + 1),
-                vr,
-                pose_dot[j],
-                Some(accel_unit(j)),
-            )
-            .describe(format!("d(pose_dot)/dt, {}", AXES[j]))
-            .depends_on(all.clone())
-        });
-    }
-    // A state that is an output depends on itself only.
-    for v in t.vars.iter_mut() {
-        if v.name.starts_with("pose[") || v.name.starts_with("pose_dot[") {
-            v.dependencies = Some(vec![v.vr]);
-        }
-    }
-    let rot_states: Vec<ValueRef> = states[3..6].iter().chain(&states[9..12]).copied().collect();
-    for k in 0..3 {
-        t.real(Key::Omega(k), |vr| {
-            Variable::output(format!("omega[{}]", k + 1), vr, Some("rad/s"))
-                .describe(format!(
-                    "angular velocity ω = E(ν) ν̇, {} component in the world frame",
-                    ["x", "y", "z"][k]
-                ))
-                .depends_on(rot_states.clone())
-        });
-    }
-    for j in 0..6 {
-        t.real(Key::PoseMeas(j), |vr| {
-            Variable::output(format!("pose_meas[{}]", j + 1), vr, Some(pose_unit(j)))
-                .describe(format!("measured pose, {}: pose plus Gaussian noise of noise_std_pose (CS: a new sample per communication step; ME: noise-free)", AXES[j]))
-                .depends_on(vec![pose[j]])
-        });
-    }
-    for j in 0..6 {
-        t.real(Key::PoseDotMeas(j), |vr| {
-            Variable::output(format!("pose_dot_meas[{}]", j + 1), vr, Some(rate_unit(j)))
-                .describe(format!(
-                    "measured rate, {}: pose_dot plus Gaussian noise of noise_std_pose_dot",
-                    AXES[j]
-                ))
-                .depends_on(vec![pose_dot[j]])
-        });
-    }
-    for i in 0..CABLES {
-        t.real(Key::CableLength(i), |vr| {
-            Variable::output(format!("cable_length[{}]", i + 1), vr, Some("m"))
-                .describe(format!(
-                    "length ρ_{} of cable {} = |a_i − p − R b_i|",
-                    i + 1,
+    let tension = v.real("tension").array(CABLES).input().unit("N").start(0.0).min(0.0)
+        .about_each(|i| format!("tension of cable {} (held over a communication step; >= 0, a cable can only pull)", i + 1))
+        .access(|m, i| Ok(m.tension[i]), |m, i, x| {
+            if x < 0.0 {
+                // a cable can only pull (docs/choices.md: refused, not clamped)
+                return Err(ModelError::rejected(format!(
+                    "tension[{}] = {x} N is negative, a cable can only pull; the value was not set",
                     i + 1
-                ))
-                .depends_on(pose.clone())
+                )));
+            }
+            m.tension[i] = x;
+            Ok(())
         });
-    }
-    for i in 0..CABLES {
-        t.real(Key::CableSpeed(i), |vr| {
-            Variable::output(format!("cable_speed[{}]", i + 1), vr, Some("m/s"))
-                .describe(format!("speed dρ_{}/dt of cable {}", i + 1, i + 1))
-                .depends_on(states.clone())
+    let wrench = v.real("wrench_ext").array(6).input().unit_each(wrench_unit).start(0.0)
+        .about_each(|j| format!("external wrench on the platform, {} (force in the world frame, torque about the platform origin in the world frame)", WRENCH[j]))
+        .fields(|m| &mut m.wrench_ext[..]);
+    // the continuous states z1, z2; a state that is an output depends on itself only
+    let pose = v.real("pose").array(6).output().initial(Initial::Calculated).unit_each(pose_unit).state()
+        .about_each(|j| format!("pose z1, {} (continuous state; starts at pose_start)", AXES[j]))
+        .depends_on_itself()
+        .get(|m, j| Ok(m.plant()?.pose()[j]));
+    let pose_dot = v.real("pose_dot").array(6).output().initial(Initial::Calculated).unit_each(rate_unit).state()
+        .derivative_of(&pose)
+        .about_each(|j| format!("rate z2 = d(pose)/dt, {} (continuous state; starts at pose_dot_start)", AXES[j]))
+        .depends_on_itself()
+        .get(|m, j| Ok(m.plant()?.rates()[j]));
+    let states: Vec<ValueRef> = pose.iter().chain(&pose_dot).copied().collect();
+    let all: Vec<ValueRef> = states.iter().chain(&tension).chain(&wrench).copied().collect();
+    v.real("der(pose_dot)").array(6).unit_each(accel_unit).derivative_of(&pose_dot)
+        .named_each(|j| format!("der(pose_dot[{}])", j + 1))
+        .about_each(|j| format!("d(pose_dot)/dt, {}", AXES[j]))
+        .depends(|_| all.clone())
+        .get(|m, j| Ok(m.derived()?.0[j]));
+    v.real("omega").array(3).output().unit("rad/s")
+        .about_each(|k| format!("angular velocity ω = E(ν) ν̇, {} component in the world frame", AXES[k]))
+        .depends(|_| [&pose[3..], &pose_dot[3..]].concat())
+        .get(|m, k| Ok(m.plant()?.omega()[k]));
+    v.real("pose_meas").array(6).output().unit_each(pose_unit)
+        .about_each(|j| format!("measured pose, {}: pose plus Gaussian noise of noise_std_pose (CS: a new sample per communication step; ME: noise-free)", AXES[j]))
+        .depends(|j| vec![pose[j]])
+        .get(|m, j| {
+            let me = m.model_exchange;
+            let p = m.plant()?;
+            Ok(if me { p.pose()[j] } else { p.measurement().pose[j] })
         });
-    }
-    declare_robot(&mut t, Key::Robot, &robot, false, "true");
-    for j in 0..6 {
-        t.real(Key::PoseStart(j), |vr| {
-            Variable::parameter(
-                format!("pose_start[{}]", j + 1),
-                vr,
-                r0.pose[j],
-                Some(pose_unit(j)),
-            )
-            .describe(format!(
-                "initial pose, {} (default: the paper reference at t = 0)",
-                AXES[j]
-            ))
+    v.real("pose_dot_meas").array(6).output().unit_each(rate_unit)
+        .about_each(|j| format!("measured rate, {}: pose_dot plus Gaussian noise of noise_std_pose_dot", AXES[j]))
+        .depends(|j| vec![pose_dot[j]])
+        .get(|m, j| {
+            let me = m.model_exchange;
+            let p = m.plant()?;
+            Ok(if me { p.rates()[j] } else { p.measurement().rates[j] })
         });
-    }
-    for j in 0..6 {
-        t.real(Key::PoseDotStart(j), |vr| {
-            Variable::parameter(
-                format!("pose_dot_start[{}]", j + 1),
-                vr,
-                r0.rates[j],
-                Some(rate_unit(j)),
-            )
-            .describe(format!(
-                "initial rate, {} (default: the paper reference at t = 0)",
-                AXES[j]
-            ))
+    v.real("cable_length").array(CABLES).output().unit("m")
+        .about_each(|i| format!("length ρ_{i} of cable {i} = |a_i − p − R b_i|", i = i + 1))
+        .depends(|_| pose.clone())
+        .get(|m, i| Ok(m.plant()?.cables().length[i]));
+    v.real("cable_speed").array(CABLES).output().unit("m/s")
+        .about_each(|i| format!("speed dρ_{i}/dt of cable {i}", i = i + 1))
+        .depends(|_| states.clone())
+        .get(|m, i| Ok(m.derived()?.1[i]));
+    declare_robot(v, &robot, false, "true");
+    v.real("pose_start").array(6).parameter().unit_each(pose_unit).start_each(|j| r0.pose[j])
+        .about_each(|j| format!("initial pose, {} (default: the paper reference at t = 0)", AXES[j]))
+        .fields(|m| &mut m.pose_start[..]);
+    v.real("pose_dot_start").array(6).parameter().unit_each(rate_unit).start_each(|j| r0.rates[j])
+        .about_each(|j| format!("initial rate, {} (default: the paper reference at t = 0)", AXES[j]))
+        .fields(|m| &mut m.pose_dot_start[..]);
+    v.real("noise_std_pose").array(6).parameter().unit_each(pose_unit).starts(&noise.pose_std).min(0.0)
+        .about_each(|j| format!("standard deviation of the noise on pose_meas, {} (>= 0; 0 = none)", AXES[j]))
+        .fields(|m| &mut m.noise_pose[..]);
+    v.real("noise_std_pose_dot").array(6).parameter().unit_each(rate_unit).starts(&noise.pose_dot_std).min(0.0)
+        .about_each(|j| format!("standard deviation of the noise on pose_dot_meas, {} (>= 0; 0 = none)", AXES[j]))
+        .fields(|m| &mut m.noise_pose_dot[..]);
+    v.real("max_step").parameter().unit("s").start(s.plant_step).min(MIN_INTEGRATION_STEP)
+        .about("largest internal RK4 step in Co-Simulation (>= 1e-9 s); a communication step h is split into ceil(h / max_step) equal steps")
+        .field(|m| &mut m.max_step);
+    v.integer("noise_seed").parameter().start(noise.seed as i32).min(0)
+        .about("seed of the noise generator (Xoshiro256++, >= 0); equal seeds give identical noise")
+        .access(|m, _| Ok(m.noise_seed), |m, _, x| {
+            if x < 0 {
+                return Err(ModelError::rejected(format!(
+                    "noise_seed must be >= 0 (the native seed of the same value gives the same noise), got {x}; the value was not set"
+                )));
+            }
+            m.noise_seed = x;
+            Ok(())
         });
-    }
-    for j in 0..6 {
-        t.real(Key::NoisePose(j), |vr| {
-            Variable::parameter(
-                format!("noise_std_pose[{}]", j + 1),
-                vr,
-                noise.pose_std[j],
-                Some(pose_unit(j)),
-            )
-            .describe(format!(
-                "standard deviation of the noise on pose_meas, {} (0 = none)",
-                AXES[j]
-            ))
-        });
-    }
-    for j in 0..6 {
-        t.real(Key::NoisePoseDot(j), |vr| {
-            Variable::parameter(
-                format!("noise_std_pose_dot[{}]", j + 1),
-                vr,
-                noise.pose_dot_std[j],
-                Some(rate_unit(j)),
-            )
-            .describe(format!(
-                "standard deviation of the noise on pose_dot_meas, {} (0 = none)",
-                AXES[j]
-            ))
-        });
-    }
-    t.real(Key::MaxStep, |vr| {
-        Variable::parameter("max_step", vr, s.plant_step, Some("s"))
-            .describe("largest internal RK4 step in Co-Simulation; a communication step h is split into ceil(h / max_step) equal steps")
-    });
-    t.integer(Key::NoiseSeed, |vr| {
-        Variable::integer("noise_seed", vr, Causality::Parameter, Variability::Fixed)
-            .with_start(Start::Integer(noise.seed as i32))
-            .describe(
-                "seed of the noise generator (Xoshiro256++); equal seeds give identical noise",
-            )
-    });
-    t
 }
 
 /// The plant FMU instance.
@@ -373,19 +218,18 @@ impl PlantFmu {
     }
 }
 
+impl HasRobot for PlantFmu {
+    fn robot(&mut self) -> &mut RobotParams {
+        &mut self.robot
+    }
+}
+
 impl Model for PlantFmu {
-    fn info() -> ModelInfo {
-        let t = table();
-        let states = (0..6)
-            .map(|j| t.vr(&format!("pose[{}]", j + 1)).expect("pose"))
-            .chain((0..6).map(|j| t.vr(&format!("pose_dot[{}]", j + 1)).expect("pose_dot")))
-            .collect();
-        cdpr_model_info(
+    fn declare() -> Vars<Self> {
+        cdpr_vars(
             "CdprPlant",
             "Cable-driven parallel robot (6 DoF, 8 cables): rigid-body dynamics in regular-form coordinates under cable tensions and an external wrench, with seeded measurement noise (Schenk et al., ICSTCC 2015)",
-            t.vars.clone(),
-            states,
-            vec![],
+            declare,
         )
     }
 
@@ -410,116 +254,11 @@ impl Model for PlantFmu {
         })
     }
 
-    fn get_real(&mut self, vr: ValueRef) -> ModelResult<f64> {
-        let key = table()
-            .real_key(vr)
-            .ok_or_else(|| ModelError::error(format!("no Real {vr}")))?;
-        Ok(match key {
-            Key::Tension(i) => self.tension[i],
-            Key::WrenchExt(j) => self.wrench_ext[j],
-            Key::Robot(k) => get_robot(&self.robot, k),
-            Key::PoseStart(j) => self.pose_start[j],
-            Key::PoseDotStart(j) => self.pose_dot_start[j],
-            Key::NoisePose(j) => self.noise_pose[j],
-            Key::NoisePoseDot(j) => self.noise_pose_dot[j],
-            Key::MaxStep => self.max_step,
-            Key::NoiseSeed => return Err(ModelError::error("noise_seed is an Integer")),
-            Key::Pose(j) => self.plant()?.pose()[j],
-            Key::PoseDot(j) => self.plant()?.rates()[j],
-            Key::PoseDdot(j) => self.derived()?.0[j],
-            Key::Omega(k) => self.plant()?.omega()[k],
-            Key::PoseMeas(j) => {
-                let me = self.model_exchange;
-                let p = self.plant()?;
-                if me {
-                    p.pose()[j]
-                } else {
-                    p.measurement().pose[j]
-                }
-            }
-            Key::PoseDotMeas(j) => {
-                let me = self.model_exchange;
-                let p = self.plant()?;
-                if me {
-                    p.rates()[j]
-                } else {
-                    p.measurement().rates[j]
-                }
-            }
-            Key::CableLength(i) => self.plant()?.cables().length[i],
-            Key::CableSpeed(i) => self.derived()?.1[i],
-        })
-    }
-
-    fn set_real(&mut self, vr: ValueRef, value: f64) -> ModelResult<()> {
-        let key = table()
-            .real_key(vr)
-            .ok_or_else(|| ModelError::error(format!("no Real {vr}")))?;
-        match key {
-            Key::Tension(i) => {
-                if value < 0.0 {
-                    // a cable can only pull (docs/choices.md: refused, not clamped)
-                    return Err(ModelError::rejected(format!(
-                        "tension[{}] = {value} N is negative, a cable can only pull; the value was not set",
-                        i + 1
-                    )));
-                }
-                self.tension[i] = value;
-                self.derived = None;
-            }
-            Key::WrenchExt(j) => {
-                self.wrench_ext[j] = value;
-                self.derived = None;
-            }
-            Key::Robot(k) => {
-                set_robot(&mut self.robot, k, value);
-                self.invalidate();
-            }
-            Key::PoseStart(j) => {
-                self.pose_start[j] = value;
-                self.invalidate();
-            }
-            Key::PoseDotStart(j) => {
-                self.pose_dot_start[j] = value;
-                self.invalidate();
-            }
-            Key::NoisePose(j) => {
-                self.noise_pose[j] = value;
-                self.invalidate();
-            }
-            Key::NoisePoseDot(j) => {
-                self.noise_pose_dot[j] = value;
-                self.invalidate();
-            }
-            Key::MaxStep => {
-                self.max_step = value;
-                self.invalidate();
-            }
-            _ => return Err(ModelError::error(format!("variable {vr} cannot be set"))),
-        }
-        Ok(())
-    }
-
-    fn get_integer(&mut self, vr: ValueRef) -> ModelResult<i32> {
-        match table().integer_key(vr) {
-            Some(Key::NoiseSeed) => Ok(self.noise_seed),
-            _ => Err(ModelError::error(format!("no Integer {vr}"))),
-        }
-    }
-
-    fn set_integer(&mut self, vr: ValueRef, value: i32) -> ModelResult<()> {
-        match table().integer_key(vr) {
-            Some(Key::NoiseSeed) => {
-                if value < 0 {
-                    return Err(ModelError::rejected(format!(
-                        "noise_seed must be >= 0 (the native seed of the same value gives the same noise), got {value}; the value was not set"
-                    )));
-                }
-                self.noise_seed = value;
-                self.invalidate();
-                Ok(())
-            }
-            _ => Err(ModelError::error(format!("no Integer {vr}"))),
+    fn changed(&mut self, causality: Causality) {
+        match causality {
+            // an input changes the derivatives, a parameter the plant
+            Causality::Input => self.derived = None,
+            _ => self.invalidate(),
         }
     }
 

@@ -1,179 +1,96 @@
 //! CdprReference: the paper's reference trajectory (with exact first and second
-//! derivatives) and external-wrench profile as an FMI 2.0 Co-Simulation FMU. The variable
-//! table and the mapping to [`cdpr::reference`]; outputs depend on time only.
+//! derivatives) and external-wrench profile as an FMI 2.0 Co-Simulation FMU: the
+//! declaration of its variables on [`cdpr::reference`]; outputs depend on time only.
 //!
 //! Per axis j: `offset[j] + trajectory_scale · amplitude[j] · sin(2π t / period[j] + phase[j])`;
 //! four wrench pulses with raised-cosine edges of `pulse_edge`, scaled by
 //! `disturbance_scale` (0 switches them off, as `trajectory_scale = 0` holds the offsets).
 
 #![warn(missing_docs)]
-// Parallel arrays indexed by axis or cable read clearer with an index.
-#![allow(clippy::needless_range_loop)]
 
 use cdpr::reference::{Disturbance, RefPoint, ReferenceField, ReferenceProblem, Trajectory};
-use cdpr_fmi2::{
-    InstanceContext, Log, Model, ModelError, ModelInfo, ModelResult, ValueRef, Variable,
-};
-use cdpr_fmu_common::{
-    accel_unit, cdpr_model_info, discrete_output, pose_unit, rate_unit, wrench_unit, Group, Table,
-    AXES,
-};
+use cdpr_fmi2::declare::Vars;
+use cdpr_fmi2::{Causality, InstanceContext, Log, Model, ModelError, ModelResult};
+use cdpr_fmu_common::{accel_unit, cdpr_vars, pose_unit, rate_unit, wrench_unit, AXES, WRENCH};
 use serde::{Deserialize, Serialize};
 
 /// Number of disturbance pulses.
 pub const PULSES: usize = 4;
 
-/// What a value reference stands for.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Key {
-    /// Output reference pose j.
-    PoseRef(usize),
-    /// Output reference rate j.
-    PoseDotRef(usize),
-    /// Output reference acceleration j.
-    PoseDdotRef(usize),
-    /// Output external wrench j.
-    WrenchExt(usize),
-    /// Parameter: scale of every sinusoid.
-    TrajectoryScale,
-    /// Parameter: scale of every pulse.
-    DisturbanceScale,
-    /// Parameter: offset of axis j.
-    Offset(usize),
-    /// Parameter: amplitude of axis j.
-    Amplitude(usize),
-    /// Parameter: period of axis j.
-    Period(usize),
-    /// Parameter: phase of axis j.
-    Phase(usize),
-    /// Parameter: start of pulse p.
-    PulseStart(usize),
-    /// Parameter: end of pulse p.
-    PulseEnd(usize),
-    /// Parameter: edge duration of every pulse.
-    PulseEdge,
-    /// Parameter: wrench component j of pulse p.
-    PulseWrench(usize, usize),
+/// The sinusoid of axis j (one per axis in the FMU).
+macro_rules! sine {
+    ($m:ident, $j:expr) => {
+        $m.trajectory.axes[$j].terms[0]
+    };
 }
 
-/// The variable table, built once.
-pub fn table() -> &'static Table<Key> {
-    static T: cdpr_fmi2::UnloadCell<Table<Key>> = cdpr_fmi2::UnloadCell::new();
-    T.get_or_init(build_table)
-}
-
-fn build_table() -> Table<Key> {
-    let tr = Trajectory::paper();
-    let d = Disturbance::paper();
-    let mut t = Table::new();
-    let outs: [Group<Key>; 4] = [
-        ("pose_ref", Key::PoseRef, pose_unit, "reference pose z1,d"),
-        (
-            "pose_dot_ref",
-            Key::PoseDotRef,
-            rate_unit,
-            "reference rate z2,d (exact derivative)",
-        ),
-        (
-            "pose_ddot_ref",
-            Key::PoseDdotRef,
-            accel_unit,
-            "reference acceleration ż2,d (exact second derivative)",
-        ),
-        (
-            "wrench_ext",
-            Key::WrenchExt,
-            wrench_unit,
-            "external wrench ζ (force world frame, torque about the platform origin)",
-        ),
-    ];
-    for (name, key, unit, what) in outs {
-        for j in 0..6 {
-            t.real(key(j), |vr| {
-                discrete_output(format!("{name}[{}]", j + 1), vr, Some(unit(j))).describe(format!(
-                    "{what}, {}",
-                    if name == "wrench_ext" {
-                        ["Fx", "Fy", "Fz", "Tx", "Ty", "Tz"][j]
-                    } else {
-                        AXES[j]
-                    }
-                ))
-            });
-        }
-    }
-    t.real(Key::TrajectoryScale, |vr| {
-        Variable::parameter("trajectory_scale", vr, 1.0, None)
-            .describe("scale of every sinusoidal amplitude (1 = the paper, 0 = hold the offsets)")
-    });
-    t.real(Key::DisturbanceScale, |vr| {
-        Variable::parameter("disturbance_scale", vr, 1.0, None)
-            .describe("scale of every disturbance pulse (1 = the paper, 0 = no disturbance)")
-    });
+/// The variables: one statement each (name, size, causality, unit, start, min, description
+/// and the field or getter/setter), value references in this order.
+#[rustfmt::skip] // a table: one variable per statement
+fn declare(v: &mut Vars<ReferenceFmu>) {
+    let (tr, d) = (Trajectory::paper(), Disturbance::paper());
+    v.real("pose_ref").array(6).output().discrete().unit_each(pose_unit)
+        .about_each(|j| format!("reference pose z1,d, {}", AXES[j]))
+        .get(|m, j| Ok(m.outputs().0.pose[j]));
+    v.real("pose_dot_ref").array(6).output().discrete().unit_each(rate_unit)
+        .about_each(|j| format!("reference rate z2,d (exact derivative), {}", AXES[j]))
+        .get(|m, j| Ok(m.outputs().0.rates[j]));
+    v.real("pose_ddot_ref").array(6).output().discrete().unit_each(accel_unit)
+        .about_each(|j| format!("reference acceleration ż2,d (exact second derivative), {}", AXES[j]))
+        .get(|m, j| Ok(m.outputs().0.accel[j]));
+    v.real("wrench_ext").array(6).output().discrete().unit_each(wrench_unit)
+        .about_each(|j| format!("external wrench ζ (force world frame, torque about the platform origin), {}", WRENCH[j]))
+        .get(|m, j| Ok(m.outputs().1[j]));
+    v.real("trajectory_scale").parameter().start(1.0)
+        .about("scale of every sinusoidal amplitude (1 = the paper, 0 = hold the offsets)")
+        .field(|m| &mut m.trajectory.scale);
+    v.real("disturbance_scale").parameter().start(1.0)
+        .about("scale of every disturbance pulse (1 = the paper, 0 = no disturbance)")
+        .field(|m| &mut m.disturbance.scale);
+    // per axis j (the value references interleave the four arrays)
     for j in 0..6 {
-        let a = &tr.axes[j];
-        let s = a.terms[0];
-        t.real(Key::Offset(j), |vr| {
-            Variable::parameter(
-                format!("offset[{}]", j + 1),
-                vr,
-                a.offset,
-                Some(pose_unit(j)),
-            )
-            .describe(format!("constant part of the reference, {}", AXES[j]))
-        });
-        t.real(Key::Amplitude(j), |vr| {
-            Variable::parameter(
-                format!("amplitude[{}]", j + 1),
-                vr,
-                s.amplitude,
-                Some(pose_unit(j)),
-            )
-            .describe(format!("amplitude of the sinusoid, {}", AXES[j]))
-        });
-        t.real(Key::Period(j), |vr| {
-            Variable::parameter(format!("period[{}]", j + 1), vr, s.period, Some("s"))
-                .describe(format!("period of the sinusoid, {} (> 0)", AXES[j]))
-        });
-        t.real(Key::Phase(j), |vr| {
-            Variable::parameter(format!("phase[{}]", j + 1), vr, s.phase, Some("rad"))
-                .describe(format!("phase of the sinusoid, {}", AXES[j]))
-        });
-    }
-    for (p, pulse) in d.pulses.iter().enumerate() {
-        t.real(Key::PulseStart(p), |vr| {
-            Variable::parameter(
-                format!("pulse_start[{}]", p + 1),
-                vr,
-                pulse.start,
-                Some("s"),
-            )
-            .describe(format!("pulse {}: start of the rising edge", p + 1))
-        });
-        t.real(Key::PulseEnd(p), |vr| {
-            Variable::parameter(format!("pulse_end[{}]", p + 1), vr, pulse.end, Some("s"))
-                .describe(format!("pulse {}: start of the falling edge", p + 1))
-        });
-        for j in 0..6 {
-            t.real(Key::PulseWrench(p, j), |vr| {
-                Variable::parameter(
-                    format!("pulse_wrench[{},{}]", p + 1, j + 1),
-                    vr,
-                    pulse.wrench[j],
-                    Some(wrench_unit(j)),
-                )
-                .describe(format!(
-                    "pulse {}: wrench component {}",
-                    p + 1,
-                    ["Fx", "Fy", "Fz", "Tx", "Ty", "Tz"][j]
-                ))
+        let s = tr.axes[j].terms[0];
+        v.real("offset").array(6).at(j).parameter().unit_each(pose_unit).start(tr.axes[j].offset)
+            .about_each(|j| format!("constant part of the reference, {}", AXES[j]))
+            .access(|m, j| Ok(m.trajectory.axes[j].offset), |m, j, x| { m.trajectory.axes[j].offset = x; Ok(()) });
+        v.real("amplitude").array(6).at(j).parameter().unit_each(pose_unit).start(s.amplitude)
+            .about_each(|j| format!("amplitude of the sinusoid, {}", AXES[j]))
+            .access(|m, j| Ok(sine!(m, j).amplitude), |m, j, x| { sine!(m, j).amplitude = x; Ok(()) });
+        v.real("period").array(6).at(j).parameter().unit("s").start(s.period).min(0.0)
+            .about_each(|j| format!("period of the sinusoid, {} (> 0)", AXES[j]))
+            .access(|m, j| Ok(sine!(m, j).period), |m, j, x| {
+                let mut t = m.trajectory.clone();
+                t.axes[j].terms[0].period = x;
+                refuse_if(t.validate(), ReferenceField::Period(j, 0))?;
+                m.trajectory = t;
+                Ok(())
             });
-        }
+        v.real("phase").array(6).at(j).parameter().unit("rad").start(s.phase)
+            .about_each(|j| format!("phase of the sinusoid, {}", AXES[j]))
+            .access(|m, j| Ok(sine!(m, j).phase), |m, j, x| { sine!(m, j).phase = x; Ok(()) });
     }
-    t.real(Key::PulseEdge, |vr| {
-        Variable::parameter("pulse_edge", vr, d.pulses[0].edge, Some("s"))
-            .describe("duration of the raised-cosine edges of every pulse (>= 0)")
-    });
-    t
+    // per pulse p
+    for (p, pulse) in d.pulses.iter().enumerate() {
+        v.real("pulse_start").array(PULSES).at(p).parameter().unit("s").start(pulse.start)
+            .about_each(|p| format!("pulse {}: start of the rising edge", p + 1))
+            .access(|m, p| Ok(m.disturbance.pulses[p].start), |m, p, x| { m.disturbance.pulses[p].start = x; Ok(()) });
+        v.real("pulse_end").array(PULSES).at(p).parameter().unit("s").start(pulse.end)
+            .about_each(|p| format!("pulse {}: start of the falling edge", p + 1))
+            .access(|m, p| Ok(m.disturbance.pulses[p].end), |m, p, x| { m.disturbance.pulses[p].end = x; Ok(()) });
+        v.real("pulse_wrench").matrix(PULSES, 6).only(6 * p..6 * p + 6).parameter().unit_each(|e| wrench_unit(e % 6))
+            .start_each(|e| pulse.wrench[e % 6])
+            .about_each(|e| format!("pulse {}: wrench component {}", e / 6 + 1, WRENCH[e % 6]))
+            .access(|m, e| Ok(m.disturbance.pulses[e / 6].wrench[e % 6]), |m, e, x| { m.disturbance.pulses[e / 6].wrench[e % 6] = x; Ok(()) });
+    }
+    v.real("pulse_edge").parameter().unit("s").start(d.pulses[0].edge).min(0.0)
+        .about("duration of the raised-cosine edges of every pulse (>= 0)")
+        .access(|m, _| Ok(m.disturbance.pulses[0].edge), |m, _, x| {
+            let mut e = m.disturbance.clone();
+            e.pulses.iter_mut().for_each(|p| p.edge = x);
+            refuse_if(e.validate(), ReferenceField::PulseEdge(0))?;
+            m.disturbance = e;
+            Ok(())
+        });
 }
 
 /// The reference FMU instance.
@@ -234,14 +151,11 @@ fn refuse_if(r: Result<(), Vec<ReferenceProblem>>, field: ReferenceField) -> Mod
 }
 
 impl Model for ReferenceFmu {
-    fn info() -> ModelInfo {
-        let t = table();
-        cdpr_model_info(
+    fn declare() -> Vars<Self> {
+        cdpr_vars(
             "CdprReference",
             "Reference trajectory (pose, rate, acceleration) and external-wrench profile of the paper scenario (Schenk et al., ICSTCC 2015, Sec. IV)",
-            t.vars.clone(),
-            vec![],
-            vec![],
+            declare,
         )
     }
 
@@ -254,67 +168,8 @@ impl Model for ReferenceFmu {
         })
     }
 
-    fn get_real(&mut self, vr: ValueRef) -> ModelResult<f64> {
-        let key = table()
-            .real_key(vr)
-            .ok_or_else(|| ModelError::error(format!("no Real {vr}")))?;
-        match key {
-            Key::PoseRef(j) => return Ok(self.outputs().0.pose[j]),
-            Key::PoseDotRef(j) => return Ok(self.outputs().0.rates[j]),
-            Key::PoseDdotRef(j) => return Ok(self.outputs().0.accel[j]),
-            Key::WrenchExt(j) => return Ok(self.outputs().1[j]),
-            _ => {}
-        }
-        let tr = &self.trajectory;
-        let d = &self.disturbance;
-        Ok(match key {
-            Key::PoseRef(_) | Key::PoseDotRef(_) | Key::PoseDdotRef(_) | Key::WrenchExt(_) => {
-                unreachable!("answered above")
-            }
-            Key::TrajectoryScale => tr.scale,
-            Key::DisturbanceScale => d.scale,
-            Key::Offset(j) => tr.axes[j].offset,
-            Key::Amplitude(j) => tr.axes[j].terms[0].amplitude,
-            Key::Period(j) => tr.axes[j].terms[0].period,
-            Key::Phase(j) => tr.axes[j].terms[0].phase,
-            Key::PulseStart(p) => d.pulses[p].start,
-            Key::PulseEnd(p) => d.pulses[p].end,
-            Key::PulseEdge => d.pulses[0].edge,
-            Key::PulseWrench(p, j) => d.pulses[p].wrench[j],
-        })
-    }
-
-    fn set_real(&mut self, vr: ValueRef, v: f64) -> ModelResult<()> {
-        let key = table()
-            .real_key(vr)
-            .ok_or_else(|| ModelError::error(format!("no Real {vr}")))?;
+    fn changed(&mut self, _causality: Causality) {
         self.outputs = None;
-        let tr = &mut self.trajectory;
-        let d = &mut self.disturbance;
-        match key {
-            Key::TrajectoryScale => tr.scale = v,
-            Key::DisturbanceScale => d.scale = v,
-            Key::Offset(j) => tr.axes[j].offset = v,
-            Key::Amplitude(j) => tr.axes[j].terms[0].amplitude = v,
-            Key::Period(j) => {
-                let mut t = tr.clone();
-                t.axes[j].terms[0].period = v;
-                refuse_if(t.validate(), ReferenceField::Period(j, 0))?;
-                *tr = t;
-            }
-            Key::Phase(j) => tr.axes[j].terms[0].phase = v,
-            Key::PulseStart(p) => d.pulses[p].start = v,
-            Key::PulseEnd(p) => d.pulses[p].end = v,
-            Key::PulseEdge => {
-                let mut e = d.clone();
-                e.pulses.iter_mut().for_each(|p| p.edge = v);
-                refuse_if(e.validate(), ReferenceField::PulseEdge(0))?;
-                *d = e;
-            }
-            Key::PulseWrench(p, j) => d.pulses[p].wrench[j] = v,
-            _ => return Err(ModelError::error(format!("variable {vr} cannot be set"))),
-        }
-        Ok(())
     }
 
     fn enter_initialization(&mut self, start_time: f64, _log: &mut dyn Log) -> ModelResult<()> {

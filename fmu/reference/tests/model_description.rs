@@ -1,30 +1,16 @@
 //! The committed modelDescription/CdprReference.xml is the one the code generates, and the
-//! variable table passes the layer's checks. Regenerate with
+//! declaration passes the layer's checks. Regenerate with
 //! `UPDATE_MODEL_DESCRIPTION=1 cargo test -p cdpr-fmu-reference --test model_description`.
 
-use cdpr_fmi2::Model;
 use cdpr_fmu_reference::ReferenceFmu;
 
-const COMMITTED: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../../modelDescription/CdprReference.xml"
-);
-
 #[test]
-fn variable_table_passes_the_layer_checks() {
-    let problems = cdpr_fmi2::check::check(&ReferenceFmu::info());
-    assert!(problems.is_empty(), "{problems:#?}");
-}
-
-#[test]
-fn committed_model_description_matches_the_code() {
-    let generated = cdpr_fmi2::xml::model_description(&ReferenceFmu::info());
-    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
-        std::fs::write(COMMITTED, &generated).expect("write modelDescription");
-    }
-    let committed = std::fs::read_to_string(COMMITTED).unwrap_or_default();
-    assert!(
-        committed == generated,
-        "modelDescription/CdprReference.xml differs from what the code generates: the variable table changed. Review the change, then regenerate it with UPDATE_MODEL_DESCRIPTION=1 cargo test -p cdpr-fmu-reference --test model_description"
+fn committed_model_description_matches_the_declaration() {
+    cdpr_fmi2::contract::verify::<ReferenceFmu>(
+        concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../modelDescription/CdprReference.xml"
+        ),
+        env!("CARGO_PKG_NAME"),
     );
 }

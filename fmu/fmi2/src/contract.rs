@@ -1,0 +1,85 @@
+//! The committed modelDescription.xml as a contract: one test helper for every FMU crate.
+//!
+//! ```ignore
+//! #[test]
+//! fn model_description_is_the_committed_one() {
+//!     cdpr_fmi2::contract::verify::<MyModel>(
+//!         concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription.xml"),
+//!         env!("CARGO_PKG_NAME"),
+//!     );
+//! }
+//! ```
+
+use crate::declare::Access;
+use crate::model::{InstanceContext, Interface, Model, Start};
+
+/// The environment variable that makes [`verify`] write the generated description.
+pub const UPDATE: &str = "UPDATE_MODEL_DESCRIPTION";
+
+/// Panics unless `M`'s declaration passes the layer's checks ([`crate::check::check`]), a
+/// new instance holds the declared start values ([`start_mismatches`]) and the
+/// modelDescription.xml it generates equals the file at `committed`. With
+/// `UPDATE_MODEL_DESCRIPTION` set, the file is written first (review the diff, then
+/// commit it). `package` names the crate in the message (how to regenerate).
+pub fn verify<M: Model>(committed: &str, package: &str) {
+    let info = M::info();
+    let problems = crate::check::check(&info);
+    assert!(problems.is_empty(), "{problems:#?}");
+    let starts = start_mismatches::<M>();
+    assert!(starts.is_empty(), "{starts:#?}");
+    let generated = crate::xml::model_description(&info);
+    if std::env::var_os(UPDATE).is_some() {
+        std::fs::write(committed, &generated).expect("write modelDescription");
+    }
+    let on_disk = std::fs::read_to_string(committed).unwrap_or_default();
+    assert!(
+        on_disk == generated,
+        "{committed} differs from what the code generates: the declaration changed. Review the change, then regenerate it with {UPDATE}=1 cargo test -p {package} --test model_description"
+    );
+}
+
+/// The variables whose declared start value differs from what a new instance holds (read
+/// through the declared accessor of an instance of each interface the model provides), one
+/// line each: the start value is written once in the declaration, the instance's default in
+/// [`Model::instantiate`], and this keeps the two equal. Empty = consistent.
+pub fn start_mismatches<M: Model>() -> Vec<String> {
+    let (info, access) = M::declare().into_parts();
+    let interfaces = [
+        (info.co_simulation, Interface::CoSimulation),
+        (info.model_exchange, Interface::ModelExchange),
+    ];
+    let mut out = Vec::new();
+    for (_, interface) in interfaces.into_iter().filter(|(on, _)| *on) {
+        let ctx = InstanceContext {
+            instance_name: "contract".into(),
+            interface,
+            resource_dir: None,
+        };
+        let mut m = match M::instantiate(&ctx) {
+            Ok(m) => m,
+            Err(e) => {
+                out.push(format!("{interface:?}: fmi2Instantiate failed: {e}"));
+                continue;
+            }
+        };
+        for (v, a) in info.variables.iter().zip(&access) {
+            let Some(start) = &v.start else { continue };
+            let held = match a {
+                Access::Time => continue,
+                Access::Real(a) => a.get(&mut m).map(Start::Real),
+                Access::Integer(a) => a.get(&mut m).map(Start::Integer),
+                Access::Boolean(a) => a.get(&mut m).map(Start::Boolean),
+                Access::String(a) => a.get(&mut m).map(Start::String),
+            };
+            match held {
+                Ok(h) if &h == start => {}
+                Ok(h) => out.push(format!(
+                    "{interface:?}: '{}' is declared with start {start:?}, a new instance holds {h:?}",
+                    v.name
+                )),
+                Err(e) => out.push(format!("{interface:?}: '{}' cannot be read: {e}", v.name)),
+            }
+        }
+    }
+    out
+}
