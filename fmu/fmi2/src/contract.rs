@@ -83,3 +83,42 @@ pub fn start_mismatches<M: Model>() -> Vec<String> {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::declare::Vars;
+    use crate::model::{Log, ModelInfo, ModelResult};
+    use serde::{Deserialize, Serialize};
+
+    #[derive(Clone, Serialize, Deserialize)]
+    struct Gain {
+        k: f64,
+        n: i32,
+    }
+
+    impl Model for Gain {
+        fn declare() -> Vars<Self> {
+            let mut v: Vars<Self> = Vars::new(ModelInfo::named("Gain", "test"));
+            v.info_mut().guid = "{g}".into();
+            v.real("k").parameter().start(2.0).field(|m| &mut m.k);
+            v.integer("n").parameter().start(3).field(|m| &mut m.n);
+            v
+        }
+        fn instantiate(_ctx: &InstanceContext) -> ModelResult<Self> {
+            // n differs from its declared start
+            Ok(Gain { k: 2.0, n: 4 })
+        }
+        fn exit_initialization(&mut self, _log: &mut dyn Log) -> ModelResult<()> {
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn a_default_that_differs_from_the_declared_start_is_named() {
+        assert_eq!(
+            start_mismatches::<Gain>(),
+            vec!["CoSimulation: 'n' is declared with start Integer(3), a new instance holds Integer(4)"]
+        );
+    }
+}
