@@ -767,14 +767,14 @@ static void invalid_cases(Fmu *plant, Fmu *ctrl) {
     check(ctrl->getInteger(ctrl->c, &count, 1, &iv), ctrl, "fmi2GetInteger");
     expect_true("  sample_count 2", iv == 2);
 
-    /* 4. a step of more than 10^6 samples is refused and changes nothing */
+    /* 4. a step of more than 10^5 samples is refused and changes nothing */
     if (!fresh(ctrl)) return;
     v = 1e-6;
     check(ctrl->setReal(ctrl->c, &te, 1, &v), ctrl, "fmi2SetReal");
     initialize(ctrl);
     check(ctrl->getReal(ctrl->c, &alpha1, 1, &before), ctrl, "fmi2GetReal");
     expect("controller sample_period 1e-6: fmi2DoStep(0, 10) (1e7 samples)",
-           ctrl->doStep(ctrl->c, 0.0, 10.0, 1), fmi2Error, "at most 1000000");
+           ctrl->doStep(ctrl->c, 0.0, 10.0, 1), fmi2Error, "at most 100000");
     check(ctrl->getReal(ctrl->c, &alpha1, 1, &after), ctrl, "fmi2GetReal");
     expect_true("  alpha[1] unchanged", after == before);
     expect("  then fmi2DoStep(0, 1e-3) (1000 samples)", ctrl->doStep(ctrl->c, 0.0, 1e-3, 1), fmi2OK,

@@ -243,7 +243,7 @@ def test_a_step_with_too_many_samples_is_refused_and_changes_nothing():
     a0 = c.get("alpha", 6)
     with pytest.raises(FMICallException):
         c.step(0.0, 10.0)  # 1e7 samples
-    assert any("at most 1000000" in m for m in c.messages), c.messages
+    assert any("at most 100000" in m for m in c.messages), c.messages
     assert c.get("alpha", 6) == a0
     c.step(0.0, 1e-3)  # 1000 samples: fine
     assert c.fmu.getInteger([c.vr["sample_count"]]) == [1001]

@@ -35,11 +35,15 @@ use crate::robot::Robot;
 pub const GRID_TOLERANCE: f64 = 1e-9;
 
 /// The most samples one communication step may take; a longer step is refused (nothing
-/// changes), so a call never runs unbounded. At Te = 1 ms this is a step of 1000 s.
-pub const MAX_SAMPLES_PER_STEP: u64 = 1_000_000;
+/// changes), so a call never runs unbounded. At Te = 1 ms this is a step of 100 s. A sample
+/// costs about 0.5 µs when the tensions are feasible and at most about 40 µs when nothing
+/// is (a measurement far outside the workspace: the saturation's line search and the
+/// solver's fallback; `cargo bench --bench hot_paths`), so one call takes at most a few
+/// seconds (10^6, the bound before, allowed steps of over half a minute).
+pub const MAX_SAMPLES_PER_STEP: u64 = 100_000;
 
-/// The smallest sampling period accepted [s]: below it a step of 1 ms would take more than
-/// [`MAX_SAMPLES_PER_STEP`] samples.
+/// The smallest sampling period accepted [s] (declared as the `min` of `sample_period`):
+/// the grid arithmetic's floor; with it the longest step accepted is 0.1 ms.
 pub const MIN_SAMPLE_PERIOD: f64 = 1e-9;
 
 /// The tolerance within which time `t` counts as the grid point it is closest to:
@@ -543,7 +547,7 @@ mod tests {
         for h in [1e4, 1e300, f64::MAX] {
             let e = s.step(0.0, h, &m, &r).unwrap_err();
             assert!(
-                matches!(&e, SampledError::Refused(msg) if msg.contains("at most 1000000")),
+                matches!(&e, SampledError::Refused(msg) if msg.contains("at most 100000")),
                 "{e}"
             );
             assert_eq!(s, before);

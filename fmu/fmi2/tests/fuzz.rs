@@ -15,19 +15,17 @@
 //! libraries); the seed is `CDPR_FUZZ_SEED` (default fixed, so CI is reproducible) and is
 //! printed with the counts. Run with `--nocapture` to see them.
 //!
-//! Known limit, found by this fuzzer and not fixed here (it needs a change of the core's
-//! `MAX_SAMPLES_PER_STEP`): CdprController's bound is 10^6 samples per fmi2DoStep, and a
-//! sample whose tension distribution is infeasible (inputs like pose_meas[1] = 1e5 m) costs
-//! about 70 µs instead of 0.5 µs, so one legal step of that kind ran longer than the 30 s
-//! watchdog (`fmi2DoStep(t = 0, h = 216.2 s)` at sample_period 1 ms: 216 247 samples; seed 2,
-//! `CDPR_FUZZ_SECONDS=60 CDPR_FUZZ_SEQUENCES=40000`, with the single random stream of
-//! commit 6377888; the per-library streams of now do not draw it for seeds 1-3 or the
-//! default).
+//! Found by this fuzzer and fixed: CdprController allowed 10^6 samples per fmi2DoStep, and a
+//! sample whose tension distribution is infeasible (inputs like pose_meas[1] = 1e5 m) costs up
+//! to about 40 µs instead of 0.5 µs, so one legal step of that kind (`fmi2DoStep(t = 0,
+//! h = 216.2 s)` at sample_period 1 ms: 216 247 samples; seed 2, `CDPR_FUZZ_SECONDS=60
+//! CDPR_FUZZ_SEQUENCES=40000`, with the single random stream of commit 6377888) ran longer
+//! than the 30 s watchdog. The bound is now 10^5 samples per step (`MAX_SAMPLES_PER_STEP`).
 //!
 //! Step-like values are not bounded any more: `max_step`, `sample_period` and the
 //! communication step h are drawn from the whole hostile pool (down to 5e-324 and 1e-300,
 //! up to f64::MAX, NaN, ±Inf), half of the time, and from [1e-4, 1] s the other half (so that
-//! steps also succeed); the layer's bounded work per call (at most 10^6 substeps or samples
+//! steps also succeed); the layer's bounded work per call (at most 10^6 substeps or 10^5 samples
 //! per fmi2DoStep) keeps every call short. After fmi2SetFMUstate of a bit-flipped state was
 //! accepted the instance goes on being stepped: restored states are validated with the
 //! rules of initialization, so no tolerance is left for them. `CDPR_FUZZ_NARROW=1` restores
@@ -111,7 +109,7 @@ struct Counts {
     error: u64,
     fatal_by_design: u64,
     steps_after_flipped: u64,
-    /// calls that ran longer than 1 s (bounded, legal work: e.g. 10^6 controller samples)
+    /// calls that ran longer than 1 s (bounded, legal work: e.g. 10^5 controller samples)
     slow_calls: u64,
     longest_call_ms: u64,
     states_flipped: u64,
