@@ -589,16 +589,15 @@ mod tests {
             for j in 0..6 {
                 b[j] += rng.random_range(-1.0..1.0) * scale;
             }
-            let bound = Some((shortest_cable(&robot, &a), reach));
-            let with = stays_in_domain(&robot, 0.0, &a, &b, bound);
+            let shortest = shortest_cable(&robot, &a);
+            let with = stays_in_domain(&robot, 0.0, &a, &b, Some((shortest, reach)));
             let without = stays_in_domain(&robot, 0.0, &a, &b, None);
             assert_eq!(with.is_ok(), without.is_ok(), "a = {a:?}, b = {b:?}");
             refused += usize::from(without.is_err());
             let d = b - a;
             let moved =
                 d.fixed_rows::<3>(0).norm() + (d[3].abs() + d[4].abs() + d[5].abs()) * reach;
-            fast +=
-                usize::from(bound.unwrap().0 - moved > 2.0 * crate::kinematics::MIN_CABLE_LENGTH);
+            fast += usize::from(shortest - moved > 2.0 * crate::kinematics::MIN_CABLE_LENGTH);
         }
         // both branches exercised
         assert!(

@@ -9,7 +9,7 @@
 //! outputs the loop reads), medians over the steps of a 10 s run and the best of 3 runs.
 
 #[path = "../tests/common/mod.rs"]
-#[allow(dead_code, unused_imports)]
+#[allow(unused_imports)]
 mod common;
 
 use std::time::Instant;
