@@ -216,8 +216,11 @@ fn command_does_not_change_state_and_advance_applies_it() {
     };
     for law in Law::ALL {
         let mut ctrl = Controller::new(law, &robot, &Gains::default(), TE).unwrap();
-        let astc0 = *ctrl.astc_state();
-        let atsmc0 = ctrl.atsmc_state().clone();
+        let astc0 = ctrl.astc_state().copied();
+        let atsmc0 = ctrl.atsmc_state().cloned();
+        // the law carries only its own state
+        assert_eq!(astc0.is_some(), law != Law::Atsmc, "{law}");
+        assert_eq!(atsmc0.is_some(), law == Law::Atsmc, "{law}");
         let c1 = ctrl.command(&meas, &reference).unwrap().clone();
         let c2 = ctrl.command(&meas, &reference).unwrap().clone();
         assert_eq!(c1, c2, "{law}: two commands with the same inputs differ");
@@ -229,32 +232,40 @@ fn command_does_not_change_state_and_advance_applies_it() {
             "{law}: a command with other inputs changed the state"
         );
         assert_eq!(
-            *ctrl.astc_state(),
+            ctrl.astc_state().copied(),
             astc0,
             "{law}: command changed the ASTC state"
         );
-        assert_eq!(*ctrl.atsmc_state(), atsmc0, "{law}: command changed θ̂");
+        assert_eq!(
+            ctrl.atsmc_state().cloned(),
+            atsmc0,
+            "{law}: command changed θ̂"
+        );
         ctrl.advance();
         let c4 = ctrl.command(&meas, &reference).unwrap().clone();
         match law {
             Law::AstcFf | Law::Astc => {
                 assert_ne!(
-                    *ctrl.astc_state(),
+                    ctrl.astc_state().copied(),
                     astc0,
                     "{law}: advance did not move v, α"
                 );
                 let g = AstcGains::default();
                 let sigma: [f64; 6] = std::array::from_fn(|j| c1.sigma[j]);
-                let (_, next) = astc0.step(&g, &sigma, TE);
+                let (_, next) = astc0.unwrap().step(&g, &sigma, TE);
                 assert_eq!(
-                    *ctrl.astc_state(),
+                    *ctrl.astc_state().unwrap(),
                     next,
                     "{law}: advance applied another update"
                 );
                 assert_eq!(c4.alpha, Vector6::from(next.alpha));
             }
             Law::Atsmc => {
-                assert_ne!(*ctrl.atsmc_state(), atsmc0, "{law}: advance did not move θ̂");
+                assert_ne!(
+                    ctrl.atsmc_state().cloned(),
+                    atsmc0,
+                    "{law}: advance did not move θ̂"
+                );
             }
         }
         assert_ne!(
@@ -508,9 +519,9 @@ fn atsmc_on_reference_is_inverse_dynamics() {
             "t = {t}: robust part at s = 0"
         );
         // θ̂ does not move when s = 0.
-        let before = ctrl.atsmc_state().clone();
+        let before = ctrl.atsmc_state().cloned();
         ctrl.advance();
-        assert_eq!(*ctrl.atsmc_state(), before);
+        assert_eq!(ctrl.atsmc_state().cloned(), before);
     }
 }
 

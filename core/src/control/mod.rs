@@ -268,15 +268,12 @@ pub struct Command {
 /// A controller: law, nominal model, gains, state.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Controller {
-    law: Law,
+    /// The law in use, carrying its own state.
+    state: LawState,
     robot: Robot,
     nominal: Inertial,
     te: f64,
     gains: Gains,
-    astc: AstcState,
-    astc_next: AstcState,
-    atsmc: AtsmcState,
-    atsmc_next: AtsmcState,
     cables: CableState,
     solver: TensionSolver,
     command: Command,
@@ -293,6 +290,70 @@ pub struct Controller {
 
 fn one() -> f64 {
     1.0
+}
+
+/// The control law in use with its own state: the state at the current sample (`now`) and
+/// the update the last [`Controller::command`] computed from its inputs (`next`), which
+/// [`Controller::advance`] applies.
+// The ASTC variant is the larger (two states of 216 bytes); kept inline, not boxed: the
+// control step allocates nothing (tests/alloc.rs).
+#[allow(clippy::large_enum_variant)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+enum LawState {
+    /// The ASTC (eqs. 20-25), with the feedforward (ASTC+FF) or without (ASTC).
+    Astc {
+        /// u_FF of eq. 27 is added (ASTC+FF).
+        feedforward: bool,
+        /// (v, α, …) at the current sample.
+        now: AstcState,
+        /// The state after the last command's sample.
+        next: AstcState,
+    },
+    /// The ATSMC baseline (docs/atsmc.md).
+    Atsmc {
+        /// θ̂ at the current sample.
+        now: AtsmcState,
+        /// θ̂ after the last command's sample.
+        next: AtsmcState,
+    },
+}
+
+impl LawState {
+    fn law(&self) -> Law {
+        match self {
+            LawState::Astc {
+                feedforward: true, ..
+            } => Law::AstcFf,
+            LawState::Astc { .. } => Law::Astc,
+            LawState::Atsmc { .. } => Law::Atsmc,
+        }
+    }
+
+    fn advance(&mut self) {
+        match self {
+            LawState::Astc { now, next, .. } => *now = *next,
+            LawState::Atsmc { now, next } => *now = next.clone(),
+        }
+    }
+}
+
+/// What the law computes at one sample, before the tension distribution; `update` is its
+/// state after the sample, stored by [`Controller::command`] only once nothing can fail.
+struct LawOutput {
+    sigma: Vector6<f64>,
+    alpha: Vector6<f64>,
+    wrench_ff: Vector6<f64>,
+    wrench_sm: Vector6<f64>,
+    update: LawUpdate,
+}
+
+/// The state update of one sample (inline, as [`LawState`]).
+#[allow(clippy::large_enum_variant)]
+enum LawUpdate {
+    /// ASTC: the state the sample started from (after a bumpless start) and the next one.
+    Astc { start: AstcState, next: AstcState },
+    /// ATSMC: the next θ̂.
+    Atsmc(AtsmcState),
 }
 
 /// Bisection steps of the saturation's line search (λ to 1e-9).
@@ -349,18 +410,27 @@ impl Controller {
             }
         }
         let astc = AstcState::bounded(&gains.astc, alpha_max);
-        let atsmc = AtsmcState::initial(&nominal);
         let m = robot.cables();
+        let state = match law {
+            Law::AstcFf | Law::Astc => LawState::Astc {
+                feedforward: law == Law::AstcFf,
+                now: astc,
+                next: astc,
+            },
+            Law::Atsmc => {
+                let atsmc = AtsmcState::initial(&nominal);
+                LawState::Atsmc {
+                    now: atsmc.clone(),
+                    next: atsmc,
+                }
+            }
+        };
         Ok(Self {
-            law,
+            state,
             robot: robot.clone(),
             nominal,
             te,
             gains: gains.clone(),
-            astc,
-            astc_next: astc,
-            atsmc: atsmc.clone(),
-            atsmc_next: atsmc,
             cables: CableState::new(robot),
             solver: TensionSolver::new(robot),
             command: Command {
@@ -395,7 +465,7 @@ impl Controller {
 
     /// The law.
     pub fn law(&self) -> Law {
-        self.law
+        self.state.law()
     }
     /// The sampling period Te [s].
     pub fn sample_period(&self) -> f64 {
@@ -409,13 +479,19 @@ impl Controller {
     pub fn last(&self) -> &Command {
         &self.command
     }
-    /// ASTC state (v, α) at the current sample.
-    pub fn astc_state(&self) -> &AstcState {
-        &self.astc
+    /// ASTC state (v, α) at the current sample (`None` for the ATSMC).
+    pub fn astc_state(&self) -> Option<&AstcState> {
+        match &self.state {
+            LawState::Astc { now, .. } => Some(now),
+            LawState::Atsmc { .. } => None,
+        }
     }
-    /// ATSMC state (θ̂) at the current sample.
-    pub fn atsmc_state(&self) -> &AtsmcState {
-        &self.atsmc
+    /// ATSMC state (θ̂) at the current sample (`None` for the ASTC laws).
+    pub fn atsmc_state(&self) -> Option<&AtsmcState> {
+        match &self.state {
+            LawState::Atsmc { now, .. } => Some(now),
+            LawState::Astc { .. } => None,
+        }
     }
 
     /// Compute the command for the measurement and reference at the current sample. The
@@ -446,85 +522,13 @@ impl Controller {
         // a failed call changes nothing (and `advance` applies the last successful one).
         let e = pose_error(&meas.pose, &reference.pose);
         let edot = meas.rates - reference.rates;
-        let (sigma, alpha, wrench_ff, wrench_sm, astc_next, atsmc_next) = match self.law {
-            Law::AstcFf | Law::Astc => {
-                let g = &self.gains.astc;
-                let sigma: [f64; 6] = std::array::from_fn(|j| edot[j] + g.lambda[j] * e[j]);
-                let mut state = self.astc;
-                let bumpless = match g.v_init {
-                    VInit::Zero => false,
-                    VInit::Static => true,
-                    VInit::Auto => {
-                        // suspended: the cables cannot give u = 0 with every cable taut
-                        self.law == Law::Astc
-                            && !self.started
-                            && self.zero_wrench_slack(&meas.pose)?
-                    }
-                };
-                if self.law == Law::Astc && !self.started && bumpless {
-                    // bumpless start: v(0) holds the platform at the measured pose
-                    let hold = feedforward::feedforward(
-                        &self.nominal,
-                        &meas.pose,
-                        &Vector6::zeros(),
-                        &Vector6::zeros(),
-                    );
-                    state.v = hold.into();
-                }
-                let (u_sm, next) = state.step(g, &sigma, self.te);
-                if let Some((i, x)) = next
-                    .v
-                    .iter()
-                    .chain(&next.alpha)
-                    .enumerate()
-                    .find(|(_, x)| !x.is_finite())
-                {
-                    return Err(ControlError::NonFinite {
-                        what: "ASTC state (v, α)",
-                        index: i + 1,
-                        value: *x,
-                    });
-                }
-                let ff = if self.law == Law::AstcFf {
-                    feedforward::feedforward(
-                        &self.nominal,
-                        &meas.pose,
-                        &meas.rates,
-                        &reference.accel,
-                    )
-                } else {
-                    Vector6::zeros()
-                };
-                let alpha = Vector6::from(self.astc.alpha);
-                (
-                    Vector6::from(sigma),
-                    alpha,
-                    ff,
-                    Vector6::from(u_sm),
-                    Some((state, next)),
-                    None,
-                )
-            }
-            Law::Atsmc => {
-                let out = self.atsmc.step(
-                    &self.gains.atsmc,
-                    &self.nominal,
-                    meas,
-                    reference,
-                    &e,
-                    &edot,
-                    self.te,
-                )?;
-                (
-                    out.surface,
-                    Vector6::zeros(),
-                    out.wrench_model,
-                    out.wrench_robust,
-                    None,
-                    Some(out.next),
-                )
-            }
-        };
+        let LawOutput {
+            sigma,
+            alpha,
+            wrench_ff,
+            wrench_sm,
+            update,
+        } = self.law_output(meas, reference, &e, &edot)?;
         let wrench = wrench_sm + wrench_ff;
         if let Some((i, x)) = wrench.iter().enumerate().find(|(_, x)| !x.is_finite()) {
             return Err(ControlError::NonFinite {
@@ -534,12 +538,17 @@ impl Controller {
             });
         }
         self.cables.update(&self.robot, &meas.pose)?;
-        if let Some((_, n)) = astc_next {
-            self.astc_next = n;
-        }
-        if let Some(n) = atsmc_next {
-            self.atsmc_next = n;
-        }
+        let start = match (&mut self.state, update) {
+            (LawState::Astc { next, .. }, LawUpdate::Astc { start, next: n }) => {
+                *next = n;
+                Some(start)
+            }
+            (LawState::Atsmc { next, .. }, LawUpdate::Atsmc(n)) => {
+                *next = n;
+                None
+            }
+            _ => unreachable!("a law's update is of its own kind"),
+        };
         let c = &mut self.command;
         c.error = e;
         c.error_rate = edot;
@@ -550,19 +559,58 @@ impl Controller {
         c.wrench = wrench;
         c.wrench_demand = wrench;
         c.saturation = 1.0;
-        let w = &self.cables.structure;
         let saturate =
-            astc_next.is_some() && self.gains.astc.wrench_saturation == WrenchSaturation::Scale;
+            start.is_some() && self.gains.astc.wrench_saturation == WrenchSaturation::Scale;
+        let (
+            TensionOutcome {
+                status,
+                wrench_error,
+            },
+            saturated,
+        ) = self.distribute(saturate);
+        if let (true, Some(start)) = (saturated, start) {
+            self.anti_windup(&start);
+        }
+        let c = &mut self.command;
+        c.tension_status = status;
+        c.wrench_error = wrench_error;
+        let infeasible = matches!(
+            status,
+            TensionStatus::Infeasible | TensionStatus::SolverFailed
+        );
+        let saturated_run = if saturated { self.saturated_run + 1 } else { 0 };
+        c.guard = match &self.state {
+            LawState::Astc { next: n, .. } => GuardFlags {
+                alpha_at_bound: n.at_bound(),
+                oscillating: n.oscillating(&self.gains.astc),
+                infeasible_run: 0,
+                saturated_run,
+            },
+            LawState::Atsmc { .. } => GuardFlags::default(),
+        };
+        c.guard.infeasible_run = if infeasible {
+            self.infeasible_run + 1
+        } else {
+            0
+        };
+        Ok(&self.command)
+    }
+
+    /// The tensions of the command's wrench (`self.command`): the tension distribution, and
+    /// with `saturate` an infeasible demand scaled back to the cables' limits along the line
+    /// from the wrench W t_{k−1} of the last tensions (feasible: t_{k−1} is within the
+    /// limits) to the last feasible point, by bisection (the feasible wrenches form a convex
+    /// set). Returns the solver's outcome and whether the demand was saturated.
+    fn distribute(&mut self, saturate: bool) -> (TensionOutcome, bool) {
+        let w = &self.cables.structure;
+        let c = &mut self.command;
         let outcome = if saturate {
             self.solver.solve_feasible(w, &c.wrench, &mut c.tension)
         } else {
             None
         };
         let mut saturated = false;
-        let TensionOutcome {
-            status,
-            wrench_error,
-        } = match outcome {
+        let outcome = match outcome {
             Some(o) => o,
             None if saturate => {
                 // The demand is infeasible: scale it back along the line from the wrench
@@ -614,49 +662,114 @@ impl Controller {
             }
             None => self.solver.solve(w, &c.wrench, &mut c.tension),
         };
-        if saturated {
-            // anti-windup on the axes where the demand was cut: v does not integrate further
-            // into the cut, α does not rise where its √σ term pushes into the cut (there the
-            // cables, not the gain, limit the correction)
-            if let Some((state, _)) = astc_next {
-                let cut = c.wrench_demand - c.wrench;
-                let n = &mut self.astc_next;
-                for j in 0..6 {
-                    if cut[j] * (n.v[j] - state.v[j]) > 0.0 {
-                        n.v[j] = state.v[j];
-                    }
-                    // the √σ term −α √|σ| sign σ pushes into the cut: a larger α asks more
-                    if -astc::sign(c.sigma[j]) * cut[j] > 0.0 {
-                        n.alpha[j] = n.alpha[j].min(state.alpha[j]);
-                    }
+        (outcome, saturated)
+    }
+
+    /// Anti-windup after a saturated sample, on the axes where the demand was cut: v does
+    /// not integrate further into the cut, α does not rise where its √σ term pushes into the
+    /// cut (there the cables, not the gain, limit the correction). `start` is the ASTC state
+    /// the sample started from.
+    fn anti_windup(&mut self, start: &AstcState) {
+        let c = &self.command;
+        if let LawState::Astc { next: n, .. } = &mut self.state {
+            let cut = c.wrench_demand - c.wrench;
+            for j in 0..6 {
+                if cut[j] * (n.v[j] - start.v[j]) > 0.0 {
+                    n.v[j] = start.v[j];
+                }
+                // the √σ term −α √|σ| sign σ pushes into the cut: a larger α asks more
+                if -astc::sign(c.sigma[j]) * cut[j] > 0.0 {
+                    n.alpha[j] = n.alpha[j].min(start.alpha[j]);
                 }
             }
         }
-        c.tension_status = status;
-        c.wrench_error = wrench_error;
-        let infeasible = matches!(
-            status,
-            TensionStatus::Infeasible | TensionStatus::SolverFailed
-        );
-        let saturated_run = if saturated { self.saturated_run + 1 } else { 0 };
-        c.guard = match astc_next {
-            Some(_) => {
-                let n = &self.astc_next;
-                GuardFlags {
-                    alpha_at_bound: n.at_bound(),
-                    oscillating: n.oscillating(&self.gains.astc),
-                    infeasible_run: 0,
-                    saturated_run,
+    }
+
+    /// The law's part of a sample: σ, α, u_FF and u_SM from the errors, and the law's state
+    /// after the sample (not stored here: a failed call changes nothing).
+    fn law_output(
+        &self,
+        meas: &Measurement,
+        reference: &RefPoint,
+        e: &Vector6<f64>,
+        edot: &Vector6<f64>,
+    ) -> Result<LawOutput, ControlError> {
+        match &self.state {
+            LawState::Astc {
+                feedforward, now, ..
+            } => {
+                let g = &self.gains.astc;
+                let sigma: [f64; 6] = std::array::from_fn(|j| edot[j] + g.lambda[j] * e[j]);
+                let mut state = *now;
+                let bumpless = match g.v_init {
+                    VInit::Zero => false,
+                    VInit::Static => true,
+                    VInit::Auto => {
+                        // suspended: the cables cannot give u = 0 with every cable taut
+                        !feedforward && !self.started && self.zero_wrench_slack(&meas.pose)?
+                    }
+                };
+                if !feedforward && !self.started && bumpless {
+                    // bumpless start: v(0) holds the platform at the measured pose
+                    let hold = feedforward::feedforward(
+                        &self.nominal,
+                        &meas.pose,
+                        &Vector6::zeros(),
+                        &Vector6::zeros(),
+                    );
+                    state.v = hold.into();
                 }
+                let (u_sm, next) = state.step(g, &sigma, self.te);
+                if let Some((i, x)) = next
+                    .v
+                    .iter()
+                    .chain(&next.alpha)
+                    .enumerate()
+                    .find(|(_, x)| !x.is_finite())
+                {
+                    return Err(ControlError::NonFinite {
+                        what: "ASTC state (v, α)",
+                        index: i + 1,
+                        value: *x,
+                    });
+                }
+                let ff = if *feedforward {
+                    feedforward::feedforward(
+                        &self.nominal,
+                        &meas.pose,
+                        &meas.rates,
+                        &reference.accel,
+                    )
+                } else {
+                    Vector6::zeros()
+                };
+                Ok(LawOutput {
+                    sigma: Vector6::from(sigma),
+                    alpha: Vector6::from(now.alpha),
+                    wrench_ff: ff,
+                    wrench_sm: Vector6::from(u_sm),
+                    update: LawUpdate::Astc { start: state, next },
+                })
             }
-            None => GuardFlags::default(),
-        };
-        c.guard.infeasible_run = if infeasible {
-            self.infeasible_run + 1
-        } else {
-            0
-        };
-        Ok(&self.command)
+            LawState::Atsmc { now, .. } => {
+                let out = now.step(
+                    &self.gains.atsmc,
+                    &self.nominal,
+                    meas,
+                    reference,
+                    e,
+                    edot,
+                    self.te,
+                )?;
+                Ok(LawOutput {
+                    sigma: out.surface,
+                    alpha: Vector6::zeros(),
+                    wrench_ff: out.wrench_model,
+                    wrench_sm: out.wrench_robust,
+                    update: LawUpdate::Atsmc(out.next),
+                })
+            }
+        }
     }
 
     /// Whether the cables cannot give the zero wrench at `pose` with every tension above
@@ -683,10 +796,7 @@ impl Controller {
         self.started = true;
         self.applied.copy_from_slice(&self.command.tension);
         self.report.add(&self.command.guard);
-        match self.law {
-            Law::AstcFf | Law::Astc => self.astc = self.astc_next,
-            Law::Atsmc => self.atsmc = self.atsmc_next.clone(),
-        }
+        self.state.advance();
     }
 
     /// Check a controller restored from elsewhere (e.g. a serialized FMU state) with the
@@ -697,7 +807,7 @@ impl Controller {
         let bad = |key: &str, message: String| config_error(vec![(key.into(), message)]);
         let robot = Robot::from_params(&self.robot.to_params(), "nominal robot")
             .map_err(|e| bad("robot", e.to_string()))?;
-        let fresh = Controller::new(self.law, &robot, &self.gains, self.te)?;
+        let fresh = Controller::new(self.law(), &robot, &self.gains, self.te)?;
         if fresh.nominal != self.nominal
             || self.solver.t_min() != robot.tension_min
             || self.solver.t_max() != robot.tension_max
@@ -708,13 +818,21 @@ impl Controller {
             ));
         }
         let c = &self.command;
-        let states = [
-            ("ASTC state v", &self.astc.v[..]),
-            ("ASTC state α", &self.astc.alpha[..]),
-            ("ASTC next v", &self.astc_next.v[..]),
-            ("ASTC next α", &self.astc_next.alpha[..]),
-            ("ATSMC θ̂", self.atsmc.theta.as_slice()),
-            ("ATSMC next θ̂", self.atsmc_next.theta.as_slice()),
+        let law_states: [(&'static str, &[f64]); 4] = match &self.state {
+            LawState::Astc { now, next, .. } => [
+                ("ASTC state v", &now.v[..]),
+                ("ASTC state α", &now.alpha[..]),
+                ("ASTC next v", &next.v[..]),
+                ("ASTC next α", &next.alpha[..]),
+            ],
+            LawState::Atsmc { now, next } => [
+                ("ATSMC θ̂", now.theta.as_slice()),
+                ("ATSMC next θ̂", next.theta.as_slice()),
+                ("ATSMC θ̂", now.theta.as_slice()),
+                ("ATSMC next θ̂", next.theta.as_slice()),
+            ],
+        };
+        let states = law_states.into_iter().chain([
             ("error", c.error.as_slice()),
             ("error_rate", c.error_rate.as_slice()),
             ("sigma", c.sigma.as_slice()),
@@ -723,7 +841,7 @@ impl Controller {
             ("wrench_ff", c.wrench_ff.as_slice()),
             ("wrench_sm", c.wrench_sm.as_slice()),
             ("tension", &c.tension[..]),
-        ];
+        ]);
         for (what, v) in states {
             if let Some((i, x)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
                 return Err(ControlError::NonFinite {
