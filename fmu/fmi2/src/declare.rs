@@ -117,6 +117,13 @@ impl<M, T: Value> Accessor<M, T> {
         Ok(())
     }
 
+    /// Whether a write only stores the value in a field of the model (declared with
+    /// `field`/`fields`, no setter function): it cannot fail and puts nothing in the model
+    /// but the value itself.
+    pub fn is_plain_store(&self) -> bool {
+        matches!(self.path, Path::Field(_) | Path::Fields(_))
+    }
+
     /// Why `value` may not be set (outside the declared range the layer enforces).
     pub fn check(&self, var: &Variable, value: &T) -> Result<(), String> {
         let Some(r) = &self.refuse else {
@@ -169,6 +176,20 @@ pub enum Access<M> {
     Boolean(Accessor<M, bool>),
     /// A String.
     String(Accessor<M, String>),
+}
+
+impl<M> Access<M> {
+    /// Whether a write through this accessor only stores the value in a field
+    /// ([`Accessor::is_plain_store`]); `false` for the independent variable.
+    pub fn is_plain_store(&self) -> bool {
+        match self {
+            Access::Time => false,
+            Access::Real(a) => a.is_plain_store(),
+            Access::Integer(a) => a.is_plain_store(),
+            Access::Boolean(a) => a.is_plain_store(),
+            Access::String(a) => a.is_plain_store(),
+        }
+    }
 }
 
 /// A value type of FMI 2.0: `f64`, `i32`, `bool`, `String`.

@@ -329,12 +329,23 @@ impl<M: Model> Instance<M> {
         f: Function,
         body: impl FnOnce(&mut Self) -> Step<fmi2Status>,
     ) -> fmi2Status {
+        self.call_guarded(f, guard::mutates(f), body)
+    }
+
+    /// [`Self::call`] with the finiteness guard on or off: with `guarded`, a copy of the
+    /// state to go back to and the walk of the state after the call (crate::guard).
+    fn call_guarded(
+        &mut self,
+        f: Function,
+        guarded: bool,
+        body: impl FnOnce(&mut Self) -> Step<fmi2Status>,
+    ) -> fmi2Status {
         if let Err(msg) = f.check(self.layer.state, self.ctx.interface) {
             self.logger.log_status(fmi2Status::Error, &msg);
             return fmi2Status::Error;
         }
         // the finiteness invariant (crate::guard): a copy to go back to
-        let backup = guard::mutates(f).then(|| (self.model.clone(), self.layer));
+        let backup = guarded.then(|| (self.model.clone(), self.layer));
         match body(self) {
             Ok(status) => match backup {
                 Some(backup) => self.check_state(f, status, backup),
@@ -444,6 +455,25 @@ impl<M: Model> Instance<M> {
         self.data
             .index(class, vr)
             .ok_or_else(|| Fail::error(self.data.unknown_vr(class, vr)))
+    }
+
+    /// Whether a set of `vrs` needs the finiteness guard (a copy to go back to, the walk of
+    /// the state after the call). It does not when every value reference is declared with
+    /// a field accessor ([`crate::declare::Accessor::is_plain_store`]): the layer checks every
+    /// value (finite, within its declared range) before it writes any, a field write cannot
+    /// fail, and it puts only that value into the state, so the call is atomic and the state
+    /// stays finite by construction; [`Model::changed`] may only drop what was derived. A
+    /// value reference that is not found keeps the guard (the call will fail anyway).
+    fn set_needs_guard(&self, class: TypeClass, vrs: &[ValueRef]) -> bool {
+        let Ok(table) = Self::table(&self.data) else {
+            return true;
+        };
+        !vrs.iter().all(|vr| {
+            self.data
+                .index(class, *vr)
+                .and_then(|i| table.get(i))
+                .is_some_and(Access::is_plain_store)
+        })
     }
 
     /// Check that every value reference exists in `class` (error naming the first bad
@@ -755,7 +785,8 @@ impl<M: Model> Instance<M> {
     /// fmi2SetReal: all value references, set rules, finiteness and declared ranges are
     /// checked before any value is applied, so a rejected array changes nothing.
     pub fn set_real(&mut self, vrs: &[ValueRef], values: &[f64]) -> fmi2Status {
-        self.call(Function::SetReal, |s| {
+        let guarded = self.set_needs_guard(TypeClass::Real, vrs);
+        self.call_guarded(Function::SetReal, guarded, |s| {
             s.trace(|| format!("fmi2SetReal(vr={vrs:?}, value={values:?})"));
             s.lookup_settable(TypeClass::Real, vrs)?;
             for (vr, v) in vrs.iter().zip(values) {
@@ -778,7 +809,8 @@ impl<M: Model> Instance<M> {
     /// fmi2SetInteger (Integer and enumeration variables; an enumeration value must be one
     /// of its items, an Integer with codes one of its codes).
     pub fn set_integer(&mut self, vrs: &[ValueRef], values: &[i32]) -> fmi2Status {
-        self.call(Function::SetInteger, |s| {
+        let guarded = self.set_needs_guard(TypeClass::Integer, vrs);
+        self.call_guarded(Function::SetInteger, guarded, |s| {
             s.trace(|| format!("fmi2SetInteger(vr={vrs:?}, value={values:?})"));
             s.lookup_settable(TypeClass::Integer, vrs)?;
             for (vr, v) in vrs.iter().zip(values) {
@@ -805,7 +837,8 @@ impl<M: Model> Instance<M> {
 
     /// fmi2SetBoolean.
     pub fn set_boolean(&mut self, vrs: &[ValueRef], values: &[bool]) -> fmi2Status {
-        self.call(Function::SetBoolean, |s| {
+        let guarded = self.set_needs_guard(TypeClass::Boolean, vrs);
+        self.call_guarded(Function::SetBoolean, guarded, |s| {
             s.trace(|| format!("fmi2SetBoolean(vr={vrs:?}, value={values:?})"));
             s.lookup_settable(TypeClass::Boolean, vrs)?;
             s.write(TypeClass::Boolean, vrs, values, |a| match a {
@@ -818,7 +851,8 @@ impl<M: Model> Instance<M> {
 
     /// fmi2SetString (`None` = a NULL string pointer from the master, rejected).
     pub fn set_string(&mut self, vrs: &[ValueRef], values: &[Option<&str>]) -> fmi2Status {
-        self.call(Function::SetString, |s| {
+        let guarded = self.set_needs_guard(TypeClass::String, vrs);
+        self.call_guarded(Function::SetString, guarded, |s| {
             s.trace(|| format!("fmi2SetString(vr={vrs:?}, value={values:?})"));
             s.lookup_settable(TypeClass::String, vrs)?;
             for (vr, v) in vrs.iter().zip(values) {

@@ -306,6 +306,10 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// Called after a value was set through a declared accessor, with the variable's
     /// causality: the place to drop what was derived from it (a cached output, a built
     /// object). The default does nothing.
+    ///
+    /// It may only drop or flag derived data, not compute new numbers: after a set whose
+    /// variables are all declared with field accessors the layer does not walk the state for
+    /// non-finite numbers (the values it stored were checked), see docs/fmu.md.
     fn changed(&mut self, _causality: Causality) {}
 
     /// fmi2EnterInitializationMode: `start_time` from fmi2SetupExperiment (0 if not called).
