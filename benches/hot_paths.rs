@@ -93,7 +93,7 @@ fn main() {
         &s.plant,
         1.0,
         r.pose,
-        r.rates,
+        r.pose_dot,
         Noise::new(n.seed, n.pose_std, n.pose_dot_std),
     )
     .unwrap();
@@ -164,7 +164,7 @@ fn main() {
         || {
             black_box(
                 plant
-                    .derivative(1.0, black_box(&r.pose), &r.rates, &tension, &zero)
+                    .derivative(1.0, black_box(&r.pose), &r.pose_dot, &tension, &zero)
                     .unwrap(),
             );
         },
@@ -172,14 +172,14 @@ fn main() {
     for m in [6, 8, 12, 24] {
         let robot = common::synthetic_robot(m);
         let pose = Vector6::new(0.1, -0.2, 5.0, 0.02, -0.03, 0.05);
-        let rates = Vector6::new(0.1, 0.2, -0.1, 0.05, 0.02, -0.04);
-        let p = Plant::new(&robot, 0.0, pose, rates, Noise::none()).unwrap();
+        let pose_dot = Vector6::new(0.1, 0.2, -0.1, 0.05, 0.02, -0.04);
+        let p = Plant::new(&robot, 0.0, pose, pose_dot, Noise::none()).unwrap();
         let t = vec![2000.0; m];
         time(
             &format!("plant right-hand side (RK4 stage), m = {m}"),
             200_000,
             || {
-                black_box(p.rhs(0.0, black_box(&pose), &rates, &t, &zero).unwrap());
+                black_box(p.rhs(0.0, black_box(&pose), &pose_dot, &t, &zero).unwrap());
             },
         );
         time(

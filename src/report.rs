@@ -79,12 +79,12 @@ pub fn write_timeseries(trace: &Trace, path: &Path) -> Result<(), ReportError> {
         let r = &trace.reference[k];
         for v in [
             &r.pose,
-            &r.rates,
+            &r.pose_dot,
             &r.accel,
             &trace.pose[k],
-            &trace.rates[k],
+            &trace.pose_dot[k],
             &trace.measured[k].pose,
-            &trace.measured[k].rates,
+            &trace.measured[k].pose_dot,
             &trace.error[k],
             &trace.error_rate[k],
             &trace.sigma[k],

@@ -46,7 +46,7 @@ fn control_and_plant_steps_allocate_nothing() {
         &s.plant,
         0.0,
         r0.pose,
-        r0.rates,
+        r0.pose_dot,
         Noise::new(n.seed, n.pose_std, n.pose_dot_std),
     )
     .unwrap();

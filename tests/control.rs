@@ -40,7 +40,7 @@ fn meas_with_sigma(g: &AstcGains, sigma: f64) -> Measurement {
     }
     Measurement {
         pose,
-        rates: Vector6::zeros(),
+        pose_dot: Vector6::zeros(),
     }
 }
 
@@ -208,11 +208,11 @@ fn command_does_not_change_state_and_advance_applies_it() {
     let reference = Trajectory::paper().eval(1.234);
     let meas = Measurement {
         pose: reference.pose + Vector6::new(0.02, -0.01, 0.015, 0.01, -0.02, 0.005),
-        rates: reference.rates + Vector6::new(0.01, 0.02, -0.03, 0.01, 0.0, -0.02),
+        pose_dot: reference.pose_dot + Vector6::new(0.01, 0.02, -0.03, 0.01, 0.0, -0.02),
     };
     let other = Measurement {
         pose: reference.pose - Vector6::new(0.05, 0.0, 0.0, 0.0, 0.0, 0.0),
-        rates: reference.rates,
+        pose_dot: reference.pose_dot,
     };
     for law in Law::ALL {
         let mut ctrl = Controller::new(law, &robot, &Gains::default(), TE).unwrap();
@@ -302,11 +302,11 @@ fn feedforward_equals_regular_form_inversion() {
             rng.uniform(-1.0, 1.0),
             rng.uniform(-1.0, 1.0),
         );
-        let rates = rng.vec6(1.0);
+        let pose_dot = rng.vec6(1.0);
         let acc = rng.vec6(2.0);
-        let (f, h) = regular_form(&nominal, &pose, &rates).unwrap();
+        let (f, h) = regular_form(&nominal, &pose, &pose_dot).unwrap();
         let want = h.lu().solve(&(acc - f)).unwrap();
-        let got = feedforward(&nominal, &pose, &rates, &acc);
+        let got = feedforward(&nominal, &pose, &pose_dot, &acc);
         let e = (got - want).norm() / want.norm();
         worst = worst.max(e);
         assert!(
@@ -335,7 +335,7 @@ fn feedforward_alone_is_exact_inverse_dynamics_open_loop() {
     let inertial = Inertial::of(&robot);
     let tr = Trajectory::paper();
     let r0 = tr.eval(0.0);
-    let (p, v) = (r0.pose, r0.rates);
+    let (p, v) = (r0.pose, r0.pose_dot);
     let (n, sub) = (10_000, 10);
     let dt = TE / sub as f64;
     // Run 0: reference state at mid-period; run 1: measured state and the acceleration of
@@ -350,13 +350,13 @@ fn feedforward_alone_is_exact_inverse_dynamics_open_loop() {
             let u = if run == 0 {
                 // The reference state at mid-period: the hold adds no delay.
                 let r = tr.eval(t + shift);
-                feedforward(&inertial, &r.pose, &r.rates, &r.accel)
+                feedforward(&inertial, &r.pose, &r.pose_dot, &r.accel)
             } else {
                 // As the controller does: measured state, acceleration of t_k.
                 feedforward(&inertial, p, v, &tr.eval(t + shift).accel)
             };
             let f = |p: &Vector6<f64>, v: &Vector6<f64>| {
-                cdpr::dynamics::rates_derivative(&inertial, p, v, &u).unwrap()
+                cdpr::dynamics::pose_ddot(&inertial, p, v, &u).unwrap()
             };
             for _ in 0..sub {
                 let a1 = f(p, v);
@@ -504,10 +504,10 @@ fn atsmc_on_reference_is_inverse_dynamics() {
         let r = tr.eval(t);
         let meas = Measurement {
             pose: r.pose,
-            rates: r.rates,
+            pose_dot: r.pose_dot,
         };
         let c = ctrl.command(&meas, &r).unwrap().clone();
-        let want = inverse(&nominal, &r.pose, &r.rates, &r.accel);
+        let want = inverse(&nominal, &r.pose, &r.pose_dot, &r.accel);
         assert!(
             (c.wrench_ff - want).norm() < 1e-9 * want.norm(),
             "t = {t}: Y θ̂ = {:?}, inverse dynamics {want:?}",
@@ -535,7 +535,7 @@ fn a_failed_command_changes_nothing() {
         let r = s.reference.eval(0.3);
         let mut meas = Measurement {
             pose: r.pose,
-            rates: r.rates,
+            pose_dot: r.pose_dot,
         };
         meas.pose[2] += 2e-3;
         let good = c.command(&meas, &r).unwrap().clone();

@@ -3,9 +3,9 @@
 //! Newton-Euler about the centre of mass, and static equilibrium of the paper robot.
 
 use cdpr::dynamics::{
-    forward, inverse, kinetic_energy, momentum, rates_derivative, regular_form, terms, Inertial,
+    forward, inverse, kinetic_energy, momentum, pose_ddot, regular_form, terms, Inertial,
 };
-use cdpr::kinematics::{rotation, twist_from_rates, CableState};
+use cdpr::kinematics::{rotation, twist_from_pose_dot, CableState};
 use cdpr::plant::{Noise, Plant};
 use cdpr::robot::{Robot, RobotParams};
 use cdpr::tension::{TensionSolver, TensionStatus};
@@ -63,13 +63,13 @@ fn free_motion_conserves_energy_and_momentum() {
     // ω mostly about the major axis (world frame), plus a small wobble.
     let omega0 = r0 * axis * 1.5 + Vector3::new(0.05, -0.04, 0.02);
     let twist0 = Vector6::new(0.1, -0.05, 0.08, omega0.x, omega0.y, omega0.z);
-    let rates0 = cdpr::kinematics::rates_from_twist(&pose0, &twist0).unwrap();
-    let mut plant = Plant::new(&robot, 0.0, pose0, rates0, Noise::none()).unwrap();
+    let pose_dot0 = cdpr::kinematics::rates_from_twist(&pose0, &twist0).unwrap();
+    let mut plant = Plant::new(&robot, 0.0, pose0, pose_dot0, Noise::none()).unwrap();
 
     let invariants = |plant: &Plant| {
         let pose = plant.pose();
         let rot = rotation(pose[3], pose[4], pose[5]);
-        let twist = twist_from_rates(pose, plant.rates());
+        let twist = twist_from_pose_dot(pose, plant.pose_dot());
         let p = Vector3::new(pose[0], pose[1], pose[2]);
         let ke = kinetic_energy(&inertial, &rot, &twist);
         let (lin, ang) = momentum(&inertial, &p, &rot, &twist);
@@ -207,10 +207,10 @@ fn regular_form_matches_rates_derivative() {
     let mut rng = Rng::new(5);
     let mut worst: f64 = 0.0;
     for k in 0..40 {
-        let (pose, rates) = random_state(&mut rng);
+        let (pose, pose_dot) = random_state(&mut rng);
         let u = rng.vec6(500.0);
-        let (f, h) = regular_form(&inertial, &pose, &rates).unwrap();
-        let want = rates_derivative(&inertial, &pose, &rates, &u).unwrap();
+        let (f, h) = regular_form(&inertial, &pose, &pose_dot).unwrap();
+        let want = pose_ddot(&inertial, &pose, &pose_dot, &u).unwrap();
         let got = f + h * u;
         let e = (got - want).norm() / want.norm();
         worst = worst.max(e);
@@ -219,10 +219,10 @@ fn regular_form_matches_rates_derivative() {
             "state {k}: f + h u = {got:?}, ż2 = {want:?}, rel {e:e}"
         );
     }
-    eprintln!("regular form vs rates_derivative, worst relative error: {worst:e}");
+    eprintln!("regular form vs pose_ddot, worst relative error: {worst:e}");
 }
 
-/// ż2 from rates_derivative against central differences of z2 = [ṗ; E⁻¹ ω] along the
+/// ż2 from pose_ddot against central differences of z2 = [ṗ; E⁻¹ ω] along the
 /// forward dynamics in twist coordinates: ν̈ = d/dt (E⁻¹(ν) ω).
 #[test]
 fn rates_derivative_matches_twist_dynamics() {
@@ -230,17 +230,17 @@ fn rates_derivative_matches_twist_dynamics() {
     let mut rng = Rng::new(6);
     let h = 1e-6;
     for k in 0..20 {
-        let (pose, rates) = random_state(&mut rng);
+        let (pose, pose_dot) = random_state(&mut rng);
         let u = rng.vec6(500.0);
-        let zd2 = rates_derivative(&inertial, &pose, &rates, &u).unwrap();
+        let zd2 = pose_ddot(&inertial, &pose, &pose_dot, &u).unwrap();
         // Move along the exact flow for ±h to first order in the state and compare
         // ν̇(t ± h) computed from ω(t ± h) = ω + ω̇ (±h).
-        let twist = twist_from_rates(&pose, &rates);
+        let twist = twist_from_pose_dot(&pose, &pose_dot);
         let rot = rotation(pose[3], pose[4], pose[5]);
         let w = Vector3::new(twist[3], twist[4], twist[5]);
         let xdd = forward(&inertial, &rot, &w, &u).unwrap();
         let nu_dot_at = |s: f64| {
-            let p2 = pose + rates * s;
+            let p2 = pose + pose_dot * s;
             let t2 = twist + xdd * s;
             cdpr::kinematics::rates_from_twist(&p2, &t2).unwrap()
         };
@@ -256,10 +256,10 @@ fn inverse_dynamics_inverts_forward() {
     let mut rng = Rng::new(7);
     let mut worst: f64 = 0.0;
     for k in 0..40 {
-        let (pose, rates) = random_state(&mut rng);
+        let (pose, pose_dot) = random_state(&mut rng);
         let u = rng.vec6(500.0);
-        let acc = rates_derivative(&inertial, &pose, &rates, &u).unwrap();
-        let back = inverse(&inertial, &pose, &rates, &acc);
+        let acc = pose_ddot(&inertial, &pose, &pose_dot, &u).unwrap();
+        let back = inverse(&inertial, &pose, &pose_dot, &acc);
         let e = (back - u).norm() / u.norm();
         worst = worst.max(e);
         assert!(

@@ -495,7 +495,7 @@ fn shipped_scenario_has_the_paper_numbers() {
     assert_eq!(file.disturbance, builtin.disturbance);
     assert_eq!(file.noise, builtin.noise);
     assert_eq!(file.initial_pose, builtin.initial_pose);
-    assert_eq!(file.initial_rates, builtin.initial_rates);
+    assert_eq!(file.initial_pose_dot, builtin.initial_pose_dot);
     assert_eq!(file.payload, builtin.payload);
     assert_eq!(file.gains, builtin.gains);
     assert_eq!(file, builtin);

@@ -5,10 +5,10 @@
 use std::f64::consts::FRAC_PI_2;
 
 use cdpr::control::{ControlError, Controller, Gains, Law, Measurement};
-use cdpr::dynamics::{rates_derivative, DynamicsError, Inertial};
+use cdpr::dynamics::{pose_ddot, DynamicsError, Inertial};
 use cdpr::kinematics::{
     euler_rate_map, euler_rate_map_dot, euler_rate_map_inv, rates_from_twist, rotation,
-    twist_from_rates, CableState, KinematicsError,
+    twist_from_pose_dot, CableState, KinematicsError,
 };
 use cdpr::reference::RefPoint;
 use cdpr::robot::Robot;
@@ -211,7 +211,7 @@ fn jacobian_matches_finite_differences_along_trajectory() {
         let a = random_vec6(&mut rng, 0.5);
         // z1(t) = z0 + v t + a t²/2, so z2(0) = v.
         let z = |t: f64| z0 + v * t + a * (0.5 * t * t);
-        let twist = twist_from_rates(&z0, &v);
+        let twist = twist_from_pose_dot(&z0, &v);
         cs.update(&robot, &z0).unwrap();
         let mut speeds = vec![0.0; robot.cables()];
         cs.speeds(&twist, &mut speeds);
@@ -228,11 +228,11 @@ fn jacobian_matches_finite_differences_along_trajectory() {
             e < 1e-6,
             "trajectory {k}: J ẋ = {speeds:?}, d/dt ρ = {fd:?}, relative error {e:e}"
         );
-        // rates_from_twist inverts twist_from_rates.
+        // rates_from_twist inverts twist_from_pose_dot.
         let back = rates_from_twist(&z0, &twist).unwrap();
         assert!(
             (back - v).norm() < 1e-12 * (1.0 + v.norm()),
-            "rates_from_twist(twist_from_rates(v)) = {back:?}, v = {v:?}"
+            "rates_from_twist(twist_from_pose_dot(v)) = {back:?}, v = {v:?}"
         );
     }
     eprintln!("J vs FD (trajectory), worst relative error: {worst:e}");
@@ -403,18 +403,18 @@ fn gimbal_lock_is_a_typed_error_in_euler_rate_map_inv() {
 fn gimbal_lock_is_a_typed_error_in_rates_derivative() {
     let robot = Robot::paper(40.0, 40.0);
     let inertial = Inertial::of(&robot);
-    let rates = Vector6::new(0.1, 0.0, 0.0, 0.2, 0.3, -0.1);
+    let pose_dot = Vector6::new(0.1, 0.0, 0.0, 0.2, 0.3, -0.1);
     let u = Vector6::new(0.0, 0.0, 400.0, 1.0, 2.0, 3.0);
     for theta in locked_pitches() {
         let pose = Vector6::new(0.0, 0.0, 5.5, 0.1, theta, 0.2);
-        match rates_derivative(&inertial, &pose, &rates, &u) {
+        match pose_ddot(&inertial, &pose, &pose_dot, &u) {
             Err(DynamicsError::Kinematics(KinematicsError::GimbalLock { .. })) => {}
             Ok(v) => panic!("θ = {theta}: expected GimbalLock, got Ok({v:?})"),
             Err(e) => panic!("θ = {theta}: expected GimbalLock, got {e:?}"),
         }
     }
     let pose = Vector6::new(0.0, 0.0, 5.5, 0.1, FRAC_PI_2 - 1e-3, 0.2);
-    let v = rates_derivative(&inertial, &pose, &rates, &u).expect("outside the band");
+    let v = pose_ddot(&inertial, &pose, &pose_dot, &u).expect("outside the band");
     assert!(v.iter().all(|x| x.is_finite()), "not finite: {v:?}");
 }
 
@@ -430,7 +430,7 @@ fn gimbal_lock_is_a_typed_error_in_controller_command() {
         for theta in locked_pitches() {
             let meas = Measurement {
                 pose: Vector6::new(0.0, 0.0, 5.5, 0.0, theta, 0.0),
-                rates: Vector6::zeros(),
+                pose_dot: Vector6::zeros(),
             };
             match ctrl.command(&meas, &reference) {
                 Err(ControlError::Kinematics(KinematicsError::GimbalLock { .. })) => {}
@@ -441,7 +441,7 @@ fn gimbal_lock_is_a_typed_error_in_controller_command() {
         // A NaN measurement is a typed error as well.
         let meas = Measurement {
             pose: Vector6::new(0.0, f64::NAN, 5.5, 0.0, 0.0, 0.0),
-            rates: Vector6::zeros(),
+            pose_dot: Vector6::zeros(),
         };
         assert!(
             matches!(

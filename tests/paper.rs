@@ -29,9 +29,9 @@ fn bits(t: &Trace) -> Vec<u64> {
         }
     };
     push6(&t.pose);
-    push6(&t.rates);
+    push6(&t.pose_dot);
     push6(&t.measured.iter().map(|m| m.pose).collect::<Vec<_>>());
-    push6(&t.measured.iter().map(|m| m.rates).collect::<Vec<_>>());
+    push6(&t.measured.iter().map(|m| m.pose_dot).collect::<Vec<_>>());
     push6(&t.error);
     push6(&t.error_rate);
     push6(&t.sigma);

@@ -98,9 +98,9 @@ fn integration_steps_noise_and_step_lengths_are_bounded() {
     }
     assert_eq!(IntegrationStep::new(1e-4).unwrap().get(), 1e-4);
     let e = Noise::checked(1, [0.0, 0.0, -1.0, 0.0, 0.0, 0.0], [0.0; 6]).unwrap_err();
-    assert_eq!((e.rates, e.index), (false, 3));
+    assert_eq!((e.pose_dot, e.index), (false, 3));
     let e = Noise::checked(1, [0.0; 6], [0.0, f64::NAN, 0.0, 0.0, 0.0, 0.0]).unwrap_err();
-    assert_eq!((e.rates, e.index), (true, 2));
+    assert_eq!((e.pose_dot, e.index), (true, 2));
     assert!(Noise::checked(1, [1e-3; 6], [1e-3; 6]).is_ok());
     // a step needing more than MAX_SUBSTEPS substeps is refused and changes nothing
     let mut p = plant();

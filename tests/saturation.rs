@@ -96,13 +96,13 @@ fn a_saturated_command_lies_on_the_line_from_the_last_tensions_and_the_cables_gi
     let home = Vector6::new(0.0, 0.0, 1.5, 0.0, 0.0, 0.0);
     let reference = RefPoint {
         pose: home,
-        rates: Vector6::zeros(),
+        pose_dot: Vector6::zeros(),
         accel: Vector6::zeros(),
     };
     // a roll rate error of 100 rad/s: u_SM = −α √σ ≈ −40 N m, far beyond a 1 kg crane
     let meas = Measurement {
         pose: home,
-        rates: Vector6::new(0.0, 0.0, 0.0, 100.0, 0.0, 0.0),
+        pose_dot: Vector6::new(0.0, 0.0, 0.0, 100.0, 0.0, 0.0),
     };
     let cmd = c.command(&meas, &reference).unwrap().clone();
     assert!(cmd.guard.saturated(), "{cmd:?}");

@@ -129,49 +129,49 @@ pub fn forward(
     Ok(Vector6::new(ap.x, ap.y, ap.z, aw.x, aw.y, aw.z))
 }
 
-/// Regular-form acceleration ż2 = [p̈; ν̈] at z1 = `pose`, z2 = `rates` = [ṗ; ν̇] under the
+/// Regular-form acceleration ż2 = [p̈; ν̈] at z1 = `pose`, z2 = `pose_dot` = [ṗ; ν̇] under the
 /// total wrench `wrench`: ν̈ = E⁻¹ (ω̇ − Ė ν̇). Errors near gimbal lock.
-pub fn rates_derivative(
+pub fn pose_ddot(
     inertial: &Inertial,
     pose: &Vector6<f64>,
-    rates: &Vector6<f64>,
+    pose_dot: &Vector6<f64>,
     wrench: &Vector6<f64>,
 ) -> Result<Vector6<f64>, DynamicsError> {
     let trig = Trig::of(pose);
-    rates_derivative_at(inertial, &trig, &trig.rotation(), rates, wrench)
+    pose_ddot_at(inertial, &trig, &trig.rotation(), pose_dot, wrench)
 }
 
-/// [`rates_derivative`] with the pose's sines and cosines `trig` and its rotation `rot`
+/// [`pose_ddot`] with the pose's sines and cosines `trig` and its rotation `rot`
 /// already computed (the plant computes them once per state).
-pub fn rates_derivative_at(
+pub fn pose_ddot_at(
     inertial: &Inertial,
     trig: &Trig,
     rot: &Matrix3<f64>,
-    rates: &Vector6<f64>,
+    pose_dot: &Vector6<f64>,
     wrench: &Vector6<f64>,
 ) -> Result<Vector6<f64>, DynamicsError> {
     let einv = trig.euler_rate_map_inv()?;
     let e = trig.euler_rate_map();
-    let nu_dot = Vector3::new(rates[3], rates[4], rates[5]);
+    let nu_dot = Vector3::new(pose_dot[3], pose_dot[4], pose_dot[5]);
     let omega = e * nu_dot;
     let xdd = forward(inertial, rot, &omega, wrench)?;
-    let edot = trig.euler_rate_map_dot(rates[4], rates[5]);
+    let edot = trig.euler_rate_map_dot(pose_dot[4], pose_dot[5]);
     let nu_dd = einv * (Vector3::new(xdd[3], xdd[4], xdd[5]) - edot * nu_dot);
     Ok(Vector6::new(
         xdd[0], xdd[1], xdd[2], nu_dd.x, nu_dd.y, nu_dd.z,
     ))
 }
 
-/// Regular form (eqs. 15-16): ż2 = f + h u, returns `(f, h)` at z1 = `pose`, z2 = `rates`.
+/// Regular form (eqs. 15-16): ż2 = f + h u, returns `(f, h)` at z1 = `pose`, z2 = `pose_dot`.
 pub fn regular_form(
     inertial: &Inertial,
     pose: &Vector6<f64>,
-    rates: &Vector6<f64>,
+    pose_dot: &Vector6<f64>,
 ) -> Result<(Vector6<f64>, Matrix6<f64>), DynamicsError> {
     let (theta, psi) = (pose[4], pose[5]);
     let einv = euler_rate_map_inv(theta, psi)?;
     let e = euler_rate_map(theta, psi);
-    let nu_dot = Vector3::new(rates[3], rates[4], rates[5]);
+    let nu_dot = Vector3::new(pose_dot[3], pose_dot[4], pose_dot[5]);
     let omega = e * nu_dot;
     let rot = rotation(pose[3], theta, psi);
     let t = terms(inertial, &rot, &omega);
@@ -185,28 +185,28 @@ pub fn regular_form(
     a.fixed_view_mut::<3, 3>(3, 3).copy_from(&einv);
     let h = a * binv;
     // Ȧ ẋ = [0; d(E⁻¹)/dt ω] = [0; −E⁻¹ Ė ν̇]
-    let edot = euler_rate_map_dot(theta, psi, rates[4], rates[5]);
+    let edot = euler_rate_map_dot(theta, psi, pose_dot[4], pose_dot[5]);
     let adx = -einv * edot * nu_dot;
     let f = -h * (t.velocity - t.gravity) + Vector6::new(0.0, 0.0, 0.0, adx.x, adx.y, adx.z);
     Ok((f, h))
 }
 
 /// Inverse dynamics in regular-form coordinates: the wrench u that gives ż2 = `accel` at
-/// z1 = `pose`, z2 = `rates`: u = B A⁻¹ (ż2 − Ȧ ẋ) + C ẋ − g, where
+/// z1 = `pose`, z2 = `pose_dot`: u = B A⁻¹ (ż2 − Ȧ ẋ) + C ẋ − g, where
 /// A⁻¹ (ż2 − Ȧ ẋ) = [p̈; E ν̈ + Ė ν̇] (no inverse of E needed).
 pub fn inverse(
     inertial: &Inertial,
     pose: &Vector6<f64>,
-    rates: &Vector6<f64>,
+    pose_dot: &Vector6<f64>,
     accel: &Vector6<f64>,
 ) -> Vector6<f64> {
     let (theta, psi) = (pose[4], pose[5]);
     let e = euler_rate_map(theta, psi);
-    let nu_dot = Vector3::new(rates[3], rates[4], rates[5]);
+    let nu_dot = Vector3::new(pose_dot[3], pose_dot[4], pose_dot[5]);
     let omega = e * nu_dot;
     let rot = rotation(pose[3], theta, psi);
     let t = terms(inertial, &rot, &omega);
-    let edot = euler_rate_map_dot(theta, psi, rates[4], rates[5]);
+    let edot = euler_rate_map_dot(theta, psi, pose_dot[4], pose_dot[5]);
     let wd = e * Vector3::new(accel[3], accel[4], accel[5]) + edot * nu_dot;
     let xdd = Vector6::new(accel[0], accel[1], accel[2], wd.x, wd.y, wd.z);
     t.mass_matrix * xdd + t.velocity - t.gravity

@@ -366,7 +366,7 @@ pub fn check_finite_pose(pose: &Vector6<f64>) -> Result<(), KinematicsError> {
 pub const POSE_NAMES: [&str; 6] = ["x", "y", "z", "roll φ", "pitch θ", "yaw ψ"];
 
 /// Twist `[ṗ; ω]` of the regular-form velocity z2 = `[ṗ; ν̇]` at `pose` (ω = E ν̇).
-pub fn twist_from_rates(pose: &Vector6<f64>, z2: &Vector6<f64>) -> Vector6<f64> {
+pub fn twist_from_pose_dot(pose: &Vector6<f64>, z2: &Vector6<f64>) -> Vector6<f64> {
     let e = euler_rate_map(pose[4], pose[5]);
     let w = e * Vector3::new(z2[3], z2[4], z2[5]);
     Vector6::new(z2[0], z2[1], z2[2], w.x, w.y, w.z)

@@ -12,8 +12,8 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
 
 use crate::control::Measurement;
-use crate::dynamics::{rates_derivative_at, DynamicsError, Inertial};
-use crate::kinematics::{cable_wrench, check_finite_pose, twist_from_rates, CableState, Trig};
+use crate::dynamics::{pose_ddot_at, DynamicsError, Inertial};
+use crate::kinematics::{cable_wrench, check_finite_pose, twist_from_pose_dot, CableState, Trig};
 use crate::robot::Robot;
 
 /// Seeded Gaussian measurement noise: each sample draws 12 standard normals, in the order
@@ -25,37 +25,41 @@ pub struct Noise {
     /// Standard deviation on each pose component [m, rad].
     pub pose_std: [f64; 6],
     /// Standard deviation on each rate component [m/s, rad/s].
-    pub rates_std: [f64; 6],
+    pub pose_dot_std: [f64; 6],
 }
 
 impl Noise {
     /// Noise with the given seed and standard deviations.
-    pub fn new(seed: u64, pose_std: [f64; 6], rates_std: [f64; 6]) -> Self {
+    pub fn new(seed: u64, pose_std: [f64; 6], pose_dot_std: [f64; 6]) -> Self {
         Self {
             rng: Xoshiro256PlusPlus::seed_from_u64(seed),
             pose_std,
-            rates_std,
+            pose_dot_std,
         }
     }
 
     /// Noise with the given seed and standard deviations, each checked to be finite and
     /// >= 0 (the first bad one is the error).
-    pub fn checked(seed: u64, pose_std: [f64; 6], rates_std: [f64; 6]) -> Result<Self, NoiseError> {
-        let noise = Self::new(seed, pose_std, rates_std);
+    pub fn checked(
+        seed: u64,
+        pose_std: [f64; 6],
+        pose_dot_std: [f64; 6],
+    ) -> Result<Self, NoiseError> {
+        let noise = Self::new(seed, pose_std, pose_dot_std);
         noise.validate()?;
         Ok(noise)
     }
 
     /// Check the standard deviations: finite and >= 0.
     pub fn validate(&self) -> Result<(), NoiseError> {
-        for (rates, v) in [(false, &self.pose_std), (true, &self.rates_std)] {
+        for (pose_dot, v) in [(false, &self.pose_std), (true, &self.pose_dot_std)] {
             if let Some((j, x)) = v
                 .iter()
                 .enumerate()
                 .find(|(_, x)| !(x.is_finite() && **x >= 0.0))
             {
                 return Err(NoiseError {
-                    rates,
+                    pose_dot,
                     index: j + 1,
                     value: *x,
                 });
@@ -79,7 +83,7 @@ impl Noise {
         }
         for j in 0..6 {
             let n: f64 = StandardNormal.sample(&mut self.rng);
-            b[j] = self.rates_std[j] * n;
+            b[j] = self.pose_dot_std[j] * n;
         }
         (a, b)
     }
@@ -87,10 +91,10 @@ impl Noise {
 
 /// A noise standard deviation that is negative or not finite.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
-#[error("the standard deviation of the {} noise [{index}] must be finite and >= 0, got {value}", if *rates { "rate" } else { "pose" })]
+#[error("the standard deviation of the {} noise [{index}] must be finite and >= 0, got {value}", if *pose_dot { "rate" } else { "pose" })]
 pub struct NoiseError {
-    /// On the rates (else on the pose).
-    pub rates: bool,
+    /// On pose_dot (else on the pose).
+    pub pose_dot: bool,
     /// 1-based component.
     pub index: usize,
     /// The value.
@@ -152,7 +156,7 @@ pub struct Plant {
     inertial: Inertial,
     time: f64,
     pose: Vector6<f64>,
-    rates: Vector6<f64>,
+    pose_dot: Vector6<f64>,
     noise: Noise,
     measured: Measurement,
     cables: CableState,
@@ -164,13 +168,13 @@ pub fn substeps(h: f64, max_step: f64) -> usize {
 }
 
 impl Plant {
-    /// A plant of `robot` at rest state (`pose`, `rates`) at time `t0`; draws the noise of
+    /// A plant of `robot` at rest state (`pose`, `pose_dot`) at time `t0`; draws the noise of
     /// the first sample.
     pub fn new(
         robot: &Robot,
         t0: f64,
         pose: Vector6<f64>,
-        rates: Vector6<f64>,
+        pose_dot: Vector6<f64>,
         noise: Noise,
     ) -> Result<Self, PlantError> {
         let mut p = Self {
@@ -178,7 +182,7 @@ impl Plant {
             inertial: Inertial::of(robot),
             time: t0,
             pose,
-            rates,
+            pose_dot,
             noise,
             measured: Measurement::default(),
             cables: CableState::new(robot),
@@ -209,13 +213,13 @@ impl Plant {
     pub fn pose(&self) -> &Vector6<f64> {
         &self.pose
     }
-    /// True rates z2.
-    pub fn rates(&self) -> &Vector6<f64> {
-        &self.rates
+    /// True pose_dot z2 (the rates ṗ, ν̇).
+    pub fn pose_dot(&self) -> &Vector6<f64> {
+        &self.pose_dot
     }
     /// World angular velocity ω = E(ν) ν̇.
     pub fn omega(&self) -> nalgebra::Vector3<f64> {
-        let t = twist_from_rates(&self.pose, &self.rates);
+        let t = twist_from_pose_dot(&self.pose, &self.pose_dot);
         nalgebra::Vector3::new(t[3], t[4], t[5])
     }
     /// The measurement of the current sample (true state plus this sample's noise).
@@ -228,7 +232,7 @@ impl Plant {
     }
     /// Cable speeds ρ̇ at the current state.
     pub fn cable_speeds(&self, out: &mut [f64]) {
-        let twist = twist_from_rates(&self.pose, &self.rates);
+        let twist = twist_from_pose_dot(&self.pose, &self.pose_dot);
         self.cables.speeds(&twist, out);
     }
 
@@ -248,9 +252,9 @@ impl Plant {
         &mut self,
         time: f64,
         pose: Vector6<f64>,
-        rates: Vector6<f64>,
+        pose_dot: Vector6<f64>,
     ) -> Result<(), PlantError> {
-        if let Some(x) = rates.iter().find(|x| !x.is_finite()) {
+        if let Some(x) = pose_dot.iter().find(|x| !x.is_finite()) {
             return Err(PlantError::Argument(format!("non-finite rate {x}")));
         }
         if let Err(e) = self.cables.update(&self.robot, &pose) {
@@ -263,7 +267,7 @@ impl Plant {
         }
         self.time = time;
         self.pose = pose;
-        self.rates = rates;
+        self.pose_dot = pose_dot;
         Ok(())
     }
 
@@ -272,17 +276,17 @@ impl Plant {
         let (np, nr) = self.noise.draw();
         self.measured = Measurement {
             pose: self.pose + np,
-            rates: self.rates + nr,
+            pose_dot: self.pose_dot + nr,
         };
     }
 
-    /// The derivative (ż1, ż2) = (z2, f(z, t_cables, ζ)) at `pose`, `rates`; uses and
+    /// The derivative (ż1, ż2) = (z2, f(z, t_cables, ζ)) at `pose`, `pose_dot`; uses and
     /// refreshes the cable scratch.
     pub fn derivative(
         &mut self,
         time: f64,
         pose: &Vector6<f64>,
-        rates: &Vector6<f64>,
+        pose_dot: &Vector6<f64>,
         tension: &[f64],
         external: &Vector6<f64>,
     ) -> Result<Vector6<f64>, PlantError> {
@@ -292,7 +296,7 @@ impl Plant {
                 time,
                 source: e.into(),
             })?;
-        self.rhs(time, pose, rates, tension, external)
+        self.rhs(time, pose, pose_dot, tension, external)
     }
 
     /// The right-hand side f(z, t_cables, ζ) of [`Plant::derivative`] without touching the
@@ -303,7 +307,7 @@ impl Plant {
         &self,
         time: f64,
         pose: &Vector6<f64>,
-        rates: &Vector6<f64>,
+        pose_dot: &Vector6<f64>,
         tension: &[f64],
         external: &Vector6<f64>,
     ) -> Result<Vector6<f64>, PlantError> {
@@ -313,7 +317,7 @@ impl Plant {
         let rot = trig.rotation();
         let u =
             cable_wrench(&self.robot, pose, &rot, tension).map_err(|e| err(e.into()))? + external;
-        rates_derivative_at(&self.inertial, &trig, &rot, rates, &u).map_err(err)
+        pose_ddot_at(&self.inertial, &trig, &rot, pose_dot, &u).map_err(err)
     }
 
     /// Advance by `h` with RK4 substeps of at most `max_step`, tensions held, the external
@@ -355,7 +359,7 @@ impl Plant {
             }
         };
         self.pose = p;
-        self.rates = v;
+        self.pose_dot = v;
         self.time += h;
         self.sample();
         Ok(())
@@ -384,9 +388,9 @@ impl Plant {
         let state = [
             ("time", std::slice::from_ref(&self.time)),
             ("pose", self.pose.as_slice()),
-            ("pose_dot", self.rates.as_slice()),
+            ("pose_dot", self.pose_dot.as_slice()),
             ("pose_meas", self.measured.pose.as_slice()),
-            ("pose_dot_meas", self.measured.rates.as_slice()),
+            ("pose_dot_meas", self.measured.pose_dot.as_slice()),
         ];
         for (what, v) in state {
             if let Some(x) = v.iter().find(|x| !x.is_finite()) {
@@ -420,7 +424,7 @@ impl Plant {
         let n = substeps(h, max_step);
         let dt = h / n as f64;
         let t0 = self.time;
-        let (mut p, mut v) = (self.pose, self.rates);
+        let (mut p, mut v) = (self.pose, self.pose_dot);
         let reach = platform_reach(&self.robot);
         for k in 0..n {
             let t = t0 + k as f64 * dt;

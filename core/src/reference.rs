@@ -55,7 +55,7 @@ pub struct RefPoint {
     /// Desired pose z1d = [x, y, z, φ, θ, ψ] [m, rad].
     pub pose: Vector6<f64>,
     /// Desired rates z2d = [ẋ, ẏ, ż, φ̇, θ̇, ψ̇] [m/s, rad/s].
-    pub rates: Vector6<f64>,
+    pub pose_dot: Vector6<f64>,
     /// Desired accelerations ż2d [m/s², rad/s²].
     pub accel: Vector6<f64>,
 }
@@ -170,7 +170,7 @@ impl Trajectory {
         for (i, a) in self.axes.iter().enumerate() {
             let (q, qd, qdd) = a.eval(t);
             r.pose[i] = a.offset + self.scale * (q - a.offset);
-            r.rates[i] = self.scale * qd;
+            r.pose_dot[i] = self.scale * qd;
             r.accel[i] = self.scale * qdd;
         }
         r
@@ -302,8 +302,8 @@ mod tests {
         for &t in &[0.0, 1.3, 4.7, 9.9] {
             let (a, b, c) = (tr.eval(t - h), tr.eval(t), tr.eval(t + h));
             let fd1 = (c.pose - a.pose) / (2.0 * h);
-            let fd2 = (c.rates - a.rates) / (2.0 * h);
-            assert!((fd1 - b.rates).norm() < 1e-8, "rates at {t}");
+            let fd2 = (c.pose_dot - a.pose_dot) / (2.0 * h);
+            assert!((fd1 - b.pose_dot).norm() < 1e-8, "pose_dot at {t}");
             assert!((fd2 - b.accel).norm() < 1e-7, "accel at {t}");
         }
     }

@@ -169,8 +169,8 @@ pub struct Scenario {
     pub noise: Option<NoiseSpec>,
     /// Initial pose (None = on the reference).
     pub initial_pose: Option<Vector6<f64>>,
-    /// Initial rates (None = on the reference).
-    pub initial_rates: Option<Vector6<f64>>,
+    /// Initial pose_dot (None = on the reference).
+    pub initial_pose_dot: Option<Vector6<f64>>,
     /// Payload change during the run.
     pub payload: Option<PayloadSpec>,
     /// Controller gains.
@@ -371,7 +371,7 @@ impl Scenario {
             disturbance,
             noise: f.noise,
             initial_pose: init.pose.map(Vector6::from),
-            initial_rates: init.pose_dot.map(Vector6::from),
+            initial_pose_dot: init.pose_dot.map(Vector6::from),
             payload: f.payload,
             gains: f.controller,
         })
@@ -406,7 +406,7 @@ impl Scenario {
                 pose_dot_std: [1e-3; 6],
             }),
             initial_pose: None,
-            initial_rates: None,
+            initial_pose_dot: None,
             payload: None,
             gains: Gains::default(),
         }

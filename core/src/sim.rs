@@ -81,7 +81,7 @@ pub fn check_workspace(s: &Scenario) -> Result<(), Box<WorkspaceViolation>> {
     for k in 0..=n {
         let t = (k as f64 * WORKSPACE_CHECK_INTERVAL).min(s.duration);
         let r = s.reference.eval(t);
-        let u = inverse(&inertial, &r.pose, &r.rates, &r.accel) - s.disturbance.eval(t);
+        let u = inverse(&inertial, &r.pose, &r.pose_dot, &r.accel) - s.disturbance.eval(t);
         let feasible = match cables.update(robot, &r.pose) {
             Ok(()) => {
                 let o = solver.solve(&cables.structure, &u, &mut t_out);
@@ -130,8 +130,8 @@ pub struct Trace {
     pub reference: Vec<RefPoint>,
     /// True pose z1.
     pub pose: Vec<Vector6<f64>>,
-    /// True rates z2.
-    pub rates: Vec<Vector6<f64>>,
+    /// True pose_dot z2 (the rates ṗ, ν̇).
+    pub pose_dot: Vec<Vector6<f64>>,
     /// Measurement of sample k.
     pub measured: Vec<Measurement>,
     /// External wrench ζ(t_k).
@@ -168,7 +168,7 @@ impl Trace {
             time: Vec::with_capacity(samples),
             reference: Vec::with_capacity(samples),
             pose: Vec::with_capacity(samples),
-            rates: Vec::with_capacity(samples),
+            pose_dot: Vec::with_capacity(samples),
             measured: Vec::with_capacity(samples),
             disturbance: Vec::with_capacity(samples),
             error: Vec::with_capacity(samples),
@@ -207,8 +207,8 @@ pub struct Sample<'a> {
     pub reference: &'a RefPoint,
     /// True pose z1.
     pub pose: &'a Vector6<f64>,
-    /// True rates z2.
-    pub rates: &'a Vector6<f64>,
+    /// True pose_dot z2 (the rates ṗ, ν̇).
+    pub pose_dot: &'a Vector6<f64>,
     /// Measurement of sample k.
     pub measured: &'a Measurement,
     /// External wrench ζ(t_k).
@@ -234,7 +234,7 @@ impl Recorder for Trace {
         self.time.push(x.time);
         self.reference.push(*x.reference);
         self.pose.push(*x.pose);
-        self.rates.push(*x.rates);
+        self.pose_dot.push(*x.pose_dot);
         self.measured.push(*x.measured);
         self.disturbance.push(*x.disturbance);
         self.error.push(*x.error);
@@ -374,12 +374,12 @@ pub fn simulate_into(
     let n = s.samples();
     let r0 = s.reference.eval(0.0);
     let pose0 = s.initial_pose.unwrap_or(r0.pose);
-    let rates0 = s.initial_rates.unwrap_or(r0.rates);
+    let pose_dot0 = s.initial_pose_dot.unwrap_or(r0.pose_dot);
     let noise = match &s.noise {
         Some(n) => Noise::new(n.seed, n.pose_std, n.pose_dot_std),
         None => Noise::none(),
     };
-    let mut plant = Plant::new(&s.plant, 0.0, pose0, rates0, noise)?;
+    let mut plant = Plant::new(&s.plant, 0.0, pose0, pose_dot0, noise)?;
     let mut ctrl =
         Controller::new(law, &s.nominal, &s.gains, te).map_err(|e| SimError::Control {
             time: 0.0,
@@ -408,11 +408,11 @@ pub fn simulate_into(
             time: t,
             reference: &r,
             pose: plant.pose(),
-            rates: plant.rates(),
+            pose_dot: plant.pose_dot(),
             measured: plant.measurement(),
             disturbance: &zeta,
             error: &pose_error(plant.pose(), &r.pose),
-            error_rate: &(plant.rates() - r.rates),
+            error_rate: &(plant.pose_dot() - r.pose_dot),
             command: cmd,
         });
         if k == n {

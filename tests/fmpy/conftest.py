@@ -5,7 +5,7 @@
 * ``fmu_path(name)``: the path of ``<fmu_dir>/<name>`` (``.fmu`` added when missing), failing
   with a hint when it has not been packed; ``plant_fmu``, ``controller_fmu``,
   ``reference_fmu`` and ``closed_loop_ssp`` for the project's FMUs;
-* ``example_fmu``: the cdpr-fmi2 example (a damped oscillator), built with cargo and packed
+* ``example_fmu``: the fmi2-export example (a damped oscillator), built with cargo and packed
   with cdpr-pack into a temporary folder, once per session (``$CDPR_EXAMPLE_FMU`` may point
   to an already packed one).
 """
@@ -40,10 +40,10 @@ def target_dir():
 
 
 def build_and_pack_example(out_dir, ssp=None):
-    """Build the cdpr-fmi2 example libraries and cdpr-pack (release: after scripts/pack this
+    """Build the fmi2-export example libraries and cdpr-pack (release: after scripts/pack this
     is almost a no-op) and pack them into ``out_dir``; returns the path of Oscillator.fmu."""
     _run([_cargo(), "build", "-q", "--release", "-p", "cdpr-pack"])
-    _run([_cargo(), "build", "-q", "--release", "-p", "cdpr-fmi2",
+    _run([_cargo(), "build", "-q", "--release", "-p", "fmi2-export",
           "--example", "oscillator", "--example", "force_source"])
     release = target_dir() / "release"
     libs = [release / "examples" / "liboscillator.so", release / "examples" / "libforce_source.so"]

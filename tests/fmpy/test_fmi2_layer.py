@@ -1,4 +1,4 @@
-"""The cdpr-fmi2 export layer seen by fmpy, through the example FMUs (a damped oscillator
+"""The fmi2-export export layer seen by fmpy, through the example FMUs (a damped oscillator
 m x'' + c x' + k x = F with m = 1, k = 4, c = 0.4, x(0) = 1, and a sinusoidal force source):
 validation, Co-Simulation and Model Exchange (CVode) against the analytic solution, the
 logger for bad calls, FMU state, and the SSP."""
@@ -88,7 +88,7 @@ def test_validate_fmu_finds_no_problem(example_dir):
 def test_model_description_as_fmpy_reads_it(example_fmu):
     md = read_model_description(str(example_fmu), validate=True)
     assert md.fmiVersion == "2.0"
-    assert md.generationTool == "cdpr-fmi2"
+    assert md.generationTool == "fmi2-export"
     assert md.coSimulation.modelIdentifier == "Oscillator"
     assert md.modelExchange.modelIdentifier == "Oscillator"
     assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate
@@ -202,7 +202,7 @@ def test_fmu_state_round_trip_through_fmpy(example_fmu, unzipped):
         fmu.doStep(k * 0.1, 0.1)
     state = fmu.getFMUstate()
     serialized = fmu.serializeFMUstate(state)
-    assert bytes(serialized[:8]) == b"CDPRFMUS"
+    assert bytes(serialized[:8]) == b"FMI2FMUS"
 
     def run():
         out = []

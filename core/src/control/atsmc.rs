@@ -202,9 +202,9 @@ impl AtsmcState {
         let pose = &meas.pose;
         let (theta, psi) = (pose[4], pose[5]);
         let emap = euler_rate_map(theta, psi);
-        let nu_dot = Vector3::new(meas.rates[3], meas.rates[4], meas.rates[5]);
+        let nu_dot = Vector3::new(meas.pose_dot[3], meas.pose_dot[4], meas.pose_dot[5]);
         let omega = emap * nu_dot;
-        let edot_map = euler_rate_map_dot(theta, psi, meas.rates[4], meas.rates[5]);
+        let edot_map = euler_rate_map_dot(theta, psi, meas.pose_dot[4], meas.pose_dot[5]);
         let wd = emap * Vector3::new(zr[3], zr[4], zr[5]) + edot_map * nu_dot;
         let xr = Vector6::new(zr[0], zr[1], zr[2], wd.x, wd.y, wd.z);
         let rot = rotation(pose[3], theta, psi);

@@ -10,8 +10,8 @@ use crate::dynamics::{inverse, Inertial};
 pub fn feedforward(
     nominal: &Inertial,
     pose: &Vector6<f64>,
-    rates: &Vector6<f64>,
+    pose_dot: &Vector6<f64>,
     accel_ref: &Vector6<f64>,
 ) -> Vector6<f64> {
-    inverse(nominal, pose, rates, accel_ref)
+    inverse(nominal, pose, pose_dot, accel_ref)
 }

@@ -78,7 +78,7 @@ pub struct Measurement {
     /// Measured pose z1 = [x, y, z, φ, θ, ψ] [m, rad].
     pub pose: Vector6<f64>,
     /// Measured rates z2 = [ẋ, ẏ, ż, φ̇, θ̇, ψ̇] [m/s, rad/s].
-    pub rates: Vector6<f64>,
+    pub pose_dot: Vector6<f64>,
 }
 
 /// Gains of every law (each law uses its own part).
@@ -504,9 +504,9 @@ impl Controller {
     ) -> Result<&Command, ControlError> {
         for (what, v) in [
             ("pose_meas", &meas.pose),
-            ("pose_dot_meas", &meas.rates),
+            ("pose_dot_meas", &meas.pose_dot),
             ("pose_ref", &reference.pose),
-            ("pose_dot_ref", &reference.rates),
+            ("pose_dot_ref", &reference.pose_dot),
             ("pose_ddot_ref", &reference.accel),
         ] {
             if let Some((i, x)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
@@ -521,7 +521,7 @@ impl Controller {
         // Everything is computed into locals and committed only once nothing can fail, so
         // a failed call changes nothing (and `advance` applies the last successful one).
         let e = pose_error(&meas.pose, &reference.pose);
-        let edot = meas.rates - reference.rates;
+        let edot = meas.pose_dot - reference.pose_dot;
         let LawOutput {
             sigma,
             alpha,
@@ -737,7 +737,7 @@ impl Controller {
                     feedforward::feedforward(
                         &self.nominal,
                         &meas.pose,
-                        &meas.rates,
+                        &meas.pose_dot,
                         &reference.accel,
                     )
                 } else {

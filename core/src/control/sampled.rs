@@ -77,9 +77,9 @@ impl Inputs {
             i.meas
                 .pose
                 .iter()
-                .chain(&i.meas.rates)
+                .chain(&i.meas.pose_dot)
                 .chain(&i.reference.pose)
-                .chain(&i.reference.rates)
+                .chain(&i.reference.pose_dot)
                 .chain(&i.reference.accel)
                 .map(|x| x.to_bits())
                 .collect::<Vec<u64>>()
@@ -347,10 +347,10 @@ mod tests {
         let r = Trajectory::paper().eval(t);
         let mut m = Measurement {
             pose: r.pose,
-            rates: r.rates,
+            pose_dot: r.pose_dot,
         };
         m.pose[0] += 1e-3 * (7.0 * t).sin();
-        m.rates[1] += 2e-3 * (3.0 * t).cos();
+        m.pose_dot[1] += 2e-3 * (3.0 * t).cos();
         (m, r)
     }
 

@@ -8,8 +8,8 @@
 #![warn(missing_docs)]
 
 use cdpr::robot::{Robot, RobotParams};
-use cdpr_fmi2::declare::Vars;
-use cdpr_fmi2::{ModelInfo, UnitDef};
+use fmi2_export::declare::Vars;
+use fmi2_export::{ModelInfo, UnitDef};
 
 /// The number of cables of the built FMUs (FMI 2.0 variable lists are static).
 pub const CABLES: usize = 8;
@@ -123,7 +123,7 @@ pub fn declare_robot<M: HasRobot>(v: &mut Vars<M>, robot: &Robot, limits: bool, 
 
 /// Validate the robot parameters; the message names every bad parameter by its FMU
 /// variable name.
-pub fn build_robot(p: &RobotParams) -> Result<Robot, cdpr_fmi2::ModelError> {
+pub fn build_robot(p: &RobotParams) -> Result<Robot, fmi2_export::ModelError> {
     Robot::from_params(p, "parameters").map_err(|e| {
         let all: Vec<String> = e
             .problems
@@ -136,7 +136,7 @@ pub fn build_robot(p: &RobotParams) -> Result<Robot, cdpr_fmi2::ModelError> {
                 )
             })
             .collect();
-        cdpr_fmi2::ModelError::error(format!("invalid robot parameters: {}", all.join("; ")))
+        fmi2_export::ModelError::error(format!("invalid robot parameters: {}", all.join("; ")))
     })
 }
 
@@ -213,7 +213,7 @@ pub fn variables_in_message(message: &str) -> String {
 /// modelDescription.xml.
 pub fn set_guid(info: &mut ModelInfo) {
     info.guid = String::new();
-    let text = cdpr_fmi2::xml::model_description(info);
+    let text = fmi2_export::xml::model_description(info);
     // FNV-1a, 64 bit, twice with different offsets: 128 bits.
     let fnv = |offset: u64| {
         let mut h = offset;

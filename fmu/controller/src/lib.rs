@@ -19,12 +19,12 @@ use cdpr::control::{Gains, Law, Measurement};
 use cdpr::nalgebra::Vector6;
 use cdpr::reference::RefPoint;
 use cdpr::robot::{Robot, RobotParams};
-use cdpr_fmi2::declare::{Code, Vars};
-use cdpr_fmi2::{Causality, InstanceContext, Log, Model, ModelError, ModelResult};
 use cdpr_fmu_common::{
     accel_unit, build_robot, cdpr_vars, declare_robot, pose_unit, rate_unit, wrench_unit, HasRobot,
     AXES, CABLES, WRENCH,
 };
+use fmi2_export::declare::{Code, Vars};
+use fmi2_export::{Causality, InstanceContext, Log, Model, ModelError, ModelResult};
 use serde::{Deserialize, Serialize};
 
 /// The codes of the Integer parameter `law` (an Integer: masters such as libcosim and Ecos
@@ -86,13 +86,13 @@ fn declare(v: &mut Vars<ControllerFmu>) {
         .fields(|m| m.meas.pose.as_mut_slice());
     v.real("pose_dot_meas").array(6).input().discrete().unit_each(rate_unit).start(0.0)
         .about_each(|j| format!("measured rate z2, {}", AXES[j]))
-        .fields(|m| m.meas.rates.as_mut_slice());
+        .fields(|m| m.meas.pose_dot.as_mut_slice());
     v.real("pose_ref").array(6).input().discrete().unit_each(pose_unit).start_each(home)
         .about_each(|j| format!("reference pose z1,d, {}", AXES[j]))
         .fields(|m| m.reference.pose.as_mut_slice());
     v.real("pose_dot_ref").array(6).input().discrete().unit_each(rate_unit).start(0.0)
         .about_each(|j| format!("reference rate z2,d, {}", AXES[j]))
-        .fields(|m| m.reference.rates.as_mut_slice());
+        .fields(|m| m.reference.pose_dot.as_mut_slice());
     v.real("pose_ddot_ref").array(6).input().discrete().unit_each(accel_unit).start(0.0)
         .about_each(|j| format!("reference acceleration ż2,d, {}", AXES[j]))
         .fields(|m| m.reference.accel.as_mut_slice());
@@ -313,7 +313,7 @@ impl Model for ControllerFmu {
             gains: explicit_gains(),
             meas: Measurement {
                 pose: reference.pose,
-                rates: Vector6::zeros(),
+                pose_dot: Vector6::zeros(),
             },
             reference,
             start_time: 0.0,
@@ -360,9 +360,9 @@ impl Model for ControllerFmu {
         fresh.controller()?;
         for (what, v) in [
             ("pose_meas", &self.meas.pose),
-            ("pose_dot_meas", &self.meas.rates),
+            ("pose_dot_meas", &self.meas.pose_dot),
             ("pose_ref", &self.reference.pose),
-            ("pose_dot_ref", &self.reference.rates),
+            ("pose_dot_ref", &self.reference.pose_dot),
             ("pose_ddot_ref", &self.reference.accel),
         ] {
             if let Some((j, x)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
@@ -378,4 +378,4 @@ impl Model for ControllerFmu {
     }
 }
 
-cdpr_fmi2::export_fmu!(ControllerFmu);
+fmi2_export::export_fmu!(ControllerFmu);

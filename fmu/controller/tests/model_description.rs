@@ -6,7 +6,7 @@ use cdpr_fmu_controller::ControllerFmu;
 
 #[test]
 fn committed_model_description_matches_the_declaration() {
-    cdpr_fmi2::contract::verify::<ControllerFmu>(
+    fmi2_export::contract::verify::<ControllerFmu>(
         concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/../../modelDescription/CdprController.xml"

@@ -1,7 +1,7 @@
 //! fmi2DoStep of each cdpr FMU through the C ABI, as an importer calls it: the release cdylibs
 //! loaded with dlopen, the paper's closed loop wired by value references (reference →
 //! controller ← plant, controller → plant), each call timed on its own. Printed as figures
-//! (run: `cargo bench -p cdpr-fmi2 --bench dostep`). A benchmark, not a test: the timings
+//! (run: `cargo bench -p fmi2-export --bench dostep`). A benchmark, not a test: the timings
 //! depend on the machine and its load.
 //!
 //! Per communication step of 1 ms (the paper's sample period) it reports, per FMU, the time

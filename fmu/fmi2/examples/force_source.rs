@@ -1,9 +1,9 @@
 //! Second example FMU (Co-Simulation only): a sinusoidal force `F = amplitude sin(omega t)`.
 //! Its output `F` has the name of the oscillator's input, so the two connect by equal names
-//! (used by the SSP tests). Build: `cargo build -p cdpr-fmi2 --example force_source`.
+//! (used by the SSP tests). Build: `cargo build -p fmi2-export --example force_source`.
 
-use cdpr_fmi2::declare::Vars;
-use cdpr_fmi2::{InstanceContext, Log, Model, ModelInfo, ModelResult, UnitDef};
+use fmi2_export::declare::Vars;
+use fmi2_export::{InstanceContext, Log, Model, ModelInfo, ModelResult, UnitDef};
 use serde::{Deserialize, Serialize};
 
 /// The source: parameters and the current time.
@@ -18,7 +18,7 @@ impl Model for ForceSource {
     fn declare() -> Vars<Self> {
         let mut info = ModelInfo::named(
             "ForceSource",
-            "Sinusoidal force F = amplitude sin(omega t) (cdpr-fmi2 example)",
+            "Sinusoidal force F = amplitude sin(omega t) (fmi2-export example)",
         );
         info.guid = "{0b8f6a51-5c51-4f0e-9a43-6f4be0d1f001}".into();
         info.default_experiment = Some((0.0, 10.0, 0.01));
@@ -70,4 +70,4 @@ impl Model for ForceSource {
     }
 }
 
-cdpr_fmi2::export_fmu!(ForceSource);
+fmi2_export::export_fmu!(ForceSource);

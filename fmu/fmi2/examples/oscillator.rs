@@ -14,10 +14,10 @@
 //! fmi2GetDerivatives panics on purpose, to check that the layer's panic guard turns it into
 //! fmi2Fatal instead of a crash.
 //!
-//! Build: `cargo build -p cdpr-fmi2 --example oscillator` → `target/debug/examples/liboscillator.so`.
+//! Build: `cargo build -p fmi2-export --example oscillator` → `target/debug/examples/liboscillator.so`.
 
-use cdpr_fmi2::declare::Vars;
-use cdpr_fmi2::{
+use fmi2_export::declare::Vars;
+use fmi2_export::{
     Enumeration, Initial, InstanceContext, Log, Model, ModelError, ModelInfo, ModelResult, UnitDef,
 };
 use serde::{Deserialize, Serialize};
@@ -134,7 +134,7 @@ impl Model for Oscillator {
     fn declare() -> Vars<Self> {
         let mut info = ModelInfo::named(
             "Oscillator",
-            "Damped mass-spring oscillator m x'' + c x' + k x = F (cdpr-fmi2 example)",
+            "Damped mass-spring oscillator m x'' + c x' + k x = F (fmi2-export example)",
         );
         info.guid = GUID.into();
         info.model_exchange = true;
@@ -267,4 +267,4 @@ impl Model for Oscillator {
     }
 }
 
-cdpr_fmi2::export_fmu!(Oscillator);
+fmi2_export::export_fmu!(Oscillator);

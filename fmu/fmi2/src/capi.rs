@@ -1099,28 +1099,28 @@ fn cached(cell: &'static UnloadCell<CString>, make: impl FnOnce() -> String) -> 
     .unwrap_or(ptr::null())
 }
 
-/// `cdpr_fmi2_model_description`: the modelDescription.xml of `M` (NULL after a panic).
+/// `fmi2_export_model_description`: the modelDescription.xml of `M` (NULL after a panic).
 pub fn introspect_model_description<M: Model>(statics: &'static Statics) -> *const c_char {
     cached(&statics.xml, || {
         crate::xml::model_description(&statics.data::<M>().info)
     })
 }
 
-/// `cdpr_fmi2_documentation`: documentation/index.html of `M`.
+/// `fmi2_export_documentation`: documentation/index.html of `M`.
 pub fn introspect_documentation<M: Model>(statics: &'static Statics) -> *const c_char {
     cached(&statics.html, || {
         crate::docs::html(&statics.data::<M>().info)
     })
 }
 
-/// `cdpr_fmi2_model_identifier`: the modelIdentifier of `M`.
+/// `fmi2_export_model_identifier`: the modelIdentifier of `M`.
 pub fn introspect_model_identifier<M: Model>(statics: &'static Statics) -> *const c_char {
     cached(&statics.identifier, || {
         statics.data::<M>().info.model_identifier.clone()
     })
 }
 
-/// `cdpr_fmi2_problems`: the problems of `M`'s table, one per line (empty = consistent).
+/// `fmi2_export_problems`: the problems of `M`'s table, one per line (empty = consistent).
 pub fn introspect_problems<M: Model>(statics: &'static Statics) -> *const c_char {
     cached(&statics.problems, || {
         statics.data::<M>().problems.join("\n")

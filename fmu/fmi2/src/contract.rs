@@ -3,7 +3,7 @@
 //! ```ignore
 //! #[test]
 //! fn model_description_is_the_committed_one() {
-//!     cdpr_fmi2::contract::verify::<MyModel>(
+//!     fmi2_export::contract::verify::<MyModel>(
 //!         concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription.xml"),
 //!         env!("CARGO_PKG_NAME"),
 //!     );

@@ -9,8 +9,8 @@
 //! value references nor variables it did not declare.
 //!
 //! ```
-//! use cdpr_fmi2::declare::{Code, Vars};
-//! use cdpr_fmi2::{ModelInfo, TypeClass};
+//! use fmi2_export::declare::{Code, Vars};
+//! use fmi2_export::{ModelInfo, TypeClass};
 //!
 //! #[derive(Clone, Copy, PartialEq, Debug)]
 //! enum Mode { Fast, Exact }

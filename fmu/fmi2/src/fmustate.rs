@@ -6,7 +6,7 @@
 //! # Serialized format (version 1)
 //! ```text
 //! offset  size  content
-//! 0       8     magic "CDPRFMUS"
+//! 0       8     magic "FMI2FMUS"
 //! 8       2     format version, u16 little endian (= 1)
 //! 10      2     GUID length n, u16 little endian
 //! 12      n     GUID of the model (UTF-8)
@@ -25,7 +25,7 @@ use serde::{de::DeserializeOwned, Deserialize, Serialize};
 use crate::state::State;
 
 /// Magic bytes at the start of a serialized FMU state.
-pub const MAGIC: [u8; 8] = *b"CDPRFMUS";
+pub const MAGIC: [u8; 8] = *b"FMI2FMUS";
 /// Current format version of serialized FMU states.
 pub const FORMAT_VERSION: u16 = 1;
 
@@ -80,7 +80,7 @@ impl LayerState {
     }
 }
 
-const SNAPSHOT_MAGIC: u64 = 0x4344_5052_534e_4150; // "CDPRSNAP"
+const SNAPSHOT_MAGIC: u64 = 0x464d_4932_534e_4150; // "FMI2SNAP"
 
 /// What an `fmi2FMUstate` points to.
 #[repr(C)]
@@ -169,7 +169,7 @@ pub fn deserialize<M: DeserializeOwned>(
     let mut rest = bytes;
     let magic = take(&mut rest, 8, "header", total)?;
     if magic != MAGIC {
-        return Err("the bytes are not a serialized cdpr-fmi2 FMU state (wrong magic)".into());
+        return Err("the bytes are not a serialized fmi2-export FMU state (wrong magic)".into());
     }
     let ver = take(&mut rest, 2, "header", total)?;
     let version = u16::from_le_bytes([ver[0], ver[1]]);
@@ -238,7 +238,7 @@ mod tests {
     fn round_trip_is_bit_identical() {
         let (l, m) = sample();
         let bytes = serialize("{guid}", &l, &m).unwrap();
-        assert_eq!(&bytes[..8], b"CDPRFMUS");
+        assert_eq!(&bytes[..8], b"FMI2FMUS");
         let (l2, m2): (LayerState, M) = deserialize("{guid}", &bytes).unwrap();
         assert_eq!(l2.time.to_bits(), l.time.to_bits());
         assert_eq!(m2.x.to_bits(), m.x.to_bits());

@@ -4,7 +4,7 @@
 //! The builders only make the common FMI 2.0 combinations short and hard to get wrong:
 //!
 //! ```
-//! use cdpr_fmi2::{Variable, Causality, Variability, Initial};
+//! use fmi2_export::{Variable, Causality, Variability, Initial};
 //! let m = Variable::parameter("mass", 1, 12.0, Some("kg")).describe("platform mass");
 //! let f = Variable::input("force", 2, 0.0, Some("N"));
 //! let x = Variable::output("x", 3, Some("m")).depends_on(vec![]);

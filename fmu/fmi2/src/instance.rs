@@ -192,7 +192,7 @@ fn restored_state_ok<M: Model>(layer: &LayerState, model: &M) -> Step<()> {
         .map_err(|e| refuse(e.message))
 }
 
-const INSTANCE_MAGIC: u64 = 0x4344_5052_494e_5354; // "CDPRINST"
+const INSTANCE_MAGIC: u64 = 0x464d_4932_494e_5354; // "FMI2INST"
 
 /// One FMU instance (what an `fmi2Component` points to).
 #[repr(C)]

@@ -1,8 +1,8 @@
 //! Read the description of a model from its built shared library.
 //!
 //! [`crate::export_fmu!`] also exports four `extern "C"` functions returning static strings:
-//! `cdpr_fmi2_model_description`, `cdpr_fmi2_documentation`, `cdpr_fmi2_model_identifier`
-//! and `cdpr_fmi2_problems`. [`read_library`] loads a library and calls them, so a packer
+//! `fmi2_export_model_description`, `fmi2_export_documentation`, `fmi2_export_model_identifier`
+//! and `fmi2_export_problems`. [`read_library`] loads a library and calls them, so a packer
 //! gets exactly the modelDescription.xml that belongs to the binary, without linking the
 //! adapter crates (which would clash on the `fmi2…` symbols).
 
@@ -49,11 +49,11 @@ pub fn read_library(path: &Path) -> Result<LibraryDescription, String> {
         // library, which stays loaded while `lib` lives; it is copied before `lib` is dropped.
         Ok(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
     };
-    let problems = get("cdpr_fmi2_problems")?;
+    let problems = get("fmi2_export_problems")?;
     Ok(LibraryDescription {
-        model_identifier: get("cdpr_fmi2_model_identifier")?,
-        model_description: get("cdpr_fmi2_model_description")?,
-        documentation: get("cdpr_fmi2_documentation")?,
+        model_identifier: get("fmi2_export_model_identifier")?,
+        model_description: get("fmi2_export_model_description")?,
+        documentation: get("fmi2_export_documentation")?,
         problems: problems
             .lines()
             .map(str::to_owned)

@@ -1,4 +1,4 @@
-//! # cdpr-fmi2: one generic FMI 2.0 export layer
+//! # fmi2-export: one generic FMI 2.0 export layer
 //!
 //! An FMU adapter implements [`Model`]: [`Model::declare`] declares each variable once
 //! (name, size, causality, type, unit, start, min/max, description and the field or
@@ -20,8 +20,8 @@
 //! // in the adapter crate (crate-type = ["cdylib"]):
 //! #[derive(Clone, serde::Serialize, serde::Deserialize)]
 //! pub struct MyModel { /* ... */ }
-//! impl cdpr_fmi2::Model for MyModel { /* ... */ }
-//! cdpr_fmi2::export_fmu!(MyModel);
+//! impl fmi2_export::Model for MyModel { /* ... */ }
+//! fmi2_export::export_fmu!(MyModel);
 //! ```
 //!
 //! A complete example (a damped oscillator with CS and ME) is `examples/oscillator.rs`.
@@ -32,7 +32,7 @@
 //! that needs the description of several models (like `cdpr-pack`) should read it from the
 //! built shared libraries with [`introspect::read_library`] instead of linking the adapters;
 //! or an adapter can put the invocation behind a cargo feature:
-//! `#[cfg(feature = "export")] cdpr_fmi2::export_fmu!(MyModel);`.
+//! `#[cfg(feature = "export")] fmi2_export::export_fmu!(MyModel);`.
 //!
 //! ## Panics
 //! The panic guard needs unwinding: do not build FMUs with `panic = "abort"`.
@@ -74,11 +74,11 @@ pub mod __export {
 /// Export a [`Model`] as an FMI 2.0 FMU: emits every `fmi2…` function of the C API (Model
 /// Exchange and Co-Simulation) as `#[no_mangle] extern "C"` symbols forwarding to
 /// [`capi`], plus four introspection symbols used by `cdpr-pack`
-/// (`cdpr_fmi2_model_description`, `cdpr_fmi2_documentation`, `cdpr_fmi2_model_identifier`,
-/// `cdpr_fmi2_problems`, each returning a static NUL-terminated string).
+/// (`fmi2_export_model_description`, `fmi2_export_documentation`, `fmi2_export_model_identifier`,
+/// `fmi2_export_problems`, each returning a static NUL-terminated string).
 ///
 /// Invoke it once, at item level, in the adapter's `cdylib` crate:
-/// `cdpr_fmi2::export_fmu!(MyModel);`
+/// `fmi2_export::export_fmu!(MyModel);`
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
@@ -89,7 +89,7 @@ macro_rules! export_fmu {
             static STATICS: capi::Statics = capi::Statics::new();
 
             /// The library's destructor: frees the layer's and the adapter's
-            /// `UnloadCell`s when the library is unloaded (`cdpr_fmi2::unload`).
+            /// `UnloadCell`s when the library is unloaded (`fmi2_export::unload`).
             #[cfg(all(
                 not(target_vendor = "apple"),
                 not(target_os = "windows"),
@@ -98,11 +98,11 @@ macro_rules! export_fmu {
             #[used]
             #[unsafe(link_section = ".fini_array")]
             static CDPR_FMI2_UNLOAD: extern "C" fn() = {
-                extern "C" fn cdpr_fmi2_unload() {
+                extern "C" fn fmi2_export_unload() {
                     // SAFETY: run from .fini_array at unload (or exit), after the last call.
                     unsafe { capi::unload() }
                 }
-                cdpr_fmi2_unload
+                fmi2_export_unload
             };
 
             /// fmi2GetTypesPlatform.
@@ -120,7 +120,7 @@ macro_rules! export_fmu {
             /// fmi2SetDebugLogging.
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetDebugLogging(
                 c: x::fmi2Component,
@@ -135,7 +135,7 @@ macro_rules! export_fmu {
             /// fmi2Instantiate (fmuType taken as int and range-checked).
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2Instantiate(
                 instance_name: x::fmi2String,
@@ -164,7 +164,7 @@ macro_rules! export_fmu {
             /// fmi2FreeInstance.
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2FreeInstance(c: x::fmi2Component) {
                 // SAFETY: arguments forwarded unchanged under the same contract.
@@ -174,7 +174,7 @@ macro_rules! export_fmu {
             /// fmi2SetupExperiment.
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetupExperiment(
                 c: x::fmi2Component,
@@ -221,7 +221,7 @@ macro_rules! export_fmu {
             /// fmi2GetFMUstate.
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetFMUstate(
                 c: x::fmi2Component,
@@ -234,7 +234,7 @@ macro_rules! export_fmu {
             /// fmi2SetFMUstate.
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetFMUstate(
                 c: x::fmi2Component,
@@ -247,7 +247,7 @@ macro_rules! export_fmu {
             /// fmi2FreeFMUstate.
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2FreeFMUstate(
                 c: x::fmi2Component,
@@ -260,7 +260,7 @@ macro_rules! export_fmu {
             /// fmi2SerializedFMUstateSize.
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
                 c: x::fmi2Component,
@@ -274,7 +274,7 @@ macro_rules! export_fmu {
             /// fmi2SerializeFMUstate.
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(
                 c: x::fmi2Component,
@@ -289,7 +289,7 @@ macro_rules! export_fmu {
             /// fmi2DeSerializeFMUstate.
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 c: x::fmi2Component,
@@ -304,7 +304,7 @@ macro_rules! export_fmu {
             /// fmi2GetDirectionalDerivative (not provided: fmi2Error).
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                 c: x::fmi2Component,
@@ -322,7 +322,7 @@ macro_rules! export_fmu {
             /// fmi2NewDiscreteStates.
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2NewDiscreteStates(
                 c: x::fmi2Component,
@@ -335,7 +335,7 @@ macro_rules! export_fmu {
             /// fmi2CompletedIntegratorStep.
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
                 c: x::fmi2Component,
@@ -357,7 +357,7 @@ macro_rules! export_fmu {
             /// fmi2SetTime.
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetTime(
                 c: x::fmi2Component,
@@ -370,7 +370,7 @@ macro_rules! export_fmu {
             /// fmi2SetContinuousStates.
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetContinuousStates(
                 c: x::fmi2Component,
@@ -391,7 +391,7 @@ macro_rules! export_fmu {
             /// fmi2SetRealInputDerivatives (not provided: fmi2Error).
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
                 c: x::fmi2Component,
@@ -407,7 +407,7 @@ macro_rules! export_fmu {
             /// fmi2GetRealOutputDerivatives (not provided: fmi2Error).
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
                 c: x::fmi2Component,
@@ -423,7 +423,7 @@ macro_rules! export_fmu {
             /// fmi2DoStep.
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2DoStep(
                 c: x::fmi2Component,
@@ -452,25 +452,25 @@ macro_rules! export_fmu {
 
             /// The modelDescription.xml of this FMU (static string).
             #[unsafe(no_mangle)]
-            pub extern "C" fn cdpr_fmi2_model_description() -> *const ::std::ffi::c_char {
+            pub extern "C" fn fmi2_export_model_description() -> *const ::std::ffi::c_char {
                 capi::introspect_model_description::<M>(&STATICS)
             }
 
             /// The documentation/index.html of this FMU (static string).
             #[unsafe(no_mangle)]
-            pub extern "C" fn cdpr_fmi2_documentation() -> *const ::std::ffi::c_char {
+            pub extern "C" fn fmi2_export_documentation() -> *const ::std::ffi::c_char {
                 capi::introspect_documentation::<M>(&STATICS)
             }
 
             /// The modelIdentifier of this FMU (static string).
             #[unsafe(no_mangle)]
-            pub extern "C" fn cdpr_fmi2_model_identifier() -> *const ::std::ffi::c_char {
+            pub extern "C" fn fmi2_export_model_identifier() -> *const ::std::ffi::c_char {
                 capi::introspect_model_identifier::<M>(&STATICS)
             }
 
             /// The problems of the model table, one per line (static string, empty = none).
             #[unsafe(no_mangle)]
-            pub extern "C" fn cdpr_fmi2_problems() -> *const ::std::ffi::c_char {
+            pub extern "C" fn fmi2_export_problems() -> *const ::std::ffi::c_char {
                 capi::introspect_problems::<M>(&STATICS)
             }
         };
@@ -481,7 +481,7 @@ macro_rules! export_fmu {
             #[doc = concat!("`", stringify!($sym), "`.")]
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn $sym(c: x::fmi2Component) -> x::fmi2Status {
                 // SAFETY: arguments forwarded unchanged under the same contract.
@@ -495,7 +495,7 @@ macro_rules! export_fmu {
             #[doc = concat!("`", stringify!($sym), "`.")]
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn $sym(
                 c: x::fmi2Component,
@@ -514,7 +514,7 @@ macro_rules! export_fmu {
             #[doc = concat!("`", stringify!($sym), "`.")]
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn $sym(
                 c: x::fmi2Component,
@@ -532,7 +532,7 @@ macro_rules! export_fmu {
             #[doc = concat!("`", stringify!($sym), "` (status kind taken as int and range-checked).")]
             ///
             /// # Safety
-            /// The FMI 2.0 pointer contract (see `cdpr_fmi2::capi`).
+            /// The FMI 2.0 pointer contract (see `fmi2_export::capi`).
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn $sym(
                 c: x::fmi2Component,

@@ -132,7 +132,7 @@ fn write_all(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()> {
     if !info.version.is_empty() {
         root = root.with_attribute(("version", info.version.as_str()));
     }
-    root.with_attribute(("generationTool", "cdpr-fmi2"))
+    root.with_attribute(("generationTool", "fmi2-export"))
         .with_attribute(("variableNamingConvention", "structured"))
         .with_attribute(("numberOfEventIndicators", n_ei.as_str()))
         .write_inner_content(|w| write_body(w, info))?;

@@ -533,7 +533,7 @@ fn fmu_state_round_trip_is_bit_identical() {
             fmi2Status::Ok
         );
     }
-    assert_eq!(&bytes[..8], b"CDPRFMUS");
+    assert_eq!(&bytes[..8], b"FMI2FMUS");
     let run = |i: &Inst| -> Vec<u64> {
         let mut out = Vec::new();
         for k in 10..30 {

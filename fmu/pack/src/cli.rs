@@ -1,6 +1,6 @@
 //! The `cdpr-pack` command line, a library module so that `cdpr pack` runs the same code
 //! in its own process: pack FMUs (and an SSP) from shared libraries built with
-//! `cdpr_fmi2::export_fmu!`. The description of each model is read from its library, so
+//! `fmi2_export::export_fmu!`. The description of each model is read from its library, so
 //! the packer links none of the adapters. Every path is taken as given, relative to the
 //! working directory of the process.
 
@@ -26,7 +26,7 @@ const USAGE: &str = "\
 Usage: cdpr-pack [OPTIONS] [LIB ...]
 
 Packs <OUT>/<modelIdentifier>.fmu from each shared library built with
-cdpr_fmi2::export_fmu! (modelDescription.xml and documentation/index.html are read from
+fmi2_export::export_fmu! (modelDescription.xml and documentation/index.html are read from
 the library itself).
 
   LIB              path of a shared library; without any, the project's three adapters

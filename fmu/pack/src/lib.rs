@@ -4,7 +4,7 @@
 //!   library: `modelDescription.xml`, `binaries/<platform>/<modelIdentifier>.so`,
 //!   `documentation/index.html`;
 //! * [`pack_fmu_from_library`] does the same with the description read from the library
-//!   itself ([`cdpr_fmi2::introspect`]), so the packer needs no link to the adapter crates;
+//!   itself ([`fmi2_export::introspect`]), so the packer needs no link to the adapter crates;
 //!   [`pack_fmu_for_platforms`] adds the binaries of other platforms (cross-compiled, e.g.
 //!   `binaries/win64/<modelIdentifier>.dll`) next to the one the description is read from;
 //! * [`cli`] is the `cdpr-pack` command line (also behind `cdpr pack`), [`cli::find_lib_dir`]
@@ -24,8 +24,8 @@ use std::fs::File;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
-use cdpr_fmi2::introspect::{read_library, LibraryDescription};
-use cdpr_fmi2::ModelInfo;
+use fmi2_export::introspect::{read_library, LibraryDescription};
+use fmi2_export::ModelInfo;
 use fmi_rs::model_description::fmi2::{Causality, ModelDescription, VariableType};
 use quick_xml::events::{BytesDecl, Event};
 use zip::write::SimpleFileOptions;
@@ -195,9 +195,9 @@ fn write_fmu(
 
 /// Pack `shared_lib` (the adapter's cdylib) with the modelDescription.xml and the
 /// documentation generated from `info` into the FMU `out`. Refuses a `ModelInfo` with
-/// problems ([`cdpr_fmi2::check::check`]).
+/// problems ([`fmi2_export::check::check`]).
 pub fn pack_fmu(info: &ModelInfo, shared_lib: &Path, out: &Path) -> Result<()> {
-    let problems = cdpr_fmi2::check::check(info);
+    let problems = fmi2_export::check::check(info);
     if !problems.is_empty() {
         return err(format!(
             "the model description of '{}' is inconsistent:\n  {}",
@@ -205,8 +205,8 @@ pub fn pack_fmu(info: &ModelInfo, shared_lib: &Path, out: &Path) -> Result<()> {
             problems.join("\n  ")
         ));
     }
-    let xml = cdpr_fmi2::xml::model_description(info);
-    let html = cdpr_fmi2::docs::html(info);
+    let xml = fmi2_export::xml::model_description(info);
+    let html = fmi2_export::docs::html(info);
     write_fmu(
         &info.model_identifier,
         &xml,
@@ -217,7 +217,7 @@ pub fn pack_fmu(info: &ModelInfo, shared_lib: &Path, out: &Path) -> Result<()> {
 }
 
 /// Pack `shared_lib` into the FMU `out` with the description the library exports
-/// (a cdylib built with `cdpr_fmi2::export_fmu!`). Returns that description.
+/// (a cdylib built with `fmi2_export::export_fmu!`). Returns that description.
 pub fn pack_fmu_from_library(shared_lib: &Path, out: &Path) -> Result<LibraryDescription> {
     pack_fmu_for_platforms(shared_lib, &[], out)
 }

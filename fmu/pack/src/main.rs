@@ -1,5 +1,5 @@
 //! `cdpr-pack`: pack FMUs (and an SSP) from shared libraries built with
-//! `cdpr_fmi2::export_fmu!`. The description of each model is read from its library, so
+//! `fmi2_export::export_fmu!`. The description of each model is read from its library, so
 //! this binary links none of the adapters. Run `cdpr-pack --help`; the command line is
 //! [`cdpr_pack::cli`].
 

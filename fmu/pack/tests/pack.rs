@@ -1,15 +1,15 @@
-//! End to end: pack the cdpr-fmi2 example (examples/oscillator.rs) into an FMU, validate it
+//! End to end: pack the fmi2-export example (examples/oscillator.rs) into an FMU, validate it
 //! and simulate it with fmi-rs's importer; SSP packing.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
-use cdpr_fmi2::{Causality, ModelInfo, UnitDef, Variability, Variable};
 use cdpr_pack::{
     connect_by_name, pack_fmu, pack_fmu_from_library, read_model_description,
     ssp_default_experiment, strip_debug_copy, write_ssp, zip_entries,
 };
+use fmi2_export::{Causality, ModelInfo, UnitDef, Variability, Variable};
 use fmi_rs::fmi2::builder::FMU2Builder;
 use fmi_rs::fmi2::types::{fmi2Status, fmi2True};
 use fmi_rs::model_description::fmi2::ModelDescription;
@@ -23,7 +23,7 @@ fn example_library() -> PathBuf {
         let exe = std::env::current_exe().unwrap();
         let profile_dir = exe.parent().and_then(|d| d.parent()).unwrap().to_path_buf();
         let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-        cmd.args(["build", "-p", "cdpr-fmi2", "--example", "oscillator"]);
+        cmd.args(["build", "-p", "fmi2-export", "--example", "oscillator"]);
         if profile_dir.file_name().is_some_and(|n| n == "release") {
             cmd.arg("--release");
         } else {
@@ -161,7 +161,7 @@ fn pack_fmu_writes_the_xml_of_the_model_info_and_refuses_a_broken_one() {
     pack_fmu(&info, &example_library(), &out).unwrap();
     assert_eq!(
         read_model_description(&out).unwrap(),
-        cdpr_fmi2::xml::model_description(&info)
+        fmi2_export::xml::model_description(&info)
     );
     assert!(zip_entries(&out)
         .unwrap()
@@ -169,7 +169,7 @@ fn pack_fmu_writes_the_xml_of_the_model_info_and_refuses_a_broken_one() {
 
     let mut broken = info.clone();
     broken.variables[1].vr = 0;
-    broken.variables[1].ty = cdpr_fmi2::VarType::Real {
+    broken.variables[1].ty = fmi2_export::VarType::Real {
         unit: None,
         derivative_of: None,
     };
@@ -292,7 +292,7 @@ fn stripped_library_keeps_the_fmi_api() {
         std::fs::metadata(&stripped).unwrap().len(),
     );
     assert!(b < a, "stripped {b} bytes, original {a}");
-    let d = cdpr_fmi2::introspect::read_library(&stripped).unwrap();
+    let d = fmi2_export::introspect::read_library(&stripped).unwrap();
     assert_eq!(d.model_identifier, "Oscillator");
     let out = tmp("stripped/Oscillator.fmu");
     pack_fmu_from_library(&stripped, &out).unwrap();

@@ -1,6 +1,6 @@
 //! CdprPlant: the cable robot's rigid-body dynamics as an FMI 2.0 FMU (Co-Simulation and
 //! Model Exchange in one): the declaration of its variables (one statement each) on
-//! [`cdpr::plant::Plant`]; everything FMI-specific is the shared layer `cdpr-fmi2`.
+//! [`cdpr::plant::Plant`]; everything FMI-specific is the shared layer `fmi2-export`.
 //!
 //! - inputs: `tension[1..8]` [N], `wrench_ext[1..6]` [N, N m]
 //! - continuous states: `pose[1..6]` (z1 = x, y, z, φ, θ, ψ) and `pose_dot[1..6]` (z2)
@@ -17,13 +17,13 @@ use cdpr::nalgebra::Vector6;
 use cdpr::plant::{IntegrationStep, Noise, NoiseError, Plant, PlantError, MIN_INTEGRATION_STEP};
 use cdpr::robot::{Robot, RobotParams};
 use cdpr::scenario::Scenario;
-use cdpr_fmi2::declare::Vars;
-use cdpr_fmi2::{
-    Causality, Initial, InstanceContext, Interface, Log, Model, ModelError, ModelResult, ValueRef,
-};
 use cdpr_fmu_common::{
     accel_unit, build_robot, cdpr_vars, declare_robot, pose_unit, rate_unit, wrench_unit, HasRobot,
     AXES, CABLES, WRENCH,
+};
+use fmi2_export::declare::Vars;
+use fmi2_export::{
+    Causality, Initial, InstanceContext, Interface, Log, Model, ModelError, ModelResult, ValueRef,
 };
 use serde::{Deserialize, Serialize};
 
@@ -63,7 +63,7 @@ fn declare(v: &mut Vars<PlantFmu>) {
         .derivative_of(&pose)
         .about_each(|j| format!("rate z2 = d(pose)/dt, {} (continuous state; starts at pose_dot_start)", AXES[j]))
         .depends_on_itself()
-        .get(|m, j| Ok(m.plant()?.rates()[j]));
+        .get(|m, j| Ok(m.plant()?.pose_dot()[j]));
     let states: Vec<ValueRef> = pose.iter().chain(&pose_dot).copied().collect();
     let all: Vec<ValueRef> = states.iter().chain(&tension).chain(&wrench).copied().collect();
     v.real("der(pose_dot)").array(6).unit_each(accel_unit).derivative_of(&pose_dot)
@@ -89,7 +89,7 @@ fn declare(v: &mut Vars<PlantFmu>) {
         .get(|m, j| {
             let me = m.model_exchange;
             let p = m.plant()?;
-            Ok(if me { p.rates()[j] } else { p.measurement().rates[j] })
+            Ok(if me { p.pose_dot()[j] } else { p.measurement().pose_dot[j] })
         });
     v.real("cable_length").array(CABLES).output().unit("m")
         .about_each(|i| format!("length ρ_{i} of cable {i} = |a_i − p − R b_i|", i = i + 1))
@@ -103,7 +103,7 @@ fn declare(v: &mut Vars<PlantFmu>) {
     v.real("pose_start").array(6).parameter().unit_each(pose_unit).start_each(|j| r0.pose[j])
         .about_each(|j| format!("initial pose, {} (default: the paper reference at t = 0)", AXES[j]))
         .fields(|m| &mut m.pose_start[..]);
-    v.real("pose_dot_start").array(6).parameter().unit_each(rate_unit).start_each(|j| r0.rates[j])
+    v.real("pose_dot_start").array(6).parameter().unit_each(rate_unit).start_each(|j| r0.pose_dot[j])
         .about_each(|j| format!("initial rate, {} (default: the paper reference at t = 0)", AXES[j]))
         .fields(|m| &mut m.pose_dot_start[..]);
     v.real("noise_std_pose").array(6).parameter().unit_each(pose_unit).starts(&noise.pose_std).min(0.0)
@@ -151,7 +151,7 @@ pub struct PlantFmu {
 
 /// A noise deviation error, named by its FMU variable.
 fn noise_error(e: NoiseError) -> ModelError {
-    let name = if e.rates {
+    let name = if e.pose_dot {
         "noise_std_pose_dot"
     } else {
         "noise_std_pose"
@@ -198,9 +198,9 @@ impl PlantFmu {
         if self.derived.is_none() {
             let (tension, wrench) = (self.tension, Vector6::from(self.wrench_ext));
             let p = self.plant()?;
-            let (time, pose, rates) = (p.time(), *p.pose(), *p.rates());
+            let (time, pose, pose_dot) = (p.time(), *p.pose(), *p.pose_dot());
             let acc = p
-                .derivative(time, &pose, &rates, &tension, &wrench)
+                .derivative(time, &pose, &pose_dot, &tension, &wrench)
                 .map_err(|e| {
                     // the state is outside the model's domain (gimbal lock |cos θ| < 1e-4):
                     // fmi2Discard (FMI 2.0 sec. 2.1.3), the integrator may retry a smaller
@@ -241,7 +241,7 @@ impl Model for PlantFmu {
             model_exchange: ctx.interface == Interface::ModelExchange,
             robot: robot.to_params(),
             pose_start: r0.pose.into(),
-            pose_dot_start: r0.rates.into(),
+            pose_dot_start: r0.pose_dot.into(),
             noise_pose: noise.pose_std,
             noise_pose_dot: noise.pose_dot_std,
             noise_seed: noise.seed as i32,
@@ -315,15 +315,15 @@ impl Model for PlantFmu {
     fn set_time(&mut self, t: f64) -> ModelResult<()> {
         self.derived = None;
         let p = self.plant()?;
-        let (pose, rates) = (*p.pose(), *p.rates());
-        p.set_state(t, pose, rates)
+        let (pose, pose_dot) = (*p.pose(), *p.pose_dot());
+        p.set_state(t, pose, pose_dot)
             .map_err(|e| ModelError::error(e.to_string()))
     }
 
     fn get_continuous_states(&mut self, x: &mut [f64]) -> ModelResult<()> {
         let p = self.plant()?;
         x[..6].copy_from_slice(p.pose().as_slice());
-        x[6..12].copy_from_slice(p.rates().as_slice());
+        x[6..12].copy_from_slice(p.pose_dot().as_slice());
         Ok(())
     }
 
@@ -349,9 +349,9 @@ impl Model for PlantFmu {
     }
 
     fn get_derivatives(&mut self, dx: &mut [f64]) -> ModelResult<()> {
-        let rates = *self.plant()?.rates();
+        let pose_dot = *self.plant()?.pose_dot();
         let acc = self.derived()?.0;
-        dx[..6].copy_from_slice(rates.as_slice());
+        dx[..6].copy_from_slice(pose_dot.as_slice());
         dx[6..12].copy_from_slice(&acc);
         Ok(())
     }
@@ -362,4 +362,4 @@ impl Model for PlantFmu {
     }
 }
 
-cdpr_fmi2::export_fmu!(PlantFmu);
+fmi2_export::export_fmu!(PlantFmu);

@@ -6,7 +6,7 @@ use cdpr_fmu_plant::PlantFmu;
 
 #[test]
 fn committed_model_description_matches_the_declaration() {
-    cdpr_fmi2::contract::verify::<PlantFmu>(
+    fmi2_export::contract::verify::<PlantFmu>(
         concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/../../modelDescription/CdprPlant.xml"

@@ -9,9 +9,9 @@
 #![warn(missing_docs)]
 
 use cdpr::reference::{Disturbance, RefPoint, ReferenceField, ReferenceProblem, Trajectory};
-use cdpr_fmi2::declare::Vars;
-use cdpr_fmi2::{Causality, InstanceContext, Log, Model, ModelError, ModelResult};
 use cdpr_fmu_common::{accel_unit, cdpr_vars, pose_unit, rate_unit, wrench_unit, AXES, WRENCH};
+use fmi2_export::declare::Vars;
+use fmi2_export::{Causality, InstanceContext, Log, Model, ModelError, ModelResult};
 use serde::{Deserialize, Serialize};
 
 /// Number of disturbance pulses.
@@ -34,7 +34,7 @@ fn declare(v: &mut Vars<ReferenceFmu>) {
         .get(|m, j| Ok(m.outputs().0.pose[j]));
     v.real("pose_dot_ref").array(6).output().discrete().unit_each(rate_unit)
         .about_each(|j| format!("reference rate z2,d (exact derivative), {}", AXES[j]))
-        .get(|m, j| Ok(m.outputs().0.rates[j]));
+        .get(|m, j| Ok(m.outputs().0.pose_dot[j]));
     v.real("pose_ddot_ref").array(6).output().discrete().unit_each(accel_unit)
         .about_each(|j| format!("reference acceleration ż2,d (exact second derivative), {}", AXES[j]))
         .get(|m, j| Ok(m.outputs().0.accel[j]));
@@ -220,4 +220,4 @@ impl ReferenceFmu {
     }
 }
 
-cdpr_fmi2::export_fmu!(ReferenceFmu);
+fmi2_export::export_fmu!(ReferenceFmu);

@@ -6,7 +6,7 @@ use cdpr_fmu_reference::ReferenceFmu;
 
 #[test]
 fn committed_model_description_matches_the_declaration() {
-    cdpr_fmi2::contract::verify::<ReferenceFmu>(
+    fmi2_export::contract::verify::<ReferenceFmu>(
         concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/../../modelDescription/CdprReference.xml"

@@ -10,7 +10,7 @@ use std::sync::{Mutex, OnceLock};
 
 use fmi_rs::fmi2::types::*;
 
-/// Build `--example oscillator` of cdpr-fmi2 (a no-op when up to date) in the profile of
+/// Build `--example oscillator` of fmi2-export (a no-op when up to date) in the profile of
 /// this test binary and return the path of the cdylib.
 pub fn example_library() -> PathBuf {
     static PATH: OnceLock<PathBuf> = OnceLock::new();
@@ -24,7 +24,7 @@ pub fn example_library() -> PathBuf {
         let release = profile_dir.file_name().is_some_and(|n| n == "release");
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
         let mut cmd = Command::new(cargo);
-        cmd.args(["build", "-p", "cdpr-fmi2", "--example", "oscillator"]);
+        cmd.args(["build", "-p", "fmi2-export", "--example", "oscillator"]);
         if release {
             cmd.arg("--release");
         } else {
@@ -202,8 +202,8 @@ pub fn model_description(api: &Api) -> String {
     unsafe {
         let f = api
             .lib
-            .get::<unsafe extern "C" fn() -> *const c_char>(b"cdpr_fmi2_model_description\0")
-            .expect("cdpr_fmi2_model_description");
+            .get::<unsafe extern "C" fn() -> *const c_char>(b"fmi2_export_model_description\0")
+            .expect("fmi2_export_model_description");
         CStr::from_ptr(f()).to_string_lossy().into_owned()
     }
 }
