@@ -47,6 +47,17 @@ def grid_index(t):
     return math.floor(t / TE + 1e-6)
 
 
+def exchange(plant, ctrl, ref):
+    """One communication point: the reference's and the plant's outputs into the controller;
+    returns the reference outputs and the controller's tensions."""
+    r = {g: ref.get(g, 6) for g in ["pose_ref", "pose_dot_ref", "pose_ddot_ref", "wrench_ext"]}
+    ctrl.set("pose_meas", plant.get("pose_meas", 6))
+    ctrl.set("pose_dot_meas", plant.get("pose_dot_meas", 6))
+    for g in ["pose_ref", "pose_dot_ref", "pose_ddot_ref"]:
+        ctrl.set(g, r[g])
+    return r, ctrl.get("tension", 8)
+
+
 def run_loop(steps, plant_start=None):
     """The closed loop of docs/fmu.md with every FMU stepped by `steps`; at each
     communication point, the controller's sample_time and sample_count are checked against
@@ -61,12 +72,7 @@ def run_loop(steps, plant_start=None):
     out = {"time": [], "pose": [], "ref": [], "tension": []}
     t = 0.0
     for i in range(len(steps) + 1):
-        r = {g: ref.get(g, 6) for g in ["pose_ref", "pose_dot_ref", "pose_ddot_ref", "wrench_ext"]}
-        ctrl.set("pose_meas", plant.get("pose_meas", 6))
-        ctrl.set("pose_dot_meas", plant.get("pose_dot_meas", 6))
-        for g in ["pose_ref", "pose_dot_ref", "pose_ddot_ref"]:
-            ctrl.set(g, r[g])
-        tension = ctrl.get("tension", 8)
+        r, tension = exchange(plant, ctrl, ref)
         k = grid_index(t)
         assert ctrl.fmu.getReal([vr_time]) == [k * TE], f"sample time at t = {t}"
         assert ctrl.fmu.getInteger([vr_count]) == [k + 1], f"sample count at t = {t}"
@@ -143,12 +149,7 @@ def test_half_ms_controller_steps_equal_the_1ms_loop_bit_for_bit():
     for k in range(n + 1):
         for half in (0, 1):
             t = k * TE + half * 0.5 * TE
-            r = {g: ref.get(g, 6) for g in ["pose_ref", "pose_dot_ref", "pose_ddot_ref", "wrench_ext"]}
-            ctrl.set("pose_meas", plant.get("pose_meas", 6))
-            ctrl.set("pose_dot_meas", plant.get("pose_dot_meas", 6))
-            for g in ["pose_ref", "pose_dot_ref", "pose_ddot_ref"]:
-                ctrl.set(g, r[g])
-            tension = ctrl.get("tension", 8)
+            r, tension = exchange(plant, ctrl, ref)
             if half == 0:
                 assert tension == list(want["tension"][k]), f"tensions at grid point {k}"
                 assert plant.get("pose", 6) == list(want["pose"][k]), f"pose at {k}"

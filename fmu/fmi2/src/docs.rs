@@ -273,15 +273,7 @@ mod tests {
             model_name: "M<1>".into(),
             model_identifier: "M".into(),
             guid: "{g}".into(),
-            description: "d & e".into(),
             version: "1".into(),
-            co_simulation: true,
-            model_exchange: false,
-            can_handle_variable_step: true,
-            default_experiment: None,
-            units: vec![],
-            enumerations: vec![],
-            log_categories: vec![],
             variables: vec![
                 Variable::parameter("a<b", 3, 0.5, None)
                     .describe("x < y")
@@ -290,8 +282,7 @@ mod tests {
                 Variable::string("label", 0, Causality::Parameter, Variability::Fixed)
                     .with_start(Start::String("hi".into())),
             ],
-            states: vec![],
-            event_indicators: 0,
+            ..ModelInfo::named("M", "d & e")
         };
         let h = html(&info);
         assert!(h.contains("<title>M&lt;1&gt;</title>"));
