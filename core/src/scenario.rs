@@ -220,6 +220,29 @@ impl Scenario {
         source: &str,
         dir: &Path,
     ) -> Result<Scenario, DescriptionError> {
+        Self::parse(text, source, &mut |_, rel| Robot::load(&dir.join(rel)))
+    }
+
+    /// Parse scenario text with its two robots given as texts, `(text, source)` of the plant
+    /// and of the nominal model, instead of the files its `[robot]` section names (which are
+    /// not read): how an FMU packed for a robot reads the copies in its resources folder.
+    pub fn from_toml_str_with_robots(
+        text: &str,
+        source: &str,
+        plant: (&str, &str),
+        nominal: (&str, &str),
+    ) -> Result<Scenario, DescriptionError> {
+        Self::parse(text, source, &mut |key, _| {
+            let (t, src) = if key == "robot.plant" { plant } else { nominal };
+            Robot::from_toml_str(t, src)
+        })
+    }
+
+    fn parse(
+        text: &str,
+        source: &str,
+        load: &mut dyn FnMut(&str, &str) -> Result<Robot, DescriptionError>,
+    ) -> Result<Scenario, DescriptionError> {
         let f: FileScenario =
             toml::from_str(text).map_err(|e| crate::robot::toml_error(source, text, &e))?;
         let mut problems = Vec::new();
@@ -265,8 +288,7 @@ impl Scenario {
             }
         }
         let mut load_robot = |key: &str, rel: &str| -> Option<Robot> {
-            let p = dir.join(rel);
-            match Robot::load(&p) {
+            match load(key, rel) {
                 Ok(r) => Some(r),
                 Err(e) => {
                     for inner in e.problems {

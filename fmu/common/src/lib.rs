@@ -4,15 +4,123 @@
 //!
 //! FMI names follow the structured convention: arrays are `name[i]`, matrices
 //! `name[i,k]`, 1-based.
+//!
+//! An FMU packed for a robot (`cdpr pack --robot/--scenario`, docs/fmu.md §"FMUs for your
+//! robot") carries its configuration in `resources/`: [`CONFIG_FILE`] (its name),
+//! [`ROBOT_FILE`], [`NOMINAL_FILE`] and [`SCENARIO_FILE`]. The adapters read it
+//! ([`configuration`], [`Setup`]) and declare m cables and the robot's and scenario's values
+//! as start values; without it they are the paper's FMUs.
 
 #![warn(missing_docs)]
 
-use cdpr::robot::{Robot, RobotParams};
-use fmi2_export::declare::Vars;
-use fmi2_export::{ModelInfo, UnitDef};
+use std::path::Path;
 
-/// The number of cables of the built FMUs (FMI 2.0 variable lists are static).
+use cdpr::robot::{Robot, RobotParams};
+use cdpr::scenario::Scenario;
+use fmi2_export::declare::Vars;
+use fmi2_export::{ModelError, ModelInfo, ModelResult, UnitDef};
+
+/// The number of cables of the paper's FMUs (an FMU packed for a robot has the robot's).
 pub const CABLES: usize = 8;
+
+/// The file in `resources/` that marks an FMU packed for a robot and holds its name.
+pub const CONFIG_FILE: &str = "fmu.toml";
+/// The true robot (the plant's parameters), a robot description file.
+pub const ROBOT_FILE: &str = "robot.toml";
+/// The controller's nominal model, a robot description file.
+pub const NOMINAL_FILE: &str = "nominal.toml";
+/// The scenario (reference, disturbance, noise, gains, periods); its `[robot]` paths are
+/// not read: [`ROBOT_FILE`] and [`NOMINAL_FILE`] are its robots.
+pub const SCENARIO_FILE: &str = "scenario.toml";
+
+/// What an FMU packed for a robot was packed for: its name (part of the model name) and the
+/// scenario with both robots, read from its resources.
+#[derive(Debug, Clone)]
+pub struct Setup {
+    /// The name given at packing (`--name`, default the robot's), `[A-Za-z0-9_-]+`.
+    pub name: String,
+    /// The scenario, its plant and nominal robots those of the resources.
+    pub scenario: Scenario,
+}
+
+/// Is `name` usable in a model name (`CdprPlant_<name>`): 1 to 64 of `A-Z a-z 0-9 _ -`?
+pub fn valid_name(name: &str) -> bool {
+    (1..=64).contains(&name.len())
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+}
+
+/// The configuration in the resources folder `dir` (the text [`Setup::parse`] reads): `None`
+/// when there is no [`CONFIG_FILE`] (the paper's FMU). Every file is read as it is; an
+/// unreadable one is an error naming it.
+pub fn configuration(dir: &Path) -> ModelResult<Option<String>> {
+    let config = dir.join(CONFIG_FILE);
+    if !config.is_file() {
+        return Ok(None);
+    }
+    let mut parts = Vec::with_capacity(4);
+    for file in [CONFIG_FILE, ROBOT_FILE, NOMINAL_FILE, SCENARIO_FILE] {
+        let path = dir.join(file);
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            ModelError::error(format!(
+                "resources/{file} cannot be read ({}): {e}",
+                path.display()
+            ))
+        })?;
+        if text.contains('\0') {
+            return Err(ModelError::error(format!(
+                "resources/{file} holds a NUL byte: not a TOML file"
+            )));
+        }
+        parts.push(text);
+    }
+    Ok(Some(parts.join("\0")))
+}
+
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ConfigFile {
+    name: String,
+}
+
+impl Setup {
+    /// Parse a configuration text of [`configuration`]: the four files, checked (the
+    /// scenario by the library's rules, against the resources' robots).
+    pub fn parse(text: &str) -> ModelResult<Setup> {
+        let parts: Vec<&str> = text.split('\0').collect();
+        let [config, robot, nominal, scenario] = parts[..] else {
+            return Err(ModelError::error(
+                "a configuration is the four files fmu.toml, robot.toml, nominal.toml and scenario.toml",
+            ));
+        };
+        let c: ConfigFile = toml::from_str(config)
+            .map_err(|e| ModelError::error(format!("resources/{CONFIG_FILE}: {e}")))?;
+        if !valid_name(&c.name) {
+            return Err(ModelError::error(format!(
+                "resources/{CONFIG_FILE}: name {:?} must be 1 to 64 of A-Z a-z 0-9 _ -",
+                c.name
+            )));
+        }
+        let scenario = Scenario::from_toml_str_with_robots(
+            scenario,
+            &format!("resources/{SCENARIO_FILE}"),
+            (robot, &format!("resources/{ROBOT_FILE}")),
+            (nominal, &format!("resources/{NOMINAL_FILE}")),
+        )
+        .map_err(|e| ModelError::error(e.to_string()))?;
+        Ok(Setup {
+            name: c.name,
+            scenario,
+        })
+    }
+
+    /// The setup of an instance ([`fmi2_export::InstanceContext::configuration`]), `None` for the
+    /// paper's FMU.
+    pub fn of(ctx: &fmi2_export::InstanceContext) -> ModelResult<Option<Setup>> {
+        ctx.configuration.as_deref().map(Setup::parse).transpose()
+    }
+}
 
 /// The SI units the FMUs use.
 pub fn units() -> Vec<UnitDef> {
@@ -89,6 +197,7 @@ pub trait HasRobot: 'static {
 #[rustfmt::skip] // a table: one variable per statement
 pub fn declare_robot<M: HasRobot>(v: &mut Vars<M>, robot: &Robot, limits: bool, what: &str) {
     let p = robot.to_params();
+    let m = robot.cables();
     v.real("mass").parameter().unit("kg").start(p.mass).min(0.0)
         .about(&format!("{what} platform mass (> 0)"))
         .field(|m| &mut m.robot().mass);
@@ -101,12 +210,12 @@ pub fn declare_robot<M: HasRobot>(v: &mut Vars<M>, robot: &Robot, limits: bool, 
     v.real("gravity").parameter().unit("m/s2").start(p.gravity).min(0.0)
         .about("gravitational acceleration, acting along -z of the world frame (>= 0)")
         .field(|m| &mut m.robot().gravity);
-    v.real("world_anchor").matrix(CABLES, 3).parameter().unit("m")
+    v.real("world_anchor").matrix(m, 3).parameter().unit("m")
         .start_each(|e| p.world_anchors[e / 3][e % 3])
         .about_each(|e| format!("cable {i} exit point a_{i}, {} in the world frame", AXES[e % 3], i = e / 3 + 1))
         .access(|m, e| Ok(m.robot().world_anchors[e / 3][e % 3]),
                 |m, e, x| { m.robot().world_anchors[e / 3][e % 3] = x; Ok(()) });
-    v.real("platform_anchor").matrix(CABLES, 3).parameter().unit("m")
+    v.real("platform_anchor").matrix(m, 3).parameter().unit("m")
         .start_each(|e| p.platform_anchors[e / 3][e % 3])
         .about_each(|e| format!("cable {i} attachment point b_{i}, {} in the platform frame", AXES[e % 3], i = e / 3 + 1))
         .access(|m, e| Ok(m.robot().platform_anchors[e / 3][e % 3]),
@@ -238,14 +347,32 @@ pub fn set_guid(info: &mut ModelInfo) {
 /// declares states), variable communication steps, the paper's default experiment (0-10 s
 /// at 1 ms), the SI units, no event indicators; `declare` adds the variables, then the GUID
 /// is set from the whole description ([`set_guid`]).
+///
+/// For an FMU packed for a robot (`setup`), the model name is `<name>_<setup.name>` (the
+/// modelIdentifier, the binary's name, stays `name`), the description says which robot and
+/// scenario, and the default experiment is the scenario's (0 to its duration at its sample
+/// period).
 pub fn cdpr_vars<M: 'static>(
     name: &str,
     description: &str,
+    setup: Option<&Setup>,
     declare: impl FnOnce(&mut Vars<M>),
 ) -> Vars<M> {
     let mut info = ModelInfo::named(name, description);
     info.version = env!("CARGO_PKG_VERSION").into();
     info.default_experiment = Some((0.0, 10.0, 1e-3));
+    if let Some(s) = setup {
+        let sc = &s.scenario;
+        info.model_name = format!("{name}_{}", s.name);
+        info.description = format!(
+            "{description}; packed for robot '{}' ({} cables, resources/{ROBOT_FILE}) and scenario '{}' (resources/{SCENARIO_FILE}) as '{}'",
+            sc.plant.name,
+            sc.plant.cables(),
+            sc.name,
+            s.name
+        );
+        info.default_experiment = Some((0.0, sc.duration, sc.sample_period));
+    }
     info.units = units();
     let mut v = Vars::new(info);
     declare(&mut v);

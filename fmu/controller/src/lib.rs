@@ -21,11 +21,12 @@ use cdpr::reference::RefPoint;
 use cdpr::robot::{Robot, RobotParams};
 use cdpr_fmu_common::{
     accel_unit, build_robot, cdpr_vars, declare_robot, pose_unit, rate_unit, wrench_unit, HasRobot,
-    AXES, CABLES, WRENCH,
+    Setup, AXES, WRENCH,
 };
 use fmi2_export::declare::{Code, Vars};
 use fmi2_export::{Causality, InstanceContext, Log, Model, ModelError, ModelResult};
 use serde::{Deserialize, Serialize};
+use std::path::Path;
 
 /// The codes of the Integer parameter `law` (an Integer: masters such as libcosim and Ecos
 /// drop FMI 2.0 Enumerations), with what each selects.
@@ -71,33 +72,89 @@ pub const ALPHA_LAWS: &[Code<AlphaLaw>] = &[
     ),
 ];
 
+/// The start values: the paper's (its nominal robot and gains, at rest at the home pose
+/// (0, 0, 5.5)) or those of the robot and scenario an FMU was packed for (its nominal
+/// robot, gains and sample period; the inputs at the scenario's start).
+struct Starts {
+    nominal: Robot,
+    gains: Gains,
+    sample_period: f64,
+    meas: Measurement,
+    reference: RefPoint,
+}
+
+impl Starts {
+    fn of(setup: Option<&Setup>) -> Starts {
+        match setup {
+            None => {
+                let mut reference = RefPoint::default();
+                reference.pose[2] = 5.5;
+                Starts {
+                    nominal: Robot::paper(50.0, 50.0),
+                    gains: explicit_gains(Gains::default()),
+                    sample_period: 1e-3,
+                    meas: Measurement {
+                        pose: reference.pose,
+                        pose_dot: Vector6::zeros(),
+                    },
+                    reference,
+                }
+            }
+            Some(c) => {
+                let s = &c.scenario;
+                let reference = s.reference.eval(0.0);
+                Starts {
+                    nominal: s.nominal.clone(),
+                    gains: explicit_gains(s.gains.clone()),
+                    sample_period: s.sample_period,
+                    meas: Measurement {
+                        pose: s.initial_pose.unwrap_or(reference.pose),
+                        pose_dot: s.initial_pose_dot.unwrap_or(reference.pose_dot),
+                    },
+                    reference,
+                }
+            }
+        }
+    }
+}
+
+/// The declaration for the paper (`None`) or for the robot an FMU was packed for.
+fn declare_for(setup: Option<&Setup>) -> Vars<ControllerFmu> {
+    let st = Starts::of(setup);
+    cdpr_vars(
+        "CdprController",
+        "Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)",
+        setup,
+        |v| declare(v, &st),
+    )
+}
+
 /// The variables: one statement each (name, size, causality, unit, start, min, description
 /// and the field or getter/setter), value references in this order.
 #[rustfmt::skip] // a table: one variable per statement
-fn declare(v: &mut Vars<ControllerFmu>) {
-    let nominal = Robot::paper(50.0, 50.0);
-    let g = Gains::default();
-    let (a, b) = (&g.astc, &g.atsmc);
-    let home = |j: usize| if j == 2 { 5.5 } else { 0.0 };
+fn declare(v: &mut Vars<ControllerFmu>, st: &Starts) {
+    let (a, b) = (&st.gains.astc, &st.gains.atsmc);
+    let m = st.nominal.cables();
+    let (meas, r) = (&st.meas, &st.reference);
     // Inputs. Outputs declare no dependency list: they depend on every input (direct
     // feedthrough) and, during initialization, on the parameters too (the FMI default).
-    v.real("pose_meas").array(6).input().discrete().unit_each(pose_unit).start_each(home)
+    v.real("pose_meas").array(6).input().discrete().unit_each(pose_unit).starts(meas.pose.as_slice())
         .about_each(|j| format!("measured pose z1, {}", AXES[j]))
         .fields(|m| m.meas.pose.as_mut_slice());
-    v.real("pose_dot_meas").array(6).input().discrete().unit_each(rate_unit).start(0.0)
+    v.real("pose_dot_meas").array(6).input().discrete().unit_each(rate_unit).starts(meas.pose_dot.as_slice())
         .about_each(|j| format!("measured rate z2, {}", AXES[j]))
         .fields(|m| m.meas.pose_dot.as_mut_slice());
-    v.real("pose_ref").array(6).input().discrete().unit_each(pose_unit).start_each(home)
+    v.real("pose_ref").array(6).input().discrete().unit_each(pose_unit).starts(r.pose.as_slice())
         .about_each(|j| format!("reference pose z1,d, {}", AXES[j]))
         .fields(|m| m.reference.pose.as_mut_slice());
-    v.real("pose_dot_ref").array(6).input().discrete().unit_each(rate_unit).start(0.0)
+    v.real("pose_dot_ref").array(6).input().discrete().unit_each(rate_unit).starts(r.pose_dot.as_slice())
         .about_each(|j| format!("reference rate z2,d, {}", AXES[j]))
         .fields(|m| m.reference.pose_dot.as_mut_slice());
-    v.real("pose_ddot_ref").array(6).input().discrete().unit_each(accel_unit).start(0.0)
+    v.real("pose_ddot_ref").array(6).input().discrete().unit_each(accel_unit).starts(r.accel.as_slice())
         .about_each(|j| format!("reference acceleration ż2,d, {}", AXES[j]))
         .fields(|m| m.reference.accel.as_mut_slice());
     // Outputs
-    v.real("tension").array(CABLES).output().discrete().unit("N")
+    v.real("tension").array(m).output().discrete().unit("N")
         .about_each(|i| format!("commanded tension of cable {}, within [tension_min, tension_max]", i + 1))
         .get(|m, i| Ok(m.command()?.tension[i]));
     v.real("wrench").array(6).output().discrete().unit_each(wrench_unit)
@@ -122,10 +179,10 @@ fn declare(v: &mut Vars<ControllerFmu>) {
     v.integer("law").parameter().codes(LAWS).start(Code::of(LAWS, Law::AstcFf))
         .about("control law")
         .access(|m, _| Ok(Code::of(LAWS, m.law)), |m, _, c| { m.law = Code::at(LAWS, c); Ok(()) });
-    v.real("sample_period").parameter().unit("s").start(1e-3).min(MIN_SAMPLE_PERIOD)
+    v.real("sample_period").parameter().unit("s").start(st.sample_period).min(MIN_SAMPLE_PERIOD)
         .about("sampling period Te of the controller's own grid t0 + k Te (>= 1e-9 s); any communication step is accepted, the outputs hold the last command between grid points")
         .field(|m| &mut m.sample_period);
-    declare_robot(v, &nominal, true, "nominal");
+    declare_robot(v, &st.nominal, true, "nominal");
     v.real("astc_lambda").array(6).parameter().unit("1/s").starts(&a.lambda)
         .about_each(|j| format!("ASTC Λ, sliding surface σ = ė + Λ e, component {}", j + 1))
         .fields(|m| &mut m.gains.astc.lambda[..]);
@@ -138,7 +195,7 @@ fn declare(v: &mut Vars<ControllerFmu>) {
     v.real("astc_alpha_min").array(6).parameter().starts(&a.alpha_min)
         .about_each(|j| format!("ASTC α_min (Table II), component {}", j + 1))
         .fields(|m| &mut m.gains.astc.alpha_min[..]);
-    v.real("astc_alpha_init").array(6).parameter().starts(&a.alpha_min)
+    v.real("astc_alpha_init").array(6).parameter().starts(&a.alpha_init.unwrap_or(a.alpha_min))
         .about_each(|j| format!("ASTC α(0), component {}", j + 1))
         .fields(|m| m.gains.astc.alpha_init.get_or_insert(AstcGains::default().alpha_min));
     v.real("astc_u_bar").array(6).parameter().unit_each(wrench_unit).starts(&a.u_bar)
@@ -221,9 +278,8 @@ const _: () = assert!(N_PARAMS == 10);
 
 /// The default gains with α(0) explicit (its start value, α_min of Table II), so that
 /// setting `astc_alpha_min` does not change `astc_alpha_init`: parameters are independent.
-fn explicit_gains() -> Gains {
-    let mut g = Gains::default();
-    g.astc.alpha_init = Some(g.astc.alpha_min);
+fn explicit_gains(mut g: Gains) -> Gains {
+    g.astc.alpha_init.get_or_insert(g.astc.alpha_min);
     g
 }
 
@@ -296,26 +352,26 @@ impl HasRobot for ControllerFmu {
 
 impl Model for ControllerFmu {
     fn declare() -> Vars<Self> {
-        cdpr_vars(
-            "CdprController",
-            "Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)",
-            declare,
-        )
+        declare_for(None)
     }
 
-    fn instantiate(_ctx: &InstanceContext) -> ModelResult<Self> {
-        let mut reference = RefPoint::default();
-        reference.pose[2] = 5.5;
+    fn configuration(resource_dir: &Path) -> ModelResult<Option<String>> {
+        cdpr_fmu_common::configuration(resource_dir)
+    }
+
+    fn declare_configured(configuration: &str) -> ModelResult<Vars<Self>> {
+        Ok(declare_for(Some(&Setup::parse(configuration)?)))
+    }
+
+    fn instantiate(ctx: &InstanceContext) -> ModelResult<Self> {
+        let st = Starts::of(Setup::of(ctx)?.as_ref());
         Ok(Self {
             law: Law::AstcFf,
-            sample_period: 1e-3,
-            robot: Robot::paper(50.0, 50.0).to_params(),
-            gains: explicit_gains(),
-            meas: Measurement {
-                pose: reference.pose,
-                pose_dot: Vector6::zeros(),
-            },
-            reference,
+            sample_period: st.sample_period,
+            robot: st.nominal.to_params(),
+            gains: st.gains,
+            meas: st.meas,
+            reference: st.reference,
             start_time: 0.0,
             controller: None,
             long_step_warned: false,

@@ -23,8 +23,9 @@
 use std::any::Any;
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::Path;
 use std::ptr;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 use fmi_rs::fmi2::types::{
     fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate,
@@ -44,6 +45,11 @@ use crate::uri::resource_dir_from_uri;
 /// are [`UnloadCell`]s: freed when the library is unloaded ([`crate::unload`]).
 pub struct Statics {
     data: UnloadCell<Arc<ModelData>>,
+    /// The declarations of the configurations met so far (configuration text, its
+    /// description or why it failed), in the order they were first met.
+    configured: UnloadCell<Mutex<Vec<Configured>>>,
+    /// Messages of configurations that could not be read, for [`introspect_configured`].
+    errors: UnloadCell<Mutex<Vec<CString>>>,
     xml: UnloadCell<CString>,
     html: UnloadCell<CString>,
     identifier: UnloadCell<CString>,
@@ -56,6 +62,8 @@ impl Statics {
     pub const fn new() -> Self {
         Statics {
             data: UnloadCell::new(),
+            configured: UnloadCell::new(),
+            errors: UnloadCell::new(),
             xml: UnloadCell::new(),
             html: UnloadCell::new(),
             identifier: UnloadCell::new(),
@@ -67,6 +75,107 @@ impl Statics {
     /// its accessors).
     pub fn data<M: Model>(&'static self) -> &'static Arc<ModelData> {
         self.data.get_or_init(|| Arc::new(ModelData::of::<M>()))
+    }
+
+    /// The configuration of the FMU whose resources are in `resource_dir`
+    /// ([`Model::configuration`]) and the model data declared for it: `Ok(None)` when the
+    /// folder holds no configuration. Each configuration is declared once and kept until
+    /// unload (an FMU carries one; a process loading the same binary for several robots
+    /// holds one per robot).
+    pub fn configured<M: Model>(
+        &'static self,
+        resource_dir: &Path,
+    ) -> Result<Option<(Arc<str>, Arc<ModelData>, Arc<Strings>)>, String> {
+        let Some(text) = M::configuration(resource_dir).map_err(|e| e.message)? else {
+            return Ok(None);
+        };
+        let cell = self.configured.get_or_init(|| Mutex::new(Vec::new()));
+        let mut known = cell.lock().unwrap_or_else(|p| p.into_inner());
+        let found = match known.iter().position(|c| *c.text == *text) {
+            Some(i) => &known[i],
+            None => {
+                let result = M::declare_configured(&text)
+                    .map(|v| {
+                        let (info, access) = v.into_parts();
+                        let data = Arc::new(ModelData::with_access(info, Box::new(access)));
+                        let strings = Arc::new(Strings::of(&data));
+                        (data, strings)
+                    })
+                    .map_err(|e| c_string(e.message));
+                known.push(Configured {
+                    text: text.into(),
+                    result,
+                });
+                known.last().expect("just pushed")
+            }
+        };
+        match &found.result {
+            Ok((d, s)) => Ok(Some((found.text.clone(), d.clone(), s.clone()))),
+            Err(e) => Err(e.to_string_lossy().into_owned()),
+        }
+    }
+
+    /// `fmi2_export_describe`: see [`introspect_configured`]. The strings live in the
+    /// cache of configurations until unload.
+    fn describe<M: Model>(&'static self, resource_dir: &Path, what: i32) -> *const c_char {
+        match self.configured::<M>(resource_dir) {
+            Ok(Some((_, _, s))) => match what {
+                0 => s.xml.as_ptr(),
+                1 => s.html.as_ptr(),
+                2 => s.identifier.as_ptr(),
+                3 => s.problems.as_ptr(),
+                _ => ptr::null(),
+            },
+            Ok(None) => ptr::null(),
+            Err(e) if what == 4 => self.error_string(&e),
+            Err(_) => ptr::null(),
+        }
+    }
+
+    /// A C string for `message` kept until unload (one per distinct message).
+    fn error_string(&'static self, message: &str) -> *const c_char {
+        let cell = self.errors.get_or_init(|| Mutex::new(Vec::new()));
+        let mut errors = cell.lock().unwrap_or_else(|p| p.into_inner());
+        if let Some(e) = errors.iter().find(|e| e.to_string_lossy() == message) {
+            return e.as_ptr();
+        }
+        errors.push(c_string(message.to_string()));
+        errors.last().expect("just pushed").as_ptr()
+    }
+}
+
+fn c_string(s: String) -> CString {
+    CString::new(s.replace('\0', " ")).unwrap_or_default()
+}
+
+/// One configuration of a model and its declaration (or why it failed).
+struct Configured {
+    text: Arc<str>,
+    result: Result<(Arc<ModelData>, Arc<Strings>), CString>,
+}
+
+/// The introspection strings of one declaration (what the packer reads).
+#[derive(Debug)]
+pub struct Strings {
+    /// modelDescription.xml.
+    pub xml: CString,
+    /// documentation/index.html.
+    pub html: CString,
+    /// modelIdentifier.
+    pub identifier: CString,
+    /// The problems of the table, one per line.
+    pub problems: CString,
+}
+
+impl Strings {
+    fn of(data: &ModelData) -> Self {
+        let c = |s: String| CString::new(s.replace('\0', " ")).unwrap_or_default();
+        Strings {
+            xml: c(crate::xml::model_description(&data.info)),
+            html: c(crate::docs::html(&data.info)),
+            identifier: c(data.info.model_identifier.clone()),
+            problems: c(data.problems.join("\n")),
+        }
     }
 }
 
@@ -302,14 +411,6 @@ pub unsafe fn instantiate<M: Model>(
                 )
             }
         };
-        match &guid {
-            None => return fail(&logger, "fmuGUID is NULL".into()),
-            Some(g) if *g != data.info.guid => {
-                let msg = format!("wrong GUID '{g}', this FMU's GUID is '{}'", data.info.guid);
-                return fail(&logger, msg);
-            }
-            Some(_) => {}
-        }
         let resource_dir = match location.as_deref().map(resource_dir_from_uri) {
             None => None,
             Some(Ok(dir)) => dir,
@@ -321,10 +422,30 @@ pub unsafe fn instantiate<M: Model>(
                 None
             }
         };
+        // the FMU's configuration (resources/), when it carries one, declares the variables
+        let (data, configuration) = match resource_dir.as_deref().map(|d| statics.configured::<M>(d)) {
+            None | Some(Ok(None)) => (data, None),
+            Some(Ok(Some((text, configured, _)))) => (configured, Some(text)),
+            Some(Err(e)) => return fail(&logger, format!("the FMU's configuration: {e}")),
+        };
+        match &guid {
+            None => return fail(&logger, "fmuGUID is NULL".into()),
+            Some(g) if *g != data.info.guid => {
+                let where_ = match (&resource_dir, &configuration) {
+                    (None, _) => " (no usable fmuResourceLocation was given: an FMU packed for a robot reads its configuration from its resources folder)".to_string(),
+                    (Some(d), None) => format!(" (declared without a configuration: none in {})", d.display()),
+                    (Some(d), Some(_)) => format!(" (declared from the configuration in {})", d.display()),
+                };
+                let msg = format!("wrong GUID '{g}', this FMU's GUID is '{}'{where_}", data.info.guid);
+                return fail(&logger, msg);
+            }
+            Some(_) => {}
+        }
         let ctx = InstanceContext {
             instance_name: name,
             interface,
             resource_dir,
+            configuration,
         };
         match Instance::<M>::new(data, ctx, logger) {
             Ok(inst) => Box::into_raw(Box::new(inst)).cast(),
@@ -1104,6 +1225,28 @@ pub fn introspect_model_description<M: Model>(statics: &'static Statics) -> *con
     cached(&statics.xml, || {
         crate::xml::model_description(&statics.data::<M>().info)
     })
+}
+
+/// `fmi2_export_describe(resource_dir, what)`: the description of `M` declared for the
+/// configuration in the folder `resource_dir` (a NUL-terminated path, the `resources` folder
+/// an FMU will carry; [`Model::configuration`]): `what` = 0 modelDescription.xml,
+/// 1 documentation/index.html, 2 modelIdentifier, 3 the problems of the table (one per
+/// line), 4 why the configuration could not be read or declared. NULL when there is no
+/// such string: 0-3 for a folder without a configuration or a failed one, 4 when it is fine.
+///
+/// # Safety
+/// `resource_dir` is NULL (gives NULL) or a NUL-terminated string.
+pub unsafe fn introspect_configured<M: Model>(
+    statics: &'static Statics,
+    resource_dir: *const c_char,
+    what: i32,
+) -> *const c_char {
+    // SAFETY: NULL or NUL-terminated (contract).
+    let Some(dir) = (unsafe { string(resource_dir) }) else {
+        return ptr::null();
+    };
+    catch_unwind(AssertUnwindSafe(|| statics.describe::<M>(Path::new(&dir), what)))
+        .unwrap_or(ptr::null())
 }
 
 /// `fmi2_export_documentation`: documentation/index.html of `M`.

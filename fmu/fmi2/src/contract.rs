@@ -43,17 +43,37 @@ pub fn verify<M: Model>(committed: &str, package: &str) {
 /// line each: the start value is written once in the declaration, the instance's default in
 /// [`Model::instantiate`], and this keeps the two equal. Empty = consistent.
 pub fn start_mismatches<M: Model>() -> Vec<String> {
-    let (info, access) = M::declare().into_parts();
+    configured_start_mismatches::<M>(None).expect("no configuration")
+}
+
+/// [`start_mismatches`] for the declaration of a configuration ([`Model::configuration`]
+/// of the folder `resource_dir`; `None` = the model's own), after the layer's checks of
+/// that declaration (their problems are returned too). An error: the folder holds no
+/// configuration, or it cannot be declared.
+pub fn configured_start_mismatches<M: Model>(
+    resource_dir: Option<&std::path::Path>,
+) -> Result<Vec<String>, String> {
+    let (configuration, (info, access)) = match resource_dir {
+        None => (None, M::declare().into_parts()),
+        Some(dir) => {
+            let text = M::configuration(dir)
+                .map_err(|e| e.message)?
+                .ok_or_else(|| format!("{} holds no configuration", dir.display()))?;
+            let vars = M::declare_configured(&text).map_err(|e| e.message)?;
+            (Some(std::sync::Arc::<str>::from(text)), vars.into_parts())
+        }
+    };
+    let mut out = crate::check::check(&info);
     let interfaces = [
         (info.co_simulation, Interface::CoSimulation),
         (info.model_exchange, Interface::ModelExchange),
     ];
-    let mut out = Vec::new();
     for (_, interface) in interfaces.into_iter().filter(|(on, _)| *on) {
         let ctx = InstanceContext {
             instance_name: "contract".into(),
             interface,
-            resource_dir: None,
+            resource_dir: resource_dir.map(std::path::Path::to_path_buf),
+            configuration: configuration.clone(),
         };
         let mut m = match M::instantiate(&ctx) {
             Ok(m) => m,
@@ -81,7 +101,7 @@ pub fn start_mismatches<M: Model>() -> Vec<String> {
             }
         }
     }
-    out
+    Ok(out)
 }
 
 #[cfg(test)]

@@ -87,6 +87,9 @@ const SNAPSHOT_MAGIC: u64 = 0x464d_4932_534e_4150; // "FMI2SNAP"
 pub struct Snapshot<M> {
     magic: u64,
     type_id: TypeId,
+    /// The GUID of the declaration of the instance that saved it (a model may be declared
+    /// for several configurations, [`crate::Model::configuration`]).
+    pub guid: String,
     /// The layer's state.
     pub layer: LayerState,
     /// The model.
@@ -94,11 +97,12 @@ pub struct Snapshot<M> {
 }
 
 impl<M: 'static> Snapshot<M> {
-    /// A snapshot of `layer` and `model`.
-    pub fn new(layer: LayerState, model: M) -> Self {
+    /// A snapshot of `layer` and `model`, saved by an instance declared with `guid`.
+    pub fn new(guid: String, layer: LayerState, model: M) -> Self {
         Snapshot {
             magic: SNAPSHOT_MAGIC,
             type_id: TypeId::of::<M>(),
+            guid,
             layer,
             model,
         }

@@ -86,6 +86,12 @@ impl ModelData {
         Self::build(info, Box::new(()))
     }
 
+    /// The lookup tables of `info` and its check, with the accessors of a declaration
+    /// (`Vec<Access<M>>` from [`crate::declare::Vars::into_parts`]).
+    pub(crate) fn with_access(info: ModelInfo, access: AnyAccess) -> Self {
+        Self::build(info, access)
+    }
+
     fn build(info: ModelInfo, access: AnyAccess) -> Self {
         let problems = check(&info);
         let mut lookup: [Vec<Option<usize>>; 4] = Default::default();
@@ -900,8 +906,12 @@ impl<M: Model> Instance<M> {
                 Some(snap) => {
                     snap.layer = s.layer;
                     snap.model.clone_from(&s.model);
+                    snap.guid.clone_from(&s.data.info.guid);
                 }
-                None => *created = Some(Box::new(Snapshot::new(s.layer, s.model.clone()))),
+                None => {
+                    let guid = s.data.info.guid.clone();
+                    *created = Some(Box::new(Snapshot::new(guid, s.layer, s.model.clone())))
+                }
             }
             Ok(fmi2Status::Ok)
         })
@@ -920,6 +930,12 @@ impl<M: Model> Instance<M> {
                 return Err(Fail::error(
                     "the FMU state was saved by an instance of the other interface type",
                 ));
+            }
+            if snap.guid != s.data.info.guid {
+                return Err(Fail::error(format!(
+                    "the FMU state was saved by an instance of another declaration (GUID {}, this instance's is {}: an FMU packed for another robot)",
+                    snap.guid, s.data.info.guid
+                )));
             }
             restored_state_ok(&snap.layer, &snap.model)?;
             s.model.clone_from(&snap.model);
@@ -995,8 +1011,12 @@ impl<M: Model> Instance<M> {
                 Some(snap) => {
                     snap.layer = layer;
                     snap.model = model;
+                    snap.guid.clone_from(&s.data.info.guid);
                 }
-                None => *created = Some(Box::new(Snapshot::new(layer, model))),
+                None => {
+                    let guid = s.data.info.guid.clone();
+                    *created = Some(Box::new(Snapshot::new(guid, layer, model)))
+                }
             }
             Ok(fmi2Status::Ok)
         })

@@ -26,6 +26,21 @@ pub struct LibraryDescription {
 ///
 /// Loading a library runs its initializers; only load libraries you built.
 pub fn read_library(path: &Path) -> Result<LibraryDescription, String> {
+    read(path, None)
+}
+
+/// Load `path` and read its [`LibraryDescription`] for the configuration in the folder
+/// `resource_dir` (the `resources` folder the FMU will carry, [`crate::Model::configuration`]):
+/// an error names the library and why the model refused the configuration, or says that it
+/// found none there.
+pub fn read_library_configured(
+    path: &Path,
+    resource_dir: &Path,
+) -> Result<LibraryDescription, String> {
+    read(path, Some(resource_dir))
+}
+
+fn read(path: &Path, resource_dir: Option<&Path>) -> Result<LibraryDescription, String> {
     // SAFETY: loading a shared library runs its initialization code; the caller only passes
     // libraries built from this workspace (Rust cdylibs without custom initializers).
     let lib = unsafe { libloading::Library::new(path) }
@@ -49,6 +64,56 @@ pub fn read_library(path: &Path) -> Result<LibraryDescription, String> {
         // library, which stays loaded while `lib` lives; it is copied before `lib` is dropped.
         Ok(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
     };
+    if let Some(dir) = resource_dir {
+        let c_dir = std::ffi::CString::new(dir.to_string_lossy().as_bytes())
+            .map_err(|_| format!("{}: a path with a NUL byte", dir.display()))?;
+        // SAFETY: the symbol, when present, was emitted by export_fmu! with exactly this
+        // signature: `unsafe extern "C" fn(*const c_char, i32) -> *const c_char`.
+        let describe = unsafe {
+            lib.get::<unsafe extern "C" fn(*const c_char, i32) -> *const c_char>(
+                b"fmi2_export_describe",
+            )
+        }
+        .map_err(|e| {
+            format!(
+                "{} has no symbol fmi2_export_describe (built with an older fmi2-export?): {e}",
+                path.display()
+            )
+        })?;
+        let text = |what: i32| -> Option<String> {
+            // SAFETY: `c_dir` is NUL-terminated and outlives the call.
+            let p = unsafe { describe(c_dir.as_ptr(), what) };
+            // SAFETY: non-NULL pointers are NUL-terminated strings the library keeps until it
+            // is unloaded; each is copied before `lib` is dropped.
+            (!p.is_null())
+                .then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+        };
+        if let Some(e) = text(4) {
+            return Err(format!(
+                "{}: the configuration in {}: {e}",
+                path.display(),
+                dir.display()
+            ));
+        }
+        let xml = text(0).ok_or_else(|| {
+            format!(
+                "{}: the model finds no configuration in {}",
+                path.display(),
+                dir.display()
+            )
+        })?;
+        let problems = text(3).unwrap_or_default();
+        return Ok(LibraryDescription {
+            model_identifier: text(2).unwrap_or_default(),
+            model_description: xml,
+            documentation: text(1).unwrap_or_default(),
+            problems: problems
+                .lines()
+                .map(str::to_owned)
+                .filter(|l| !l.is_empty())
+                .collect(),
+        });
+    }
     let problems = get("fmi2_export_problems")?;
     Ok(LibraryDescription {
         model_identifier: get("fmi2_export_model_identifier")?,

@@ -73,9 +73,11 @@ pub mod __export {
 
 /// Export a [`Model`] as an FMI 2.0 FMU: emits every `fmi2…` function of the C API (Model
 /// Exchange and Co-Simulation) as `#[no_mangle] extern "C"` symbols forwarding to
-/// [`capi`], plus four introspection symbols used by `cdpr-pack`
+/// [`capi`], plus the introspection symbols used by `cdpr-pack`
 /// (`fmi2_export_model_description`, `fmi2_export_documentation`, `fmi2_export_model_identifier`,
-/// `fmi2_export_problems`, each returning a static NUL-terminated string).
+/// `fmi2_export_problems`, each returning a static NUL-terminated string, and
+/// `fmi2_export_describe`, the same for the configuration in a resources folder,
+/// [`capi::introspect_configured`]).
 ///
 /// Invoke it once, at item level, in the adapter's `cdylib` crate:
 /// `fmi2_export::export_fmu!(MyModel);`
@@ -472,6 +474,20 @@ macro_rules! export_fmu {
             #[unsafe(no_mangle)]
             pub extern "C" fn fmi2_export_problems() -> *const ::std::ffi::c_char {
                 capi::introspect_problems::<M>(&STATICS)
+            }
+
+            /// The description of this FMU for the configuration in a resources folder
+            /// (`fmi2_export::capi::introspect_configured`).
+            ///
+            /// # Safety
+            /// `resource_dir` is NULL or a NUL-terminated string.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2_export_describe(
+                resource_dir: *const ::std::ffi::c_char,
+                what: i32,
+            ) -> *const ::std::ffi::c_char {
+                // SAFETY: forwarded under the same contract.
+                unsafe { capi::introspect_configured::<M>(&STATICS, resource_dir, what) }
             }
         };
     };

@@ -202,6 +202,9 @@ pub struct InstanceContext {
     pub interface: Interface,
     /// The `resources` folder, decoded from the resource-location URI, when given.
     pub resource_dir: Option<std::path::PathBuf>,
+    /// The configuration the instance was declared with ([`Model::configuration`]): `None`
+    /// for the model's own declaration ([`Model::declare`]).
+    pub configuration: Option<std::sync::Arc<str>>,
 }
 
 /// The error a model returns; the layer logs `message` and returns `status`.
@@ -298,6 +301,23 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// The static description (what goes into modelDescription.xml).
     fn info() -> ModelInfo {
         Self::declare().into_info()
+    }
+
+    /// The configuration an FMU of this model carries in its `resources` folder, read at
+    /// fmi2Instantiate (and by the packer, from the folder it packs): `Ok(None)` when the
+    /// folder holds none (the FMU is the model's own, [`Model::declare`]), else a text that
+    /// determines the declaration ([`Model::declare_configured`]) and that the instance finds
+    /// in [`InstanceContext::configuration`]. Instances with equal texts share one
+    /// declaration; its GUID is the one fmi2Instantiate checks. An error refuses the
+    /// instantiation with its message. The default: no configuration.
+    fn configuration(_resource_dir: &std::path::Path) -> ModelResult<Option<String>> {
+        Ok(None)
+    }
+
+    /// The declaration for a configuration text returned by [`Model::configuration`] (a
+    /// model whose variables depend on a file, such as the number of cables of a robot).
+    fn declare_configured(_configuration: &str) -> ModelResult<crate::declare::Vars<Self>> {
+        Err(ModelError::error("this model takes no configuration"))
     }
 
     /// A new instance with every variable at its start value.

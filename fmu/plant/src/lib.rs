@@ -2,11 +2,13 @@
 //! Model Exchange in one): the declaration of its variables (one statement each) on
 //! [`cdpr::plant::Plant`]; everything FMI-specific is the shared layer `fmi2-export`.
 //!
-//! - inputs: `tension[1..8]` [N], `wrench_ext[1..6]` [N, N m]
+//! - inputs: `tension[1..m]` [N] (m = 8 cables for the paper's FMU, the robot's number for
+//!   an FMU packed for a robot), `wrench_ext[1..6]` [N, N m]
 //! - continuous states: `pose[1..6]` (z1 = x, y, z, φ, θ, ψ) and `pose_dot[1..6]` (z2)
 //! - outputs: the states, `omega[1..3]`, `pose_meas`, `pose_dot_meas` (noisy, one noise
 //!   sample per communication step in CS; noise-free in ME), `cable_length`, `cable_speed`
-//! - parameters: the robot (paper robot, true parameters, by default), start state, noise,
+//! - parameters: the robot (paper robot, true parameters, by default; an FMU packed for a
+//!   robot starts from its resources, [`cdpr_fmu_common::Setup`]), start state, noise,
 //!   `max_step` (largest internal RK4 step in CS)
 
 #![warn(missing_docs)]
@@ -19,26 +21,69 @@ use cdpr::robot::{Robot, RobotParams};
 use cdpr::scenario::Scenario;
 use cdpr_fmu_common::{
     accel_unit, build_robot, cdpr_vars, declare_robot, pose_unit, rate_unit, wrench_unit, HasRobot,
-    AXES, CABLES, WRENCH,
+    Setup, AXES, WRENCH,
 };
 use fmi2_export::declare::Vars;
 use fmi2_export::{
     Causality, Initial, InstanceContext, Interface, Log, Model, ModelError, ModelResult, ValueRef,
 };
 use serde::{Deserialize, Serialize};
+use std::path::Path;
 
-fn defaults() -> (Robot, Scenario) {
-    (Robot::paper(40.0, 40.0), Scenario::paper())
+/// The start values: the paper's (the paper robot with its true parameters, the paper
+/// scenario) or those of the robot and scenario an FMU was packed for.
+struct Starts {
+    robot: Robot,
+    pose: [f64; 6],
+    pose_dot: [f64; 6],
+    noise_pose: [f64; 6],
+    noise_pose_dot: [f64; 6],
+    noise_seed: i32,
+    max_step: f64,
+    /// Where the start state comes from, for the descriptions.
+    origin: &'static str,
+}
+
+impl Starts {
+    fn of(setup: Option<&Setup>) -> ModelResult<Starts> {
+        let (robot, s) = match setup {
+            None => (Robot::paper(40.0, 40.0), Scenario::paper()),
+            Some(c) => (c.scenario.plant.clone(), c.scenario.clone()),
+        };
+        let r0 = s.reference.eval(0.0);
+        let (noise_pose, noise_pose_dot, seed) = match &s.noise {
+            Some(n) => (n.pose_std, n.pose_dot_std, n.seed),
+            None => ([0.0; 6], [0.0; 6], 0),
+        };
+        let noise_seed = i32::try_from(seed).map_err(|_| {
+            ModelError::error(format!(
+                "noise.seed = {seed} does not fit the FMU's Integer noise_seed (0 to {})",
+                i32::MAX
+            ))
+        })?;
+        Ok(Starts {
+            robot,
+            pose: s.initial_pose.unwrap_or(r0.pose).into(),
+            pose_dot: s.initial_pose_dot.unwrap_or(r0.pose_dot).into(),
+            noise_pose,
+            noise_pose_dot,
+            noise_seed,
+            max_step: s.plant_step,
+            origin: if setup.is_some() {
+                "the scenario's reference at t = 0"
+            } else {
+                "the paper reference at t = 0"
+            },
+        })
+    }
 }
 
 /// The variables: one statement each (name, size, causality, unit, start, min, description
 /// and the field or getter/setter), value references in this order.
 #[rustfmt::skip] // a table: one variable per statement
-fn declare(v: &mut Vars<PlantFmu>) {
-    let (robot, s) = defaults();
-    let r0 = s.reference.eval(0.0);
-    let noise = s.noise.clone().expect("paper scenario has noise");
-    let tension = v.real("tension").array(CABLES).input().unit("N").start(0.0).min(0.0)
+fn declare(v: &mut Vars<PlantFmu>, st: &Starts) {
+    let m = st.robot.cables();
+    let tension = v.real("tension").array(m).input().unit("N").start(0.0).min(0.0)
         .about_each(|i| format!("tension of cable {} (held over a communication step; >= 0, a cable can only pull)", i + 1))
         .access(|m, i| Ok(m.tension[i]), |m, i, x| {
             if x < 0.0 {
@@ -91,31 +136,31 @@ fn declare(v: &mut Vars<PlantFmu>) {
             let p = m.plant()?;
             Ok(if me { p.pose_dot()[j] } else { p.measurement().pose_dot[j] })
         });
-    v.real("cable_length").array(CABLES).output().unit("m")
+    v.real("cable_length").array(m).output().unit("m")
         .about_each(|i| format!("length ρ_{i} of cable {i} = |a_i − p − R b_i|", i = i + 1))
         .depends(|_| pose.clone())
         .get(|m, i| Ok(m.plant()?.cables().length[i]));
-    v.real("cable_speed").array(CABLES).output().unit("m/s")
+    v.real("cable_speed").array(m).output().unit("m/s")
         .about_each(|i| format!("speed dρ_{i}/dt of cable {i}", i = i + 1))
         .depends(|_| states.clone())
         .get(|m, i| Ok(m.derived()?.1[i]));
-    declare_robot(v, &robot, false, "true");
-    v.real("pose_start").array(6).parameter().unit_each(pose_unit).start_each(|j| r0.pose[j])
-        .about_each(|j| format!("initial pose, {} (default: the paper reference at t = 0)", AXES[j]))
+    declare_robot(v, &st.robot, false, "true");
+    v.real("pose_start").array(6).parameter().unit_each(pose_unit).starts(&st.pose)
+        .about_each(|j| format!("initial pose, {} (default: {})", AXES[j], st.origin))
         .fields(|m| &mut m.pose_start[..]);
-    v.real("pose_dot_start").array(6).parameter().unit_each(rate_unit).start_each(|j| r0.pose_dot[j])
-        .about_each(|j| format!("initial rate, {} (default: the paper reference at t = 0)", AXES[j]))
+    v.real("pose_dot_start").array(6).parameter().unit_each(rate_unit).starts(&st.pose_dot)
+        .about_each(|j| format!("initial rate, {} (default: {})", AXES[j], st.origin))
         .fields(|m| &mut m.pose_dot_start[..]);
-    v.real("noise_std_pose").array(6).parameter().unit_each(pose_unit).starts(&noise.pose_std).min(0.0)
+    v.real("noise_std_pose").array(6).parameter().unit_each(pose_unit).starts(&st.noise_pose).min(0.0)
         .about_each(|j| format!("standard deviation of the noise on pose_meas, {} (>= 0; 0 = none)", AXES[j]))
         .fields(|m| &mut m.noise_pose[..]);
-    v.real("noise_std_pose_dot").array(6).parameter().unit_each(rate_unit).starts(&noise.pose_dot_std).min(0.0)
+    v.real("noise_std_pose_dot").array(6).parameter().unit_each(rate_unit).starts(&st.noise_pose_dot).min(0.0)
         .about_each(|j| format!("standard deviation of the noise on pose_dot_meas, {} (>= 0; 0 = none)", AXES[j]))
         .fields(|m| &mut m.noise_pose_dot[..]);
-    v.real("max_step").parameter().unit("s").start(s.plant_step).min(MIN_INTEGRATION_STEP)
+    v.real("max_step").parameter().unit("s").start(st.max_step).min(MIN_INTEGRATION_STEP)
         .about("largest internal RK4 step in Co-Simulation (>= 1e-9 s); a communication step h is split into ceil(h / max_step) equal steps")
         .field(|m| &mut m.max_step);
-    v.integer("noise_seed").parameter().start(noise.seed as i32).min(0)
+    v.integer("noise_seed").parameter().start(st.noise_seed).min(0)
         .about("seed of the noise generator (Xoshiro256++, >= 0); equal seeds give identical noise")
         .access(|m, _| Ok(m.noise_seed), |m, _, x| {
             if x < 0 {
@@ -126,6 +171,16 @@ fn declare(v: &mut Vars<PlantFmu>) {
             m.noise_seed = x;
             Ok(())
         });
+}
+
+/// The declaration for the paper (`None`) or for the robot an FMU was packed for.
+fn declare_for(setup: Option<&Setup>) -> ModelResult<Vars<PlantFmu>> {
+    let st = Starts::of(setup)?;
+    let description = format!(
+        "Cable-driven parallel robot (6 DoF, {} cables): rigid-body dynamics in regular-form coordinates under cable tensions and an external wrench, with seeded measurement noise (Schenk et al., ICSTCC 2015)",
+        st.robot.cables()
+    );
+    Ok(cdpr_vars("CdprPlant", &description, setup, |v| declare(v, &st)))
 }
 
 /// The plant FMU instance.
@@ -139,14 +194,18 @@ pub struct PlantFmu {
     noise_pose_dot: [f64; 6],
     noise_seed: i32,
     max_step: f64,
-    tension: [f64; CABLES],
+    /// One per cable of the declaration (m).
+    tension: Vec<f64>,
     wrench_ext: [f64; 6],
     start_time: f64,
     plant: Option<Plant>,
-    /// der(pose_dot) and the cable speeds at the current state and inputs, computed once
+    /// der(pose_dot) at the current state and inputs, computed once with the cable speeds
     /// (derived data: cleared by every change of state, input or parameter).
     #[serde(skip)]
-    derived: Option<([f64; 6], [f64; CABLES])>,
+    derived: Option<[f64; 6]>,
+    /// The cable speeds of `derived` (valid while it is `Some`; sized m on first use).
+    #[serde(skip)]
+    speeds: Vec<f64>,
 }
 
 /// A noise deviation error, named by its FMU variable.
@@ -194,13 +253,14 @@ impl PlantFmu {
     }
 
     /// der(pose_dot) and the cable speeds at the current state and inputs.
-    fn derived(&mut self) -> ModelResult<&([f64; 6], [f64; CABLES])> {
+    fn derived(&mut self) -> ModelResult<([f64; 6], &[f64])> {
         if self.derived.is_none() {
-            let (tension, wrench) = (self.tension, Vector6::from(self.wrench_ext));
-            let p = self.plant()?;
+            let wrench = Vector6::from(self.wrench_ext);
+            self.plant()?;
+            let p = self.plant.as_mut().expect("just built");
             let (time, pose, pose_dot) = (p.time(), *p.pose(), *p.pose_dot());
             let acc = p
-                .derivative(time, &pose, &pose_dot, &tension, &wrench)
+                .derivative(time, &pose, &pose_dot, &self.tension, &wrench)
                 .map_err(|e| {
                     // the state is outside the model's domain (gimbal lock |cos θ| < 1e-4):
                     // fmi2Discard (FMI 2.0 sec. 2.1.3), the integrator may retry a smaller
@@ -210,11 +270,11 @@ impl PlantFmu {
                     ))
                 })?;
             // derivative() refreshed the cable scratch at the current state.
-            let mut speeds = [0.0; CABLES];
-            p.cable_speeds(&mut speeds);
-            self.derived = Some((acc.into(), speeds));
+            self.speeds.resize(self.tension.len(), 0.0);
+            p.cable_speeds(&mut self.speeds);
+            self.derived = Some(acc.into());
         }
-        Ok(self.derived.as_ref().expect("just computed"))
+        Ok((self.derived.expect("just computed"), &self.speeds))
     }
 }
 
@@ -226,31 +286,34 @@ impl HasRobot for PlantFmu {
 
 impl Model for PlantFmu {
     fn declare() -> Vars<Self> {
-        cdpr_vars(
-            "CdprPlant",
-            "Cable-driven parallel robot (6 DoF, 8 cables): rigid-body dynamics in regular-form coordinates under cable tensions and an external wrench, with seeded measurement noise (Schenk et al., ICSTCC 2015)",
-            declare,
-        )
+        declare_for(None).expect("the paper's start values")
+    }
+
+    fn configuration(resource_dir: &Path) -> ModelResult<Option<String>> {
+        cdpr_fmu_common::configuration(resource_dir)
+    }
+
+    fn declare_configured(configuration: &str) -> ModelResult<Vars<Self>> {
+        declare_for(Some(&Setup::parse(configuration)?))
     }
 
     fn instantiate(ctx: &InstanceContext) -> ModelResult<Self> {
-        let (robot, s) = defaults();
-        let r0 = s.reference.eval(0.0);
-        let noise = s.noise.expect("paper noise");
+        let st = Starts::of(Setup::of(ctx)?.as_ref())?;
         Ok(Self {
             model_exchange: ctx.interface == Interface::ModelExchange,
-            robot: robot.to_params(),
-            pose_start: r0.pose.into(),
-            pose_dot_start: r0.pose_dot.into(),
-            noise_pose: noise.pose_std,
-            noise_pose_dot: noise.pose_dot_std,
-            noise_seed: noise.seed as i32,
-            max_step: s.plant_step,
-            tension: [0.0; CABLES],
+            tension: vec![0.0; st.robot.cables()],
+            robot: st.robot.to_params(),
+            pose_start: st.pose,
+            pose_dot_start: st.pose_dot,
+            noise_pose: st.noise_pose,
+            noise_pose_dot: st.noise_pose_dot,
+            noise_seed: st.noise_seed,
+            max_step: st.max_step,
             wrench_ext: [0.0; 6],
             start_time: 0.0,
             plant: None,
             derived: None,
+            speeds: Vec::new(),
         })
     }
 
@@ -286,11 +349,11 @@ impl Model for PlantFmu {
     }
 
     fn do_step(&mut self, _t: f64, h: f64, _log: &mut dyn Log) -> ModelResult<()> {
-        let (tension, wrench, max_step) =
-            (self.tension, Vector6::from(self.wrench_ext), self.max_step);
+        let (wrench, max_step) = (Vector6::from(self.wrench_ext), self.max_step);
         self.derived = None;
-        self.plant()?
-            .step(h, max_step, &tension, &|_| wrench)
+        self.plant()?;
+        let p = self.plant.as_mut().expect("just built");
+        p.step(h, max_step, &self.tension, &|_| wrench)
             .map_err(|e| ModelError::error(format!("doStep: {e}; the state is unchanged")))
     }
 
@@ -298,6 +361,13 @@ impl Model for PlantFmu {
         let mut fresh = self.clone();
         fresh.invalidate();
         fresh.plant()?;
+        if self.tension.len() != self.robot.world_anchors.len() {
+            return Err(ModelError::error(format!(
+                "the state has {} tensions for {} cables",
+                self.tension.len(),
+                self.robot.world_anchors.len()
+            )));
+        }
         let inputs = self.tension.iter().chain(&self.wrench_ext);
         if inputs.chain(&[self.start_time]).any(|x| !x.is_finite()) || self.noise_seed < 0 {
             return Err(ModelError::error(

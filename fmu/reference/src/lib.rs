@@ -3,19 +3,77 @@
 //! declaration of its variables on [`cdpr::reference`]; outputs depend on time only.
 //!
 //! Per axis j: `offset[j] + trajectory_scale · amplitude[j] · sin(2π t / period[j] + phase[j])`;
-//! four wrench pulses with raised-cosine edges of `pulse_edge`, scaled by
-//! `disturbance_scale` (0 switches them off, as `trajectory_scale = 0` holds the offsets).
+//! wrench pulses (the paper's four, or the scenario's of an FMU packed for a robot) with
+//! raised-cosine edges of `pulse_edge`, scaled by `disturbance_scale` (0 switches them off,
+//! as `trajectory_scale = 0` holds the offsets).
 
 #![warn(missing_docs)]
 
 use cdpr::reference::{Disturbance, RefPoint, ReferenceField, ReferenceProblem, Trajectory};
-use cdpr_fmu_common::{accel_unit, cdpr_vars, pose_unit, rate_unit, wrench_unit, AXES, WRENCH};
+use cdpr_fmu_common::{
+    accel_unit, cdpr_vars, pose_unit, rate_unit, wrench_unit, Setup, AXES, WRENCH,
+};
 use fmi2_export::declare::Vars;
 use fmi2_export::{Causality, InstanceContext, Log, Model, ModelError, ModelResult};
 use serde::{Deserialize, Serialize};
+use std::path::Path;
 
-/// Number of disturbance pulses.
+/// Number of disturbance pulses of the paper's FMU.
 pub const PULSES: usize = 4;
+
+/// The start values: the paper's trajectory and pulses, or the scenario's of an FMU packed
+/// for a robot, in the FMU's form: one sinusoid per axis (an axis without one gets a
+/// sinusoid of amplitude 0, which adds exactly nothing) and one edge for every pulse.
+fn starts(setup: Option<&Setup>) -> ModelResult<(Trajectory, Disturbance)> {
+    let Some(c) = setup else {
+        return Ok((Trajectory::paper(), Disturbance::paper()));
+    };
+    let (mut tr, d) = (c.scenario.reference.clone(), c.scenario.disturbance.clone());
+    const NAMES: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
+    for (j, a) in tr.axes.iter_mut().enumerate() {
+        match a.terms.len() {
+            0 => a.terms.push(cdpr::reference::Sinusoid {
+                amplitude: 0.0,
+                period: 1.0,
+                phase: 0.0,
+            }),
+            1 => {}
+            n => {
+                return Err(ModelError::error(format!(
+                    "the reference FMU has one sinusoid per axis; reference.{} of the scenario has {n}",
+                    NAMES[j]
+                )))
+            }
+        }
+    }
+    let Some(first) = d.pulses.first() else {
+        return Err(ModelError::error(
+            "the reference FMU needs at least one [[disturbance]] pulse (give one with a zero wrench for none)",
+        ));
+    };
+    if let Some((i, p)) = d.pulses.iter().enumerate().find(|(_, p)| p.edge != first.edge) {
+        return Err(ModelError::error(format!(
+            "the reference FMU has one pulse_edge for every pulse; disturbance[{}].edge = {} differs from disturbance[1].edge = {}",
+            i + 1,
+            p.edge,
+            first.edge
+        )));
+    }
+    Ok((tr, d))
+}
+
+/// The declaration for the paper (`None`) or for the scenario an FMU was packed for.
+fn declare_for(setup: Option<&Setup>) -> ModelResult<Vars<ReferenceFmu>> {
+    let (tr, d) = starts(setup)?;
+    let description = match setup {
+        None => "Reference trajectory (pose, rate, acceleration) and external-wrench profile of the paper scenario (Schenk et al., ICSTCC 2015, Sec. IV)".to_string(),
+        Some(c) => format!(
+            "Reference trajectory (pose, rate, acceleration) and external-wrench profile of the scenario '{}'",
+            c.scenario.name
+        ),
+    };
+    Ok(cdpr_vars("CdprReference", &description, setup, |v| declare(v, &tr, &d)))
+}
 
 /// The sinusoid of axis j (one per axis in the FMU).
 macro_rules! sine {
@@ -27,8 +85,8 @@ macro_rules! sine {
 /// The variables: one statement each (name, size, causality, unit, start, min, description
 /// and the field or getter/setter), value references in this order.
 #[rustfmt::skip] // a table: one variable per statement
-fn declare(v: &mut Vars<ReferenceFmu>) {
-    let (tr, d) = (Trajectory::paper(), Disturbance::paper());
+fn declare(v: &mut Vars<ReferenceFmu>, tr: &Trajectory, d: &Disturbance) {
+    let pulses = d.pulses.len();
     v.real("pose_ref").array(6).output().discrete().unit_each(pose_unit)
         .about_each(|j| format!("reference pose z1,d, {}", AXES[j]))
         .get(|m, j| Ok(m.outputs().0.pose[j]));
@@ -41,10 +99,10 @@ fn declare(v: &mut Vars<ReferenceFmu>) {
     v.real("wrench_ext").array(6).output().discrete().unit_each(wrench_unit)
         .about_each(|j| format!("external wrench ζ (force world frame, torque about the platform origin), {}", WRENCH[j]))
         .get(|m, j| Ok(m.outputs().1[j]));
-    v.real("trajectory_scale").parameter().start(1.0)
+    v.real("trajectory_scale").parameter().start(tr.scale)
         .about("scale of every sinusoidal amplitude (1 = the paper, 0 = hold the offsets)")
         .field(|m| &mut m.trajectory.scale);
-    v.real("disturbance_scale").parameter().start(1.0)
+    v.real("disturbance_scale").parameter().start(d.scale)
         .about("scale of every disturbance pulse (1 = the paper, 0 = no disturbance)")
         .field(|m| &mut m.disturbance.scale);
     // per axis j (the value references interleave the four arrays)
@@ -71,13 +129,13 @@ fn declare(v: &mut Vars<ReferenceFmu>) {
     }
     // per pulse p
     for (p, pulse) in d.pulses.iter().enumerate() {
-        v.real("pulse_start").array(PULSES).at(p).parameter().unit("s").start(pulse.start)
+        v.real("pulse_start").array(pulses).at(p).parameter().unit("s").start(pulse.start)
             .about_each(|p| format!("pulse {}: start of the rising edge", p + 1))
             .access(|m, p| Ok(m.disturbance.pulses[p].start), |m, p, x| { m.disturbance.pulses[p].start = x; Ok(()) });
-        v.real("pulse_end").array(PULSES).at(p).parameter().unit("s").start(pulse.end)
+        v.real("pulse_end").array(pulses).at(p).parameter().unit("s").start(pulse.end)
             .about_each(|p| format!("pulse {}: start of the falling edge", p + 1))
             .access(|m, p| Ok(m.disturbance.pulses[p].end), |m, p, x| { m.disturbance.pulses[p].end = x; Ok(()) });
-        v.real("pulse_wrench").matrix(PULSES, 6).only(6 * p..6 * p + 6).parameter().unit_each(|e| wrench_unit(e % 6))
+        v.real("pulse_wrench").matrix(pulses, 6).only(6 * p..6 * p + 6).parameter().unit_each(|e| wrench_unit(e % 6))
             .start_each(|e| pulse.wrench[e % 6])
             .about_each(|e| format!("pulse {}: wrench component {}", e / 6 + 1, WRENCH[e % 6]))
             .access(|m, e| Ok(m.disturbance.pulses[e / 6].wrench[e % 6]), |m, e, x| { m.disturbance.pulses[e / 6].wrench[e % 6] = x; Ok(()) });
@@ -152,17 +210,22 @@ fn refuse_if(r: Result<(), Vec<ReferenceProblem>>, field: ReferenceField) -> Mod
 
 impl Model for ReferenceFmu {
     fn declare() -> Vars<Self> {
-        cdpr_vars(
-            "CdprReference",
-            "Reference trajectory (pose, rate, acceleration) and external-wrench profile of the paper scenario (Schenk et al., ICSTCC 2015, Sec. IV)",
-            declare,
-        )
+        declare_for(None).expect("the paper's reference")
     }
 
-    fn instantiate(_ctx: &InstanceContext) -> ModelResult<Self> {
+    fn configuration(resource_dir: &Path) -> ModelResult<Option<String>> {
+        cdpr_fmu_common::configuration(resource_dir)
+    }
+
+    fn declare_configured(configuration: &str) -> ModelResult<Vars<Self>> {
+        declare_for(Some(&Setup::parse(configuration)?))
+    }
+
+    fn instantiate(ctx: &InstanceContext) -> ModelResult<Self> {
+        let (trajectory, disturbance) = starts(Setup::of(ctx)?.as_ref())?;
         Ok(Self {
-            trajectory: Trajectory::paper(),
-            disturbance: Disturbance::paper(),
+            trajectory,
+            disturbance,
             time: 0.0,
             outputs: None,
         })
@@ -184,12 +247,12 @@ impl Model for ReferenceFmu {
 
     fn validate_restored(&self, _time: f64) -> ModelResult<()> {
         if self.trajectory.axes.iter().any(|a| a.terms.len() != 1)
-            || self.disturbance.pulses.len() != PULSES
+            || self.disturbance.pulses.is_empty()
             || !self.time.is_finite()
         {
-            return Err(ModelError::error(format!(
-                "the reference needs one term per axis, {PULSES} pulses and a finite time"
-            )));
+            return Err(ModelError::error(
+                "the reference needs one term per axis, a pulse and a finite time",
+            ));
         }
         self.check()
     }
