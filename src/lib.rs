@@ -6,7 +6,7 @@
 //! items as `cdpr_core::robot`, `cdpr_core::control`, ….
 //!
 //! Modules: the core's [`robot`], [`kinematics`], [`dynamics`], [`tension`], [`control`],
-//! [`reference`], [`plant`], [`scenario`], [`sim`], [`metrics`], [`workspace`]; this crate's [`claims`],
+//! [`reference`], [`plant`], [`scenario`], [`sim`], [`metrics`], [`workspace`]; this crate's [`claims`], [`fmupack`] (FMUs packed for a robot),
 //! [`report`], [`plot`], [`study`], [`wsmap`] (workspace maps).
 
 #![warn(missing_docs)]
@@ -19,6 +19,7 @@ pub use cdpr_core::{
 };
 
 pub mod claims;
+pub mod fmupack;
 pub mod plot;
 pub mod report;
 pub mod study;

@@ -142,9 +142,25 @@ struct StudyArgs {
 
 #[derive(Args)]
 struct PackArgs {
-    /// Output folder (relative to the working directory).
-    #[arg(long, default_value = "fmu")]
-    out: PathBuf,
+    /// Output folder (relative to the working directory); default fmu, or fmu/<NAME> for
+    /// FMUs packed for a robot.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Pack the FMUs for this robot (robots/*.toml): m cables, its values as start values
+    /// (default: the scenario's plant; without --robot and --scenario, the paper's FMUs).
+    #[arg(long)]
+    robot: Option<PathBuf>,
+    /// The controller's nominal model (default: --robot when given, else the scenario's).
+    #[arg(long)]
+    nominal: Option<PathBuf>,
+    /// The scenario (scenarios/*.toml): reference, disturbance, noise, gains, sample period
+    /// (default: the paper scenario); its robots unless --robot/--nominal say otherwise.
+    #[arg(long)]
+    scenario: Option<PathBuf>,
+    /// Name of the FMUs' robot in their model names, CdprPlant_<NAME>, … (default: the
+    /// robot's name).
+    #[arg(long)]
+    name: Option<String>,
     /// Folder of libcdpr_fmu_{plant,controller,reference}.so; default
     /// $CDPR_FMU_LIB_DIR, else the folder of this executable.
     #[arg(long)]
@@ -496,15 +512,44 @@ fn study_cmd(args: StudyArgs) -> Result<(), String> {
 fn pack_cmd(args: PackArgs) -> Result<(), String> {
     let PackArgs {
         out,
+        robot,
+        nominal,
+        scenario,
+        name,
         lib_dir,
         platform,
     } = args;
+    let request = cdpr::fmupack::Request {
+        robot,
+        nominal,
+        scenario,
+        name,
+    };
     let mut options =
         cdpr_pack::cli::parse(platform.into_iter().flat_map(|p| ["--platform".into(), p]))
             .map_err(|e| e.0)?;
     options.lib_dir = Some(cdpr_pack::cli::find_lib_dir(lib_dir.as_deref()).map_err(|e| e.0)?);
+    if !request.any() {
+        options.out = Some(out.unwrap_or_else(|| "fmu".into()));
+        return cdpr_pack::cli::run(options).map_err(|e| e.0);
+    }
+    let r = cdpr::fmupack::resources(&request)?;
+    let out = out.unwrap_or_else(|| PathBuf::from("fmu").join(&r.name));
+    eprintln!(
+        "packing for robot '{}' ({} cables) and scenario '{}' as '{}'",
+        r.scenario.plant.name,
+        r.scenario.plant.cables(),
+        r.scenario.name,
+        r.name
+    );
+    let staging = std::env::temp_dir().join(format!("cdpr-pack-resources-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&staging);
+    cdpr::fmupack::write(&r, &staging)?;
     options.out = Some(out);
-    cdpr_pack::cli::run(options).map_err(|e| e.0)
+    options.resources = Some(staging.clone());
+    let result = cdpr_pack::cli::run(options).map_err(|e| e.0);
+    let _ = std::fs::remove_dir_all(&staging);
+    result
 }
 
 /// `cdpr workspace`: the static wrench-feasible workspace of a robot on a grid.

@@ -107,7 +107,7 @@ def closed_loop(plant_fmu, controller_fmu, reference_fmu, duration=10.0, te=1e-3
         ctrl.set("pose_dot_meas", meas[1])
         for g in ["pose_ref", "pose_dot_ref", "pose_ddot_ref"]:
             ctrl.set(g, r[g])
-        tension = ctrl.get("tension", 8)
+        tension = ctrl.get("tension")
         cols["time"].append(t)
         cols["pose"].append(plant.get("pose", 6))
         cols["pose_dot"].append(plant.get("pose_dot", 6))
@@ -148,7 +148,8 @@ def read_native(path):
                         ("pose_dot_meas", "pose_dot_meas"), ("ref", "ref"), ("wrench", "wrench"),
                         ("sigma", "sigma"), ("alpha", "alpha"), ("wrench_ext", "wrench_ext")]:
         out[key] = group(prefix, AXES)
-    out["tension"] = np.array([[float(r[f"tension_{i}"]) for i in range(1, 9)] for r in rows])
+    m = sum(1 for k in rows[0] if k.startswith("tension_") and k[8:].isdigit())
+    out["tension"] = np.array([[float(r[f"tension_{i}"]) for i in range(1, m + 1)] for r in rows])
     return out
 
 

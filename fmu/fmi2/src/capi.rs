@@ -423,11 +423,12 @@ pub unsafe fn instantiate<M: Model>(
             }
         };
         // the FMU's configuration (resources/), when it carries one, declares the variables
-        let (data, configuration) = match resource_dir.as_deref().map(|d| statics.configured::<M>(d)) {
-            None | Some(Ok(None)) => (data, None),
-            Some(Ok(Some((text, configured, _)))) => (configured, Some(text)),
-            Some(Err(e)) => return fail(&logger, format!("the FMU's configuration: {e}")),
-        };
+        let (data, configuration) =
+            match resource_dir.as_deref().map(|d| statics.configured::<M>(d)) {
+                None | Some(Ok(None)) => (data, None),
+                Some(Ok(Some((text, configured, _)))) => (configured, Some(text)),
+                Some(Err(e)) => return fail(&logger, format!("the FMU's configuration: {e}")),
+            };
         match &guid {
             None => return fail(&logger, "fmuGUID is NULL".into()),
             Some(g) if *g != data.info.guid => {
@@ -436,7 +437,10 @@ pub unsafe fn instantiate<M: Model>(
                     (Some(d), None) => format!(" (declared without a configuration: none in {})", d.display()),
                     (Some(d), Some(_)) => format!(" (declared from the configuration in {})", d.display()),
                 };
-                let msg = format!("wrong GUID '{g}', this FMU's GUID is '{}'{where_}", data.info.guid);
+                let msg = format!(
+                    "wrong GUID '{g}', this FMU's GUID is '{}'{where_}",
+                    data.info.guid
+                );
                 return fail(&logger, msg);
             }
             Some(_) => {}
@@ -1245,8 +1249,10 @@ pub unsafe fn introspect_configured<M: Model>(
     let Some(dir) = (unsafe { string(resource_dir) }) else {
         return ptr::null();
     };
-    catch_unwind(AssertUnwindSafe(|| statics.describe::<M>(Path::new(&dir), what)))
-        .unwrap_or(ptr::null())
+    catch_unwind(AssertUnwindSafe(|| {
+        statics.describe::<M>(Path::new(&dir), what)
+    }))
+    .unwrap_or(ptr::null())
 }
 
 /// `fmi2_export_documentation`: documentation/index.html of `M`.

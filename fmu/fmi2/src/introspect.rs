@@ -85,8 +85,7 @@ fn read(path: &Path, resource_dir: Option<&Path>) -> Result<LibraryDescription, 
             let p = unsafe { describe(c_dir.as_ptr(), what) };
             // SAFETY: non-NULL pointers are NUL-terminated strings the library keeps until it
             // is unloaded; each is copied before `lib` is dropped.
-            (!p.is_null())
-                .then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+            (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
         };
         if let Some(e) = text(4) {
             return Err(format!(

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use crate::{
-    cargo_library_name, connect_by_name, pack_libraries_for_platforms, strip_debug_copy, write_ssp,
+    cargo_library_name, connect_by_name, pack_libraries_configured, strip_debug_copy, write_ssp,
     PackError, Result, PLATFORM,
 };
 
@@ -40,6 +40,12 @@ the library itself).
   --ssp FILE       write this SSP (in --out) connecting the FMUs by equal variable names
   --no-ssp         do not write an SSP
   --xml-dir DIR    also write DIR/<modelIdentifier>.xml (the modelDescription.xml)
+  --resources DIR  pack the files of DIR as every FMU's resources/, each described by its
+                   library for the configuration there (an FMU packed for a robot:
+                   `cdpr pack --scenario FILE` writes DIR)
+  --fmu NAME=FMU   pack nothing: write the SSP (--ssp, required) of these already packed
+                   FMUs, component NAME each, connected by equal variable names; FMUs
+                   packed for different robots are refused (repeatable)
   --no-strip       pack the libraries as they are (default: without debug information,
                    via `strip --strip-debug` when the tool is installed)
   -h, --help       this text
@@ -64,6 +70,11 @@ pub struct Options {
     pub xml_dir: Option<PathBuf>,
     /// Pack the libraries with their debug information.
     pub no_strip: bool,
+    /// The files of every FMU's `resources/`, and the configuration each library is
+    /// described for.
+    pub resources: Option<PathBuf>,
+    /// Already packed FMUs `(component, path)` to write an SSP of, instead of packing.
+    pub fmus: Vec<(String, PathBuf)>,
     /// Print the usage and do nothing else.
     pub help: bool,
 }
@@ -98,6 +109,20 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Options> {
             "--no-ssp" => o.no_ssp = true,
             "--no-strip" => o.no_strip = true,
             "--xml-dir" => o.xml_dir = Some(value("--xml-dir")?.into()),
+            "--resources" => o.resources = Some(value("--resources")?.into()),
+            "--fmu" => {
+                let v = value("--fmu")?;
+                match v.split_once('=') {
+                    Some((c, f)) if !c.is_empty() && !f.is_empty() => {
+                        o.fmus.push((c.to_string(), f.into()))
+                    }
+                    _ => {
+                        return Err(PackError(format!(
+                            "--fmu wants NAME=FMU, not '{v}'\n\n{USAGE}"
+                        )))
+                    }
+                }
+            }
             s if s.starts_with('-') => {
                 return Err(PackError(format!("unknown option {s}\n\n{USAGE}")))
             }
@@ -238,6 +263,9 @@ pub fn run(o: Options) -> Result<()> {
         return Ok(());
     }
     let out = o.out.clone().unwrap_or_else(|| "fmu".into());
+    if !o.fmus.is_empty() {
+        return ssp_of_fmus(&o, &out);
+    }
     let defaults = o.libs.is_empty();
     let (names, libs): (Vec<Option<&str>>, Vec<PathBuf>) = if defaults {
         let dir = o.lib_dir.clone().unwrap_or_else(|| "target/release".into());
@@ -302,7 +330,7 @@ fn pack_and_write(
                 .collect::<Result<Vec<_>>>()?,
         );
     }
-    let packed = pack_libraries_for_platforms(&to_pack, &others_to_pack, out)?;
+    let packed = pack_libraries_configured(&to_pack, &others_to_pack, o.resources.as_deref(), out)?;
     for ((d, path), other) in packed.iter().zip(&others_to_pack) {
         let platforms: Vec<&str> = std::iter::once(PLATFORM)
             .chain(other.iter().map(|(p, _)| p.as_str()))
@@ -340,20 +368,40 @@ fn pack_and_write(
                 )
             })
             .collect();
-        let fmus: Vec<(&str, &Path)> = comps
-            .iter()
-            .map(|(c, p)| (c.as_str(), p.as_path()))
-            .collect();
-        let conns = connect_by_name(&fmus)?;
-        let conn_refs: Vec<(&str, &str, &str, &str)> = conns
-            .iter()
-            .map(|(a, b, c, d)| (a.as_str(), b.as_str(), c.as_str(), d.as_str()))
-            .collect();
-        let path = out.join(&ssp);
-        write_ssp(&path, &fmus, &conn_refs)?;
-        println!("wrote {} ({} connections)", path.display(), conns.len());
+        write_connected_ssp(&out.join(&ssp), &comps)?;
     }
     Ok(())
+}
+
+/// Write the SSP `path` of the FMUs `(component, path)`, connected by equal variable names.
+fn write_connected_ssp(path: &Path, comps: &[(String, PathBuf)]) -> Result<()> {
+    let fmus: Vec<(&str, &Path)> = comps
+        .iter()
+        .map(|(c, p)| (c.as_str(), p.as_path()))
+        .collect();
+    let conns = connect_by_name(&fmus)?;
+    let conn_refs: Vec<(&str, &str, &str, &str)> = conns
+        .iter()
+        .map(|(a, b, c, d)| (a.as_str(), b.as_str(), c.as_str(), d.as_str()))
+        .collect();
+    write_ssp(path, &fmus, &conn_refs)?;
+    println!("wrote {} ({} connections)", path.display(), conns.len());
+    Ok(())
+}
+
+/// `--fmu NAME=FMU ...`: the SSP `--ssp` (in `--out`) of already packed FMUs.
+fn ssp_of_fmus(o: &Options, out: &Path) -> Result<()> {
+    let Some(ssp) = &o.ssp else {
+        return Err(PackError(format!(
+            "--fmu writes an SSP: give its file name with --ssp\n\n{USAGE}"
+        )));
+    };
+    if !o.libs.is_empty() || o.resources.is_some() {
+        return Err(PackError(
+            "--fmu packs nothing: it takes no LIB and no --resources".into(),
+        ));
+    }
+    write_connected_ssp(&out.join(ssp), &o.fmus)
 }
 
 /// `cdpr-pack ARGS`: parse, run, report an error on stderr; the exit code.

@@ -19,7 +19,7 @@
 
 #![warn(missing_docs)]
 
-use std::collections::{BTreeMap, HashMap, HashSet};
+use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 use std::fs::File;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
@@ -153,12 +153,42 @@ fn write_zip(out: &Path, entries: &[Entry]) -> Result<()> {
     Ok(())
 }
 
-/// Write an FMU from its parts: `binaries` are `(platform folder, shared library)`.
+/// The files of the folder `dir` and its subfolders as `(path relative to dir with '/',
+/// content)`, sorted by path (an FMU's `resources/`).
+pub fn read_resources(dir: &Path) -> Result<Vec<(String, Vec<u8>)>> {
+    fn walk(root: &Path, dir: &Path, out: &mut Vec<(String, Vec<u8>)>) -> Result<()> {
+        let entries = std::fs::read_dir(dir).ctx(|| format!("cannot read {}", dir.display()))?;
+        for e in entries {
+            let path = e.ctx(|| format!("cannot read {}", dir.display()))?.path();
+            if path.is_dir() {
+                walk(root, &path, out)?;
+            } else {
+                let rel = path.strip_prefix(root).expect("under root");
+                let name: Vec<String> = rel
+                    .components()
+                    .map(|c| c.as_os_str().to_string_lossy().into_owned())
+                    .collect();
+                let bytes =
+                    std::fs::read(&path).ctx(|| format!("cannot read {}", path.display()))?;
+                out.push((name.join("/"), bytes));
+            }
+        }
+        Ok(())
+    }
+    let mut out = Vec::new();
+    walk(dir, dir, &mut out)?;
+    out.sort();
+    Ok(out)
+}
+
+/// Write an FMU from its parts: `binaries` are `(platform folder, shared library)`,
+/// `resources` the files of `resources/` ([`read_resources`]).
 fn write_fmu(
     model_identifier: &str,
     xml: &str,
     html: &str,
     binaries: &[(&str, &Path)],
+    resources: &[(String, Vec<u8>)],
     out: &Path,
 ) -> Result<()> {
     let deflate = CompressionMethod::Deflated;
@@ -190,6 +220,9 @@ fn write_fmu(
         false,
         deflate,
     ));
+    for (name, bytes) in resources {
+        entries.push((format!("resources/{name}"), bytes.clone(), false, deflate));
+    }
     write_zip(out, &entries)
 }
 
@@ -212,6 +245,7 @@ pub fn pack_fmu(info: &ModelInfo, shared_lib: &Path, out: &Path) -> Result<()> {
         &xml,
         &html,
         &[(PLATFORM, shared_lib)],
+        &[],
         out,
     )
 }
@@ -233,7 +267,28 @@ pub fn pack_fmu_for_platforms(
     others: &[(&str, &Path)],
     out: &Path,
 ) -> Result<LibraryDescription> {
-    let d = read_library(shared_lib).map_err(PackError)?;
+    pack_fmu_configured(shared_lib, others, None, out)
+}
+
+/// [`pack_fmu_for_platforms`] for the configuration in the folder `resources`, when given:
+/// the description is the one the library declares for it
+/// ([`fmi2_export::introspect::read_library_configured`]) and the folder's files become the
+/// FMU's `resources/`, where the instance reads the same configuration.
+pub fn pack_fmu_configured(
+    shared_lib: &Path,
+    others: &[(&str, &Path)],
+    resources: Option<&Path>,
+    out: &Path,
+) -> Result<LibraryDescription> {
+    let d = match resources {
+        None => read_library(shared_lib),
+        Some(dir) => fmi2_export::introspect::read_library_configured(shared_lib, dir),
+    }
+    .map_err(PackError)?;
+    let files = match resources {
+        None => Vec::new(),
+        Some(dir) => read_resources(dir)?,
+    };
     if !d.problems.is_empty() {
         return err(format!(
             "the model description in {} is inconsistent:\n  {}",
@@ -260,6 +315,7 @@ pub fn pack_fmu_for_platforms(
         &d.model_description,
         &d.documentation,
         &binaries,
+        &files,
         out,
     )?;
     Ok(d)
@@ -295,6 +351,17 @@ pub fn pack_libraries_for_platforms(
     others: &[Vec<(String, PathBuf)>],
     out_dir: &Path,
 ) -> Result<Vec<(LibraryDescription, PathBuf)>> {
+    pack_libraries_configured(libs, others, None, out_dir)
+}
+
+/// [`pack_libraries_for_platforms`], every FMU for the configuration in `resources`
+/// ([`pack_fmu_configured`]).
+pub fn pack_libraries_configured(
+    libs: &[PathBuf],
+    others: &[Vec<(String, PathBuf)>],
+    resources: Option<&Path>,
+    out_dir: &Path,
+) -> Result<Vec<(LibraryDescription, PathBuf)>> {
     if others.len() != libs.len() {
         return err("one list of other-platform binaries per library is needed");
     }
@@ -307,7 +374,7 @@ pub fn pack_libraries_for_platforms(
                 .iter()
                 .map(|(p, b)| (p.as_str(), b.as_path()))
                 .collect();
-            let d = pack_fmu_for_platforms(lib, &refs, &out)?;
+            let d = pack_fmu_configured(lib, &refs, resources, &out)?;
             Ok((d, out))
         })
         .collect()
@@ -473,6 +540,90 @@ pub fn connect_by_name(fmus: &[(&str, &Path)]) -> Result<Vec<(String, String, St
     Ok(out)
 }
 
+/// The files under `resources/` inside an FMU, `(name below resources/, content)`, sorted.
+pub fn fmu_resources(fmu: &Path) -> Result<Vec<(String, Vec<u8>)>> {
+    let file = File::open(fmu).ctx(|| format!("cannot open {}", fmu.display()))?;
+    let mut zip =
+        ZipArchive::new(file).ctx(|| format!("{} is not a zip archive", fmu.display()))?;
+    let mut out = Vec::new();
+    for i in 0..zip.len() {
+        let mut entry = zip
+            .by_index(i)
+            .ctx(|| format!("cannot read {}", fmu.display()))?;
+        let entry_name = entry
+            .name()
+            .ctx(|| format!("an entry name of {}", fmu.display()))?
+            .into_owned();
+        let Some(name) = entry_name.strip_prefix("resources/").map(str::to_owned) else {
+            continue;
+        };
+        if name.is_empty() || name.ends_with('/') {
+            continue;
+        }
+        let mut bytes = Vec::new();
+        entry
+            .read_to_end(&mut bytes)
+            .ctx(|| format!("cannot read resources/{name} of {}", fmu.display()))?;
+        out.push((name, bytes));
+    }
+    out.sort();
+    Ok(out)
+}
+
+/// The value of the attribute `name` of the root element of a modelDescription.xml.
+fn root_attribute(xml: &str, name: &str) -> Option<String> {
+    let start = xml.find("<fmiModelDescription")?;
+    let end = start + xml[start..].find('>')?;
+    let head = &xml[start..end];
+    let key = format!(" {name}=\"");
+    let i = head.find(&key)? + key.len();
+    let j = head[i..].find('"')?;
+    Some(head[i..i + j].to_string())
+}
+
+/// Refuse a system whose FMUs built with fmi2-export were packed for different
+/// configurations (their `resources/` differ: FMUs of different robots, or a robot's and
+/// the paper's): the error names both FMUs, their model names and the first file that differs.
+fn same_configuration(fmus: &[(&str, &Path)]) -> Result<()> {
+    let mut first: Option<(&str, &Path, String, Vec<(String, Vec<u8>)>)> = None;
+    for (comp, fmu) in fmus {
+        let xml = read_model_description(fmu)?;
+        if root_attribute(&xml, "generationTool").as_deref() != Some("fmi2-export") {
+            continue;
+        }
+        let model = root_attribute(&xml, "modelName").unwrap_or_default();
+        let files = fmu_resources(fmu)?;
+        let Some((c0, f0, m0, r0)) = &first else {
+            first = Some((comp, fmu, model, files));
+            continue;
+        };
+        if *r0 == files {
+            continue;
+        }
+        let names: BTreeSet<&String> = r0.iter().chain(&files).map(|(n, _)| n).collect();
+        let differs = names
+            .into_iter()
+            .find(|n| r0.iter().find(|(a, _)| a == *n) != files.iter().find(|(a, _)| a == *n))
+            .map(|n| format!("resources/{n}"))
+            .unwrap_or_default();
+        let what = |r: &[(String, Vec<u8>)]| {
+            if r.is_empty() {
+                "the paper's FMU, no resources".to_string()
+            } else {
+                format!("packed with {} resource files", r.len())
+            }
+        };
+        return err(format!(
+            "the FMUs of one system must be packed for one robot and scenario: component '{c0}' ({}, model {m0}: {}) and component '{comp}' ({}, model {model}: {}) differ in {differs}; pack them together (cdpr pack --scenario FILE or --robot FILE)",
+            f0.display(),
+            what(r0),
+            fmu.display(),
+            what(&files),
+        ));
+    }
+    Ok(())
+}
+
 /// Write the SSP 1.0 archive `out`: `SystemStructure.ssd` (one Component of type
 /// `application/x-fmu-sharedlibrary` per `(component name, fmu)`, with Connectors for the
 /// connected variables, and the Connections `(from_comp, from_var, to_comp, to_var)`) and the
@@ -492,6 +643,8 @@ pub fn write_ssp(
         .filter(|s| !s.is_empty())
         .ok_or_else(|| PackError(format!("{}: no file name", out.display())))?
         .to_owned();
+
+    same_configuration(fmus)?;
 
     // components, their ports and resource names
     let mut comps: Vec<(&str, HashMap<String, Port>, String)> = Vec::new();

@@ -180,7 +180,9 @@ fn declare_for(setup: Option<&Setup>) -> ModelResult<Vars<PlantFmu>> {
         "Cable-driven parallel robot (6 DoF, {} cables): rigid-body dynamics in regular-form coordinates under cable tensions and an external wrench, with seeded measurement noise (Schenk et al., ICSTCC 2015)",
         st.robot.cables()
     );
-    Ok(cdpr_vars("CdprPlant", &description, setup, |v| declare(v, &st)))
+    Ok(cdpr_vars("CdprPlant", &description, setup, |v| {
+        declare(v, &st)
+    }))
 }
 
 /// The plant FMU instance.

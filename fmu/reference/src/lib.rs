@@ -38,12 +38,10 @@ fn starts(setup: Option<&Setup>) -> ModelResult<(Trajectory, Disturbance)> {
                 phase: 0.0,
             }),
             1 => {}
-            n => {
-                return Err(ModelError::error(format!(
-                    "the reference FMU has one sinusoid per axis; reference.{} of the scenario has {n}",
-                    NAMES[j]
-                )))
-            }
+            n => return Err(ModelError::error(format!(
+                "the reference FMU has one sinusoid per axis; reference.{} of the scenario has {n}",
+                NAMES[j]
+            ))),
         }
     }
     let Some(first) = d.pulses.first() else {
@@ -51,7 +49,12 @@ fn starts(setup: Option<&Setup>) -> ModelResult<(Trajectory, Disturbance)> {
             "the reference FMU needs at least one [[disturbance]] pulse (give one with a zero wrench for none)",
         ));
     };
-    if let Some((i, p)) = d.pulses.iter().enumerate().find(|(_, p)| p.edge != first.edge) {
+    if let Some((i, p)) = d
+        .pulses
+        .iter()
+        .enumerate()
+        .find(|(_, p)| p.edge != first.edge)
+    {
         return Err(ModelError::error(format!(
             "the reference FMU has one pulse_edge for every pulse; disturbance[{}].edge = {} differs from disturbance[1].edge = {}",
             i + 1,
@@ -72,7 +75,9 @@ fn declare_for(setup: Option<&Setup>) -> ModelResult<Vars<ReferenceFmu>> {
             c.scenario.name
         ),
     };
-    Ok(cdpr_vars("CdprReference", &description, setup, |v| declare(v, &tr, &d)))
+    Ok(cdpr_vars("CdprReference", &description, setup, |v| {
+        declare(v, &tr, &d)
+    }))
 }
 
 /// The sinusoid of axis j (one per axis in the FMU).

@@ -1,0 +1,257 @@
+//! FMUs packed for a robot (`cdpr pack --robot/--nominal/--scenario/--name`): the files an
+//! FMU carries in `resources/` and the checks made before packing (docs/fmu.md, "FMUs for
+//! your robot").
+//!
+//! The three FMUs of one robot carry the same four files: `fmu.toml` (the name, and what
+//! the files are), `robot.toml` (the true robot: the plant), `nominal.toml` (the
+//! controller's model) and `scenario.toml` (reference, disturbance, noise, gains and periods;
+//! its `[robot]` paths are not read inside the FMU). Each FMU declares its variables from
+//! them (m cables: `tension[1..m]`, `world_anchor[1..m,1..3]`, …) with the files' values as
+//! start values; the same library serves every robot.
+
+use std::path::{Path, PathBuf};
+
+use cdpr_core::scenario::Scenario;
+use cdpr_core::sim::check_workspace;
+
+/// The paper scenario and its robots, for `--robot` without `--scenario`.
+const PAPER_SCENARIO: &str = include_str!("../scenarios/paper.toml");
+const PAPER_ROBOT: &str = include_str!("../robots/paper.toml");
+const PAPER_NOMINAL: &str = include_str!("../robots/paper-nominal.toml");
+
+/// What to pack for: each file as given on the command line.
+#[derive(Debug, Clone, Default)]
+pub struct Request {
+    /// `--robot`: the true robot (default: the scenario's plant).
+    pub robot: Option<PathBuf>,
+    /// `--nominal`: the controller's model (default: `--robot` when given, else the
+    /// scenario's nominal).
+    pub nominal: Option<PathBuf>,
+    /// `--scenario`: reference, disturbance, gains (default: the paper scenario).
+    pub scenario: Option<PathBuf>,
+    /// `--name`: part of the model names (default: the robot's name).
+    pub name: Option<String>,
+}
+
+impl Request {
+    /// Does it ask for FMUs packed for a robot (else: the paper's FMUs)?
+    pub fn any(&self) -> bool {
+        self.robot.is_some()
+            || self.nominal.is_some()
+            || self.scenario.is_some()
+            || self.name.is_some()
+    }
+}
+
+/// The checked contents of an FMU's `resources/`.
+#[derive(Debug, Clone)]
+pub struct Resources {
+    /// The name (model names `CdprPlant_<name>`, …).
+    pub name: String,
+    /// The scenario as the FMUs will read it.
+    pub scenario: Scenario,
+    /// `(file name, text)`: fmu.toml, robot.toml, nominal.toml, scenario.toml.
+    pub files: Vec<(&'static str, String)>,
+}
+
+/// Is `name` usable in a model name: 1 to 64 of `A-Z a-z 0-9 _ -` (the FMUs' rule)?
+pub fn valid_name(name: &str) -> bool {
+    (1..=64).contains(&name.len())
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+}
+
+fn read(path: &Path, what: &str) -> Result<String, String> {
+    std::fs::read_to_string(path)
+        .map_err(|e| format!("{what} {}: cannot read: {e}", path.display()))
+}
+
+/// The path the scenario's `[robot]` section gives for `key` (`plant`, `nominal`),
+/// relative to the scenario file.
+fn scenario_robot(text: &str, scenario: &Path, key: &str) -> Result<PathBuf, String> {
+    let table: toml::Table =
+        toml::from_str(text).map_err(|e| format!("{}: {e}", scenario.display()))?;
+    let rel = table
+        .get("robot")
+        .and_then(|r| r.get(key))
+        .and_then(|v| v.as_str())
+        .ok_or_else(|| format!("{}: no robot.{key} (a robot file)", scenario.display()))?;
+    Ok(scenario.parent().unwrap_or(Path::new(".")).join(rel))
+}
+
+/// Read and check what `request` names: the scenario with its robots by the loader's rules,
+/// its reference inside the plant's wrench-feasible workspace (the loader's check), a name
+/// the model names can carry.
+pub fn resources(request: &Request) -> Result<Resources, String> {
+    let (scenario_text, scenario_source, scenario_robots) = match &request.scenario {
+        Some(p) => {
+            let text = read(p, "scenario")?;
+            let robots = (
+                scenario_robot(&text, p, "plant")?,
+                scenario_robot(&text, p, "nominal")?,
+            );
+            (text, p.display().to_string(), Some(robots))
+        }
+        None => (
+            PAPER_SCENARIO.to_string(),
+            "the paper scenario".to_string(),
+            None,
+        ),
+    };
+    let file = |p: &Path, what: &str| Ok::<_, String>((read(p, what)?, p.display().to_string()));
+    let (robot, robot_source) = match (&request.robot, &scenario_robots) {
+        (Some(p), _) => file(p, "robot")?,
+        (None, Some((p, _))) => file(p, "robot")?,
+        (None, None) => (PAPER_ROBOT.to_string(), "the paper robot".to_string()),
+    };
+    let (nominal, nominal_source) = match (&request.nominal, &request.robot, &scenario_robots) {
+        (Some(p), _, _) => file(p, "nominal robot")?,
+        (None, Some(p), _) => file(p, "robot")?,
+        (None, None, Some((_, p))) => file(p, "nominal robot")?,
+        (None, None, None) => (
+            PAPER_NOMINAL.to_string(),
+            "the paper's nominal robot".to_string(),
+        ),
+    };
+    let scenario = Scenario::from_toml_str_with_robots(
+        &scenario_text,
+        &scenario_source,
+        (&robot, &robot_source),
+        (&nominal, &nominal_source),
+    )
+    .map_err(|e| e.to_string())?;
+    check_workspace(&scenario).map_err(|v| {
+        format!(
+            "{scenario_source} on robot '{}' ({robot_source}): {v}; give a scenario whose reference suits this robot (--scenario, see scenarios/ and `cdpr workspace`)",
+            scenario.plant.name
+        )
+    })?;
+    let name = request
+        .name
+        .clone()
+        .unwrap_or_else(|| scenario.plant.name.clone());
+    if !valid_name(&name) {
+        return Err(format!(
+            "the FMUs' name {name:?} (--name, default the robot's name) must be 1 to 64 of A-Z a-z 0-9 _ -"
+        ));
+    }
+    let config = format!(
+        "# This FMU was packed for a robot by `cdpr pack` (cdpr {version}). Its variables\n\
+         # (tension[1..m], world_anchor[1..m,1..3], ...) and their start values come from the\n\
+         # files next to this one:\n\
+         #   robot.toml     the true robot (the plant's parameters): {robot_source}\n\
+         #   nominal.toml   the controller's nominal model: {nominal_source}\n\
+         #   scenario.toml  reference, disturbance, noise, gains, periods: {scenario_source}\n\
+         #                  (its [robot] paths are not read: the two files above are its robots)\n\
+         # The GUID in modelDescription.xml is computed from them: an FMU whose files were edited\n\
+         # is refused by fmi2Instantiate. To change the robot, pack again.\n\
+         name = \"{name}\"\n",
+        version = env!("CARGO_PKG_VERSION"),
+        robot_source = one_line(&robot_source),
+        nominal_source = one_line(&nominal_source),
+        scenario_source = one_line(&scenario_source),
+    );
+    Ok(Resources {
+        name,
+        scenario,
+        files: vec![
+            ("fmu.toml", config),
+            ("robot.toml", robot),
+            ("nominal.toml", nominal),
+            ("scenario.toml", scenario_text),
+        ],
+    })
+}
+
+fn one_line(s: &str) -> String {
+    s.replace(['\n', '\r'], " ")
+}
+
+/// Write the files of `r` into the folder `dir` (created).
+pub fn write(r: &Resources, dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    for (name, text) in &r.files {
+        let p = dir.join(name);
+        std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_checked() {
+        assert!(valid_name("cogiro") && valid_name("hall-12_b"));
+        assert!(
+            !valid_name("")
+                && !valid_name("a b")
+                && !valid_name("é")
+                && !valid_name(&"x".repeat(65))
+        );
+    }
+
+    #[test]
+    fn the_paper_is_the_default_and_its_files_are_the_repository_ones() {
+        let r = resources(&Request {
+            name: Some("p".into()),
+            ..Request::default()
+        })
+        .unwrap();
+        assert_eq!(r.name, "p");
+        assert_eq!(r.scenario.plant.cables(), 8);
+        let on_disk = |p: &str| {
+            std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(p)).unwrap()
+        };
+        assert_eq!(r.files[1].1, on_disk("robots/paper.toml"));
+        assert_eq!(r.files[3].1, on_disk("scenarios/paper.toml"));
+        assert!(r.files[0].1.contains("name = \"p\""));
+    }
+
+    #[test]
+    fn a_robot_the_paper_reference_does_not_fit_is_refused_with_a_hint() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let e = resources(&Request {
+            robot: Some(root.join("robots/nist-robocrane.toml")),
+            ..Request::default()
+        })
+        .unwrap_err();
+        assert!(
+            e.contains("wrench-feasible workspace") && e.contains("--scenario"),
+            "{e}"
+        );
+        let e = resources(&Request {
+            scenario: Some(root.join("scenarios/cogiro.toml")),
+            name: Some("bad name".into()),
+            ..Request::default()
+        })
+        .unwrap_err();
+        assert!(e.contains("\"bad name\""), "{e}");
+    }
+
+    #[test]
+    fn the_scenario_names_the_robots_unless_robot_or_nominal_say_otherwise() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let r = resources(&Request {
+            scenario: Some(root.join("scenarios/hall12.toml")),
+            ..Request::default()
+        })
+        .unwrap();
+        assert_eq!(r.scenario.plant.cables(), 12);
+        assert_eq!(r.name, r.scenario.plant.name);
+        assert_ne!(
+            r.scenario.plant.to_params().mass,
+            r.scenario.nominal.to_params().mass
+        );
+        // --robot without --nominal: the controller gets the exact model
+        let r = resources(&Request {
+            scenario: Some(root.join("scenarios/hall12.toml")),
+            robot: Some(root.join("robots/hall12.toml")),
+            ..Request::default()
+        })
+        .unwrap();
+        assert_eq!(r.files[1].1, r.files[2].1);
+    }
+}
