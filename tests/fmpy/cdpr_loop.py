@@ -18,9 +18,22 @@ from fmpy.fmi2 import (
 )
 
 
+# fmpy's logger proxy (fmpy.logging.addLoggerProxy) keeps one Python callback for the whole
+# process, the last one registered: every FMU's messages reach it. The callback below hands
+# each message to the Unit of the instance name that logged it.
+_UNITS = {}
+
+
+def _log(env, instance, status, category, message):
+    unit = _UNITS.get(instance.decode(errors="replace") if instance else "")
+    if unit is not None:
+        unit.messages.append(message.decode(errors="replace"))
+
+
 class Unit:
     """One FMU instance (Co-Simulation, or Model Exchange when `model_exchange`) with its
-    value references and a message log."""
+    value references and a message log (the messages logged under its instance name; give
+    the live Units different names)."""
 
     def __init__(self, path, name, logging_on=False, model_exchange=False):
         from fmpy import calloc, free
@@ -31,9 +44,8 @@ class Unit:
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.messages = []
         self._groups = {}
-
-        def log(env, instance, status, category, message):
-            self.messages.append(message.decode())
+        _UNITS[name] = self
+        log = _log
 
         cb = fmi2CallbackFunctions()
         cb.logger = fmi2CallbackLoggerTYPE(log)

@@ -78,6 +78,98 @@ pub fn configuration(dir: &Path) -> ModelResult<Option<String>> {
     Ok(Some(parts.join("\0")))
 }
 
+/// Write into `dir` (created) the resources of the FMUs packed for the scenario file
+/// `scenario` under `name`, as `cdpr pack --scenario` writes them: the scenario and the two
+/// robot files its `[robot]` section names (relative to it), and a [`CONFIG_FILE`]. For
+/// tests of the adapters' declarations and for tools that assemble an FMU by hand.
+pub fn write_resources(scenario: &Path, name: &str, dir: &Path) -> Result<(), String> {
+    let text =
+        std::fs::read_to_string(scenario).map_err(|e| format!("{}: {e}", scenario.display()))?;
+    let table: toml::Table =
+        toml::from_str(&text).map_err(|e| format!("{}: {e}", scenario.display()))?;
+    let base = scenario.parent().unwrap_or(Path::new("."));
+    let robot = |key: &str| -> Result<String, String> {
+        let rel = table
+            .get("robot")
+            .and_then(|r| r.get(key))
+            .and_then(|v| v.as_str())
+            .ok_or_else(|| format!("{}: no robot.{key}", scenario.display()))?;
+        let p = base.join(rel);
+        std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()))
+    };
+    let files = [
+        (CONFIG_FILE, format!("name = \"{name}\"\n")),
+        (ROBOT_FILE, robot("plant")?),
+        (NOMINAL_FILE, robot("nominal")?),
+        (SCENARIO_FILE, text.clone()),
+    ];
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    for (file, content) in files {
+        let p = dir.join(file);
+        std::fs::write(&p, content).map_err(|e| format!("{}: {e}", p.display()))?;
+    }
+    Ok(())
+}
+
+/// The problems of the declarations `M` makes for every scenario in the folder
+/// `scenarios` (the repository's scenarios/), one line each (empty = consistent): each
+/// passes the layer's checks, a new instance holds its start values, it is named
+/// `<kind>_<scenario>`, and `cables(info)` (the number of cables the declaration shows,
+/// `None` for a model without cables) equals the robot's. Scratch files go to `scratch`.
+pub fn check_every_robot<M: fmi2_export::Model>(
+    scenarios: &Path,
+    scratch: &Path,
+    cables: impl Fn(&ModelInfo) -> Option<usize>,
+) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut files: Vec<_> = std::fs::read_dir(scenarios)
+        .map(|d| d.filter_map(|e| e.ok()).map(|e| e.path()).collect())
+        .unwrap_or_default();
+    files.retain(|p| p.extension().is_some_and(|e| e == "toml"));
+    files.sort();
+    if files.is_empty() {
+        out.push(format!("no scenario in {}", scenarios.display()));
+    }
+    for file in files {
+        let name = file
+            .file_stem()
+            .unwrap_or_default()
+            .to_string_lossy()
+            .into_owned();
+        let dir = scratch.join(&name);
+        let r = write_resources(&file, &name, &dir).and_then(|()| {
+            let problems = fmi2_export::contract::configured_start_mismatches::<M>(Some(&dir))?;
+            let text = M::configuration(&dir)
+                .map_err(|e| e.message)?
+                .ok_or("no configuration")?;
+            let info = M::declare_configured(&text)
+                .map_err(|e| e.message)?
+                .into_info();
+            let setup = Setup::parse(&text).map_err(|e| e.message)?;
+            Ok((problems, info, setup))
+        });
+        match r {
+            Err(e) => out.push(format!("{name}: {e}")),
+            Ok((problems, info, setup)) => {
+                out.extend(problems.into_iter().map(|p| format!("{name}: {p}")));
+                let kind = &info.model_identifier;
+                if info.model_name != format!("{kind}_{name}") {
+                    out.push(format!("{name}: model name {}", info.model_name));
+                }
+                if let Some(m) = cables(&info) {
+                    if m != setup.scenario.plant.cables() {
+                        out.push(format!(
+                            "{name}: {m} cables declared, the robot has {}",
+                            setup.scenario.plant.cables()
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
 #[derive(serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ConfigFile {

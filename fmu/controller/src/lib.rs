@@ -406,7 +406,12 @@ impl Model for ControllerFmu {
         })?;
         // the guard speaks once per episode: when a limit is first reached
         if let (false, Some(w)) = (tripped, c.controller().guard().warning()) {
-            log.log(true, "logStatusWarning", &w);
+            let (robot, m) = (&self.robot.name, self.robot.world_anchors.len());
+            log.log(
+                true,
+                "logStatusWarning",
+                &format!("{w}; or the plant is not the robot of this controller's model ('{robot}', {m} cables): check that the plant FMU was packed for the same robot (docs/fmu.md)"),
+            );
         }
         Ok(())
     }

@@ -85,7 +85,7 @@ impl Statics {
     pub fn configured<M: Model>(
         &'static self,
         resource_dir: &Path,
-    ) -> Result<Option<(Arc<str>, Arc<ModelData>, Arc<Strings>)>, String> {
+    ) -> Result<Option<Declared>, String> {
         let Some(text) = M::configuration(resource_dir).map_err(|e| e.message)? else {
             return Ok(None);
         };
@@ -147,6 +147,9 @@ impl Statics {
 fn c_string(s: String) -> CString {
     CString::new(s.replace('\0', " ")).unwrap_or_default()
 }
+
+/// A configuration text, the model data declared for it and its introspection strings.
+pub type Declared = (Arc<str>, Arc<ModelData>, Arc<Strings>);
 
 /// One configuration of a model and its declaration (or why it failed).
 struct Configured {

@@ -284,12 +284,12 @@ mod tests {
     #[test]
     fn snapshot_pointer_check() {
         let (l, m) = sample();
-        let b = Box::new(Snapshot::new(l, m));
+        let b = Box::new(Snapshot::new("{g}".into(), l, m));
         let p: *const Snapshot<M> = &*b;
         // SAFETY: p points to a live Snapshot
         assert!(unsafe { Snapshot::<M>::is_valid_ptr(p) });
         // a snapshot of another model type is rejected
-        let other = Box::new(Snapshot::new(l, 1u32));
+        let other = Box::new(Snapshot::new("{g}".into(), l, 1u32));
         let q = (&*other as *const Snapshot<u32>).cast::<Snapshot<M>>();
         // SAFETY: q points to a live Snapshot<u32> whose header is readable
         assert!(!unsafe { Snapshot::<M>::is_valid_ptr(q) });

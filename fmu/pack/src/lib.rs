@@ -585,7 +585,8 @@ fn root_attribute(xml: &str, name: &str) -> Option<String> {
 /// configurations (their `resources/` differ: FMUs of different robots, or a robot's and
 /// the paper's): the error names both FMUs, their model names and the first file that differs.
 fn same_configuration(fmus: &[(&str, &Path)]) -> Result<()> {
-    let mut first: Option<(&str, &Path, String, Vec<(String, Vec<u8>)>)> = None;
+    type Files = Vec<(String, Vec<u8>)>;
+    let mut first: Option<(&str, &Path, String, Files)> = None;
     for (comp, fmu) in fmus {
         let xml = read_model_description(fmu)?;
         if root_attribute(&xml, "generationTool").as_deref() != Some("fmi2-export") {

@@ -38,10 +38,12 @@ fn starts(setup: Option<&Setup>) -> ModelResult<(Trajectory, Disturbance)> {
                 phase: 0.0,
             }),
             1 => {}
-            n => return Err(ModelError::error(format!(
+            n => {
+                return Err(ModelError::error(format!(
                 "the reference FMU has one sinusoid per axis; reference.{} of the scenario has {n}",
                 NAMES[j]
-            ))),
+            )))
+            }
         }
     }
     let Some(first) = d.pulses.first() else {

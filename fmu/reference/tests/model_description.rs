@@ -14,3 +14,18 @@ fn committed_model_description_matches_the_declaration() {
         env!("CARGO_PKG_NAME"),
     );
 }
+
+/// Every scenario of the repository gives a consistent declaration (its pulses, one
+/// sinusoid per axis) named after it.
+#[test]
+fn every_robot_declaration_is_consistent() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let scratch =
+        std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("cdpr-fmu-reference-robots");
+    let problems = cdpr_fmu_common::check_every_robot::<cdpr_fmu_reference::ReferenceFmu>(
+        &root.join("scenarios"),
+        &scratch,
+        |_| None,
+    );
+    assert!(problems.is_empty(), "{problems:#?}");
+}

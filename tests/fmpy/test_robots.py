@@ -1,0 +1,245 @@
+"""FMUs packed for a robot (`cdpr pack --scenario scenarios/ROBOT.toml`, scripts/pack writes
+them to <fmu_dir>/ROBOT/): for every scenario in scenarios/ the three FMUs validate, declare
+the robot's m cables with its values, close the loop under fmpy like the native run to 1e-9,
+and are told apart from other robots' FMUs (model names, GUIDs, the SSP packer, FMU states).
+What a user sees who wires a controller and a plant of different robots by hand is measured
+here and stated in docs/fmu.md ("FMUs for your robot")."""
+
+import shutil
+import subprocess
+import tomllib
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import read_model_description
+from fmpy.validation import validate_fmu
+
+from cdpr_loop import Unit, closed_loop, max_difference, read_native, scale
+from conftest import REPO, _cargo, target_dir
+from test_closed_loop import cdpr_exe
+
+ROBOTS = sorted(p.stem for p in (REPO / "scenarios").glob("*.toml"))
+KINDS = ["CdprPlant", "CdprController", "CdprReference"]
+
+
+def scenario(robot):
+    return tomllib.loads((REPO / "scenarios" / f"{robot}.toml").read_text())
+
+
+def robot_file(robot):
+    """The scenario's plant robot file."""
+    rel = scenario(robot)["robot"]["plant"]
+    return (REPO / "scenarios" / rel).resolve()
+
+
+def cables(robot):
+    return len(tomllib.loads(robot_file(robot).read_text())["cable"])
+
+
+@pytest.fixture(scope="session")
+def robot_dir(fmu_dir):
+    def find(robot):
+        d = fmu_dir / robot
+        if not (d / "CdprPlant.fmu").is_file():
+            pytest.fail(f"{d}/CdprPlant.fmu not found: pack the FMUs first (scripts/pack)")
+        return d
+
+    return find
+
+
+@pytest.mark.parametrize("robot", ROBOTS)
+def test_packed_fmus_validate_and_declare_the_robot(robot, robot_dir):
+    d = robot_dir(robot)
+    m = cables(robot)
+    for kind in KINDS:
+        path = d / f"{kind}.fmu"
+        assert validate_fmu(str(path)) == [], (path, validate_fmu(str(path)))
+        md = read_model_description(str(path))
+        assert md.modelName == f"{kind}_{robot}"
+        assert md.coSimulation.modelIdentifier == kind
+        names = {v.name for v in md.modelVariables}
+        with zipfile.ZipFile(path) as z:
+            files = set(z.namelist())
+            assert {f"resources/{f}" for f in
+                    ["fmu.toml", "robot.toml", "nominal.toml", "scenario.toml"]} <= files
+            assert z.read("resources/robot.toml") == robot_file(robot).read_bytes()
+            assert z.read("resources/scenario.toml") == \
+                (REPO / "scenarios" / f"{robot}.toml").read_bytes()
+        if kind == "CdprReference":
+            pulses = len(scenario(robot)["disturbance"])
+            assert f"pulse_start[{pulses}]" in names and f"pulse_start[{pulses + 1}]" not in names
+            continue
+        assert f"tension[{m}]" in names and f"tension[{m + 1}]" not in names
+        assert f"world_anchor[{m},3]" in names and f"world_anchor[{m + 1},1]" not in names
+        # the robot's values are the start values
+        robot_toml = tomllib.loads(robot_file(robot).read_text())
+        start = {v.name: v.start for v in md.modelVariables}
+        a = robot_toml["cable"][m - 1]["world_anchor"]
+        assert [float(start[f"world_anchor[{m},{k}]"]) for k in (1, 2, 3)] == a
+        if kind == "CdprController":
+            s = scenario(robot)
+            assert float(start["sample_period"]) == s["sample_period"]
+            assert float(start["tension_max"]) == \
+                tomllib.loads((REPO / "scenarios" / s["robot"]["nominal"]).read_text())["tension"]["max"]
+        else:
+            assert float(start["mass"]) == robot_toml["platform"]["mass"]
+
+
+@pytest.mark.parametrize("robot", ROBOTS)
+def test_robot_fmu_loop_equals_the_native_loop(robot, robot_dir, tmp_path):
+    """The FMUs of each robot, stepped by hand, reproduce `cdpr simulate --scenario
+    scenarios/ROBOT.toml` (ζ sampled at the control instants, as a master delivers it)."""
+    d = robot_dir(robot)
+    s = scenario(robot)
+    loop = closed_loop(d / "CdprPlant.fmu", d / "CdprController.fmu", d / "CdprReference.fmu",
+                       duration=s["duration"], te=s["sample_period"])
+    subprocess.run([str(cdpr_exe()), "simulate", "--scenario", str(REPO / "scenarios" / f"{robot}.toml"),
+                    "--disturbance-sampling", "sample", "--out", str(tmp_path)],
+                   cwd=REPO, check=True, capture_output=True)
+    native = read_native(tmp_path / "timeseries.csv")
+    assert loop["tension"].shape == native["tension"].shape == (len(native["time"]), cables(robot))
+    diff, size = max_difference(loop, native), scale(native)
+    print(f"{robot}: FMU loop vs native, max |difference| / size:",
+          {k: diff[k] / size[k] for k in diff})
+    for k, v in diff.items():
+        assert v <= 1e-9 * size[k], f"{robot} {k}: {v} (size {size[k]})"
+    e = loop["pose"][:, :3] - loop["ref"][:, :3]
+    assert np.sqrt(np.mean(np.sum(e ** 2, axis=1))) < 5e-3
+
+
+def test_guids_and_model_names_tell_the_robots_apart(robot_dir, fmu_path):
+    for kind in KINDS:
+        mds = [read_model_description(str(robot_dir(r) / f"{kind}.fmu")) for r in ROBOTS]
+        mds.append(read_model_description(str(fmu_path(kind))))
+        assert len({md.guid for md in mds}) == len(mds), kind
+        assert len({md.modelName for md in mds}) == len(mds), kind
+
+
+def pack(args):
+    subprocess.run([_cargo(), "build", "-q", "--release", "--locked", "-p", "cdpr-pack"],
+                   cwd=REPO, check=True)
+    return subprocess.run([str(target_dir() / "release" / "cdpr-pack")] + args, cwd=REPO,
+                          capture_output=True, text=True)
+
+
+def test_an_ssp_of_two_robots_fmus_is_refused_naming_both(robot_dir, fmu_path, tmp_path):
+    hall, cogiro = robot_dir("hall12"), robot_dir("cogiro")
+    r = pack(["--out", str(tmp_path), "--ssp", "Mixed.ssp",
+              "--fmu", f"plant={hall / 'CdprPlant.fmu'}",
+              "--fmu", f"controller={cogiro / 'CdprController.fmu'}",
+              "--fmu", f"reference={hall / 'CdprReference.fmu'}"])
+    assert r.returncode != 0
+    assert "component 'plant'" in r.stderr and "CdprPlant_hall12" in r.stderr, r.stderr
+    assert "component 'controller'" in r.stderr and "CdprController_cogiro" in r.stderr, r.stderr
+    assert not (tmp_path / "Mixed.ssp").exists()
+    # a robot's plant with the paper's controller: refused too
+    r = pack(["--out", str(tmp_path), "--ssp", "Mixed.ssp",
+              "--fmu", f"plant={cogiro / 'CdprPlant.fmu'}",
+              "--fmu", f"controller={fmu_path('CdprController')}"])
+    assert r.returncode != 0 and "the paper's FMU, no resources" in r.stderr, r.stderr
+    # the FMUs of one robot make a system
+    args = ["--out", str(tmp_path), "--ssp", "Hall.ssp"]
+    for c, k in zip(["plant", "controller", "reference"], KINDS):
+        args += ["--fmu", f"{c}={hall / f'{k}.fmu'}"]
+    r = pack(args)
+    assert r.returncode == 0 and (tmp_path / "Hall.ssp").is_file(), r.stderr
+
+
+def test_an_fmu_whose_resources_were_edited_is_refused(robot_dir, tmp_path):
+    """The GUID is computed from the declaration the resources give: an edited robot.toml
+    gives another declaration, and fmi2Instantiate refuses the FMU, saying why."""
+    src = robot_dir("cogiro") / "CdprPlant.fmu"
+    edited = tmp_path / "CdprPlant.fmu"
+    with zipfile.ZipFile(src) as zin, zipfile.ZipFile(edited, "w") as zout:
+        for item in zin.infolist():
+            data = zin.read(item.filename)
+            if item.filename == "resources/robot.toml":
+                data = data.replace(b"mass = 91.058", b"mass = 95.0")
+            zout.writestr(item, data)
+    with pytest.raises(Exception):
+        Unit(edited, "edited", logging_on=True)
+    from cdpr_loop import _UNITS
+    messages = _UNITS["edited"].messages
+    assert any("wrong GUID" in m and "declared from the configuration" in m for m in messages), messages
+
+
+def test_an_fmu_state_of_another_robot_is_refused(robot_dir):
+    """Two plants of 8 cables (CoGiRo's and the paper robot's packed from scenarios/paper.toml):
+    a state saved by one does not go into the other."""
+    a = Unit(robot_dir("cogiro") / "CdprPlant.fmu", "plant_cogiro", logging_on=True)
+    b = Unit(robot_dir("paper") / "CdprPlant.fmu", "plant_paper", logging_on=True)
+    a.init()
+    b.init()
+    state = a.fmu.getFMUState()
+    with pytest.raises(Exception):
+        b.fmu.setFMUState(state)
+    assert any("another declaration" in m for m in b.messages), b.messages
+    # its own state still goes back in
+    a.step(0.0, 1e-3)
+    a.fmu.setFMUState(state)
+    a.fmu.freeFMUState(state)
+    for u in (a, b):
+        u.free()
+
+
+def wired_by_hand(plant_fmu, controller_fmu, reference_fmu, duration):
+    """Connect by equal names as a user would by hand: the controller's tensions that the
+    plant has (tension[1..m_plant]), the rest dropped; inputs the controller does not feed
+    stay at their start value. Returns the largest position error and the controller's log."""
+    plant = Unit(plant_fmu, "wired_plant")
+    ctrl = Unit(controller_fmu, "wired_controller", logging_on=True)
+    ref = Unit(reference_fmu, "wired_reference")
+    for u in (plant, ctrl, ref):
+        u.init()
+    mp = len(plant.vrs("tension"))
+    te, worst, failed = 1e-3, 0.0, None
+    for k in range(int(round(duration / te))):
+        t = k * te
+        r = {g: ref.get(g, 6) for g in ["pose_ref", "pose_dot_ref", "pose_ddot_ref", "wrench_ext"]}
+        ctrl.set("pose_meas", plant.get("pose_meas", 6))
+        ctrl.set("pose_dot_meas", plant.get("pose_dot_meas", 6))
+        for g in ["pose_ref", "pose_dot_ref", "pose_ddot_ref"]:
+            ctrl.set(g, r[g])
+        tension = ctrl.get("tension")
+        e = np.array(plant.get("pose", 6))[:3] - np.array(r["pose_ref"])[:3]
+        worst = max(worst, float(np.linalg.norm(e)))
+        plant.set("tension", tension[:mp])
+        plant.set("wrench_ext", r["wrench_ext"])
+        try:
+            for u in (ref, ctrl, plant):
+                u.step(t, te)
+        except Exception:
+            failed = t
+            break
+    out = worst, ctrl.messages + plant.messages, failed
+    for u in (plant, ctrl, ref):
+        u.free()
+    return out
+
+
+def test_wired_by_hand_a_controller_of_more_cables_loses_the_platform(robot_dir, fmu_path):
+    """hall12's controller (12 cables) on the paper's plant (8): tension[9..12] have no plant
+    input; the loop runs on the wrong cables and the platform leaves the reference by metres,
+    the controller warning that it is at its limits (docs/fmu.md)."""
+    hall = robot_dir("hall12")
+    plant_names = {v.name for v in read_model_description(str(fmu_path("CdprPlant"))).modelVariables}
+    ctrl_names = {v.name for v in read_model_description(str(hall / "CdprController.fmu")).modelVariables}
+    assert {f"tension[{i}]" for i in range(9, 13)} <= ctrl_names - plant_names
+    worst, log, _ = wired_by_hand(fmu_path("CdprPlant"), hall / "CdprController.fmu",
+                                  fmu_path("CdprReference"), duration=4.0)
+    print("hall12 controller on the paper plant: largest position error", worst, "m")
+    assert worst > 1.0
+    assert any("controller at its limits" in m and "hall12" in m for m in log), log
+
+
+def test_wired_by_hand_a_controller_of_another_geometry_loses_the_platform(robot_dir, fmu_path):
+    """CoGiRo's controller on the paper's plant: both have 8 cables, every name matches and
+    nothing refuses; the tensions suit CoGiRo's anchors, not the plant's, and the platform
+    leaves the reference by metres, the controller warning that it is at its limits."""
+    worst, log, _ = wired_by_hand(fmu_path("CdprPlant"), robot_dir("cogiro") / "CdprController.fmu",
+                                  fmu_path("CdprReference"), duration=4.0)
+    print("cogiro controller on the paper plant: largest position error", worst, "m")
+    assert worst > 1.0
+    assert any("controller at its limits" in m and "cogiro" in m for m in log), log
