@@ -54,30 +54,12 @@ pub struct Resources {
     pub files: Vec<(&'static str, String)>,
 }
 
-/// Is `name` usable in a model name: 1 to 64 of `A-Z a-z 0-9 _ -` (the FMUs' rule)?
-pub fn valid_name(name: &str) -> bool {
-    (1..=64).contains(&name.len())
-        && name
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
-}
+pub use cdpr_fmu_common::valid_name;
+use cdpr_fmu_common::{scenario_robot, CONFIG_FILE, NOMINAL_FILE, ROBOT_FILE, SCENARIO_FILE};
 
 fn read(path: &Path, what: &str) -> Result<String, String> {
     std::fs::read_to_string(path)
         .map_err(|e| format!("{what} {}: cannot read: {e}", path.display()))
-}
-
-/// The path the scenario's `[robot]` section gives for `key` (`plant`, `nominal`),
-/// relative to the scenario file.
-fn scenario_robot(text: &str, scenario: &Path, key: &str) -> Result<PathBuf, String> {
-    let table: toml::Table =
-        toml::from_str(text).map_err(|e| format!("{}: {e}", scenario.display()))?;
-    let rel = table
-        .get("robot")
-        .and_then(|r| r.get(key))
-        .and_then(|v| v.as_str())
-        .ok_or_else(|| format!("{}: no robot.{key} (a robot file)", scenario.display()))?;
-    Ok(scenario.parent().unwrap_or(Path::new(".")).join(rel))
 }
 
 /// Read and check what `request` names: the scenario with its robots by the loader's rules,
@@ -144,8 +126,9 @@ pub fn resources(request: &Request) -> Result<Resources, String> {
          #   nominal.toml   the controller's nominal model: {nominal_source}\n\
          #   scenario.toml  reference, disturbance, noise, gains, periods: {scenario_source}\n\
          #                  (its [robot] paths are not read: the two files above are its robots)\n\
-         # The GUID in modelDescription.xml is computed from them: an FMU whose files were edited\n\
-         # is refused by fmi2Instantiate. To change the robot, pack again.\n\
+         # The GUID in modelDescription.xml is computed from the description they give: an FMU\n\
+         # whose files were edited to other values is refused by fmi2Instantiate. To change the\n\
+         # robot, pack again.\n\
          name = \"{name}\"\n",
         version = env!("CARGO_PKG_VERSION"),
         robot_source = one_line(&robot_source),
@@ -156,10 +139,10 @@ pub fn resources(request: &Request) -> Result<Resources, String> {
         name,
         scenario,
         files: vec![
-            ("fmu.toml", config),
-            ("robot.toml", robot),
-            ("nominal.toml", nominal),
-            ("scenario.toml", scenario_text),
+            (CONFIG_FILE, config),
+            (ROBOT_FILE, robot),
+            (NOMINAL_FILE, nominal),
+            (SCENARIO_FILE, scenario_text),
         ],
     })
 }

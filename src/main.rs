@@ -542,12 +542,26 @@ fn pack_cmd(args: PackArgs) -> Result<(), String> {
         r.scenario.name,
         r.name
     );
-    let staging = std::env::temp_dir().join(format!("cdpr-pack-resources-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&staging);
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.subsec_nanos());
+    let staging = std::env::temp_dir().join(format!(
+        "cdpr-pack-resources-{}-{nanos}",
+        std::process::id()
+    ));
     cdpr::fmupack::write(&r, &staging)?;
     options.out = Some(out);
     options.resources = Some(staging.clone());
-    let result = cdpr_pack::cli::run(options).map_err(|e| e.0);
+    let result = cdpr_pack::cli::run(options).map_err(|e| {
+        // the staging folder is gone: name what it held
+        e.0.replace(
+            &staging.display().to_string(),
+            &format!(
+                "the resources of robot '{}' and scenario '{}'",
+                r.scenario.plant.name, r.scenario.name
+            ),
+        )
+    });
     let _ = std::fs::remove_dir_all(&staging);
     result
 }

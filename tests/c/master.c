@@ -304,16 +304,21 @@ static void unload(Fmu *f) {
 }
 
 /* ---- the time series: columns of cdpr simulate's timeseries.csv ------------------------- */
-enum { AXES = 6, CABLES = 8 };
+/* CABLES: the paper FMUs' cables (the --timing cases are written for them); the loop of
+ * --compare takes the controller's number of cables, `cables` (at most MAX_CABLES), so it
+ * runs the FMUs packed for any robot (`cdpr pack --scenario`). */
+enum { AXES = 6, CABLES = 8, MAX_CABLES = 64 };
 static const char *axes[AXES] = {"x", "y", "z", "phi", "theta", "psi"};
+static int cables = CABLES;
 
 typedef struct {
     const char *prefix; /* CSV column prefix */
     int n;              /* columns */
 } Group;
 
-/* Column order of one output row (must match row_values below). */
-static const Group groups[] = {
+/* Column order of one output row (must match row_values below); the tension group's size is
+ * set to `cables` when the FMUs are loaded. */
+static Group groups[] = {
     {"time", 1},      {"pose", AXES},   {"pose_dot", AXES}, {"pose_meas", AXES},
     {"pose_dot_meas", AXES}, {"ref", AXES}, {"wrench", AXES}, {"sigma", AXES},
     {"alpha", AXES},  {"tension", CABLES}, {"wrench_ext", AXES},
@@ -329,7 +334,7 @@ static int ncols(void) {
 static void column_name(int g, int i, char *out, size_t n) {
     if (groups[g].n == 1)
         snprintf(out, n, "%s", groups[g].prefix);
-    else if (groups[g].n == CABLES)
+    else if (strcmp(groups[g].prefix, "tension") == 0)
         snprintf(out, n, "%s_%d", groups[g].prefix, i + 1);
     else
         snprintf(out, n, "%s_%s", groups[g].prefix, axes[i]);
@@ -395,7 +400,7 @@ static void compare(const double *rows, int nrows, const Table *native, double t
     }
     int col = 0;
     for (int g = 0; g < NGROUPS; g++) {
-        int idx[CABLES];
+        int idx[MAX_CABLES];
         char name[64];
         for (int i = 0; i < groups[g].n; i++) {
             column_name(g, i, name, sizeof name);
@@ -490,13 +495,13 @@ static double get1(Fmu *f, const char *name) {
 }
 
 static void get_group(Fmu *f, const char *group, int n, double *out) {
-    fmi2ValueReference vr[CABLES];
+    fmi2ValueReference vr[MAX_CABLES];
     vrs_of(f, group, n, vr);
     check(f->getReal(f->c, vr, (size_t)n, out), f, group);
 }
 
 static void set_group(Fmu *f, const char *group, int n, const double *v) {
-    fmi2ValueReference vr[CABLES];
+    fmi2ValueReference vr[MAX_CABLES];
     vrs_of(f, group, n, vr);
     check(f->setReal(f->c, vr, (size_t)n, v), f, group);
 }
@@ -926,6 +931,28 @@ int main(int argc, char **argv) {
     Fmu plant, ctrl, ref;
     int loaded = load(&plant, "plant", dirs[0]) & load(&ctrl, "controller", dirs[1]) &
                  load(&ref, "reference", dirs[2]);
+    if (loaded) {
+        /* the number of cables: the controller's tension[1..m] */
+        char name[64];
+        cables = 0;
+        for (;;) {
+            snprintf(name, sizeof name, "name=\"tension[%d]\"", cables + 1);
+            if (!strstr(ctrl.xml, name) || cables == MAX_CABLES) break;
+            cables++;
+        }
+        snprintf(name, sizeof name, "name=\"tension[%d]\"", cables);
+        if (cables < 1 || !strstr(plant.xml, name)) {
+            fail("the controller has %d cables (tension[1..%d]) and the plant does not", cables,
+                 cables);
+            loaded = 0;
+        }
+        for (int g = 0; g < NGROUPS; g++)
+            if (strcmp(groups[g].prefix, "tension") == 0) groups[g].n = cables;
+        if (timing_mode && cables != CABLES) {
+            fail("--timing is written for the paper FMUs (%d cables), not %d", CABLES, cables);
+            loaded = 0;
+        }
+    }
     if (timing_mode) {
         int ok = loaded && timing(&plant, &ctrl, &ref, duration);
         unload(&plant);
@@ -945,8 +972,8 @@ int main(int argc, char **argv) {
     if (loaded) {
         /* value references, by name */
         fmi2ValueReference p_meas[AXES], p_dmeas[AXES], p_pose[AXES], p_dot[AXES],
-            p_tension[CABLES], p_wext[AXES];
-        fmi2ValueReference c_meas[AXES], c_dmeas[AXES], c_ref[3][AXES], c_tension[CABLES],
+            p_tension[MAX_CABLES], p_wext[AXES];
+        fmi2ValueReference c_meas[AXES], c_dmeas[AXES], c_ref[3][AXES], c_tension[MAX_CABLES],
             c_wrench[AXES], c_sigma[AXES], c_alpha[AXES];
         fmi2ValueReference r_out[4][AXES];
         static const char *ref_groups[3] = {"pose_ref", "pose_dot_ref", "pose_ddot_ref"};
@@ -954,7 +981,7 @@ int main(int argc, char **argv) {
         vrs_of(&plant, "pose_dot_meas", AXES, p_dmeas);
         vrs_of(&plant, "pose", AXES, p_pose);
         vrs_of(&plant, "pose_dot", AXES, p_dot);
-        vrs_of(&plant, "tension", CABLES, p_tension);
+        vrs_of(&plant, "tension", cables, p_tension);
         vrs_of(&plant, "wrench_ext", AXES, p_wext);
         vrs_of(&ctrl, "pose_meas", AXES, c_meas);
         vrs_of(&ctrl, "pose_dot_meas", AXES, c_dmeas);
@@ -963,7 +990,7 @@ int main(int argc, char **argv) {
             vrs_of(&ref, ref_groups[g], AXES, r_out[g]);
         }
         vrs_of(&ref, "wrench_ext", AXES, r_out[3]);
-        vrs_of(&ctrl, "tension", CABLES, c_tension);
+        vrs_of(&ctrl, "tension", cables, c_tension);
         vrs_of(&ctrl, "wrench", AXES, c_wrench);
         vrs_of(&ctrl, "sigma", AXES, c_sigma);
         vrs_of(&ctrl, "alpha", AXES, c_alpha);
@@ -986,7 +1013,7 @@ int main(int argc, char **argv) {
         rows = malloc(sizeof(double) * (size_t)(n + 1) * (size_t)stride);
         for (k = 0; k <= n && !failures; k++) {
             double t = (double)k * te;
-            double r[4][AXES], meas[AXES], dmeas[AXES], tension[CABLES];
+            double r[4][AXES], meas[AXES], dmeas[AXES], tension[MAX_CABLES];
             double *row = rows + (size_t)k * (size_t)stride;
             /* 1. reference outputs, plant measurements */
             for (int g = 0; g < 4; g++) check(ref.getReal(ref.c, r_out[g], AXES, r[g]), &ref, "fmi2GetReal");
@@ -996,7 +1023,7 @@ int main(int argc, char **argv) {
             check(ctrl.setReal(ctrl.c, c_meas, AXES, meas), &ctrl, "fmi2SetReal");
             check(ctrl.setReal(ctrl.c, c_dmeas, AXES, dmeas), &ctrl, "fmi2SetReal");
             for (int g = 0; g < 3; g++) check(ctrl.setReal(ctrl.c, c_ref[g], AXES, r[g]), &ctrl, "fmi2SetReal");
-            check(ctrl.getReal(ctrl.c, c_tension, CABLES, tension), &ctrl, "fmi2GetReal");
+            check(ctrl.getReal(ctrl.c, c_tension, (size_t)cables, tension), &ctrl, "fmi2GetReal");
             /* the row: time, pose, pose_dot, pose_meas, pose_dot_meas, ref, wrench, sigma,
              * alpha, tension, wrench_ext */
             double *v = row;
@@ -1009,11 +1036,11 @@ int main(int argc, char **argv) {
             check(ctrl.getReal(ctrl.c, c_wrench, AXES, v), &ctrl, "fmi2GetReal"), v += AXES;
             check(ctrl.getReal(ctrl.c, c_sigma, AXES, v), &ctrl, "fmi2GetReal"), v += AXES;
             check(ctrl.getReal(ctrl.c, c_alpha, AXES, v), &ctrl, "fmi2GetReal"), v += AXES;
-            memcpy(v, tension, sizeof tension), v += CABLES;
+            memcpy(v, tension, sizeof(double) * (size_t)cables), v += cables;
             memcpy(v, r[3], sizeof r[3]);
             if (k == n) break;
             /* 3. plant inputs */
-            check(plant.setReal(plant.c, p_tension, CABLES, tension), &plant, "fmi2SetReal");
+            check(plant.setReal(plant.c, p_tension, (size_t)cables, tension), &plant, "fmi2SetReal");
             check(plant.setReal(plant.c, p_wext, AXES, r[3]), &plant, "fmi2SetReal");
             /* 4. step all three */
             check(ref.doStep(ref.c, t, te, 1), &ref, "fmi2DoStep");

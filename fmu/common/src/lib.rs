@@ -20,7 +20,8 @@ use cdpr::scenario::Scenario;
 use fmi2_export::declare::Vars;
 use fmi2_export::{ModelError, ModelInfo, ModelResult, UnitDef};
 
-/// The number of cables of the paper's FMUs (an FMU packed for a robot has the robot's).
+/// The number of cables of the paper's FMUs (an FMU packed for a robot declares the robot's
+/// m; the adapters take it from the robot, not from here).
 pub const CABLES: usize = 8;
 
 /// The file in `resources/` that marks an FMU packed for a robot and holds its name.
@@ -56,8 +57,15 @@ pub fn valid_name(name: &str) -> bool {
 /// unreadable one is an error naming it.
 pub fn configuration(dir: &Path) -> ModelResult<Option<String>> {
     let config = dir.join(CONFIG_FILE);
-    if !config.is_file() {
-        return Ok(None);
+    match std::fs::metadata(&config) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => {
+            return Err(ModelError::error(format!(
+                "resources/{CONFIG_FILE} cannot be read ({}): {e}",
+                config.display()
+            )))
+        }
+        Ok(_) => {}
     }
     let mut parts = Vec::with_capacity(4);
     for file in [CONFIG_FILE, ROBOT_FILE, NOMINAL_FILE, SCENARIO_FILE] {
@@ -76,6 +84,23 @@ pub fn configuration(dir: &Path) -> ModelResult<Option<String>> {
         parts.push(text);
     }
     Ok(Some(parts.join("\0")))
+}
+
+/// The robot file a scenario's `[robot]` section names for `key` (`plant`, `nominal`),
+/// relative to the scenario file `scenario` whose text is `text`.
+pub fn scenario_robot(
+    text: &str,
+    scenario: &Path,
+    key: &str,
+) -> Result<std::path::PathBuf, String> {
+    let table: toml::Table =
+        toml::from_str(text).map_err(|e| format!("{}: {e}", scenario.display()))?;
+    let rel = table
+        .get("robot")
+        .and_then(|r| r.get(key))
+        .and_then(|v| v.as_str())
+        .ok_or_else(|| format!("{}: no robot.{key} (a robot file)", scenario.display()))?;
+    Ok(scenario.parent().unwrap_or(Path::new(".")).join(rel))
 }
 
 /// Write into `dir` (created) the resources of the FMUs packed for the scenario file
@@ -114,8 +139,10 @@ pub fn write_resources(scenario: &Path, name: &str, dir: &Path) -> Result<(), St
 /// The problems of the declarations `M` makes for every scenario in the folder
 /// `scenarios` (the repository's scenarios/), one line each (empty = consistent): each
 /// passes the layer's checks, a new instance holds its start values, it is named
-/// `<kind>_<scenario>`, and `cables(info)` (the number of cables the declaration shows,
-/// `None` for a model without cables) equals the robot's. Scratch files go to `scratch`.
+/// `<kind>_<scenario>`, `cables(info)` (the number of cables the declaration shows, `None`
+/// for a model without cables) equals the robot's, and a declaration of as many variables
+/// as the paper's (m = 8, four pulses) has the paper's names and value references, in its
+/// order, and another GUID. Scratch files go to `scratch`.
 pub fn check_every_robot<M: fmi2_export::Model>(
     scenarios: &Path,
     scratch: &Path,
@@ -155,6 +182,23 @@ pub fn check_every_robot<M: fmi2_export::Model>(
                 let kind = &info.model_identifier;
                 if info.model_name != format!("{kind}_{name}") {
                     out.push(format!("{name}: model name {}", info.model_name));
+                }
+                let paper = M::info();
+                if info.variables.len() == paper.variables.len() {
+                    let moved = paper
+                        .variables
+                        .iter()
+                        .zip(&info.variables)
+                        .find(|(a, b)| (&a.name, a.vr) != (&b.name, b.vr));
+                    if let Some((a, b)) = moved {
+                        out.push(format!(
+                            "{name}: {} has value reference {}, the paper FMU's {} has {}",
+                            b.name, b.vr, a.name, a.vr
+                        ));
+                    }
+                    if info.guid == paper.guid {
+                        out.push(format!("{name}: the paper FMU's GUID"));
+                    }
                 }
                 if let Some(m) = cables(&info) {
                     if m != setup.scenario.plant.cables() {

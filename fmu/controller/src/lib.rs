@@ -276,8 +276,9 @@ pub const LONGEST_EXACT_STEP: f64 = 3e-3;
 
 const _: () = assert!(N_PARAMS == 10);
 
-/// The default gains with α(0) explicit (its start value, α_min of Table II), so that
-/// setting `astc_alpha_min` does not change `astc_alpha_init`: parameters are independent.
+/// `g` with α(0) explicit (α_min when the gains leave it to α_min: Table II's for the paper),
+/// so that setting `astc_alpha_min` does not change `astc_alpha_init`: parameters are
+/// independent.
 fn explicit_gains(mut g: Gains) -> Gains {
     g.astc.alpha_init.get_or_insert(g.astc.alpha_min);
     g

@@ -3,7 +3,6 @@
 //! `UPDATE_MODEL_DESCRIPTION=1 cargo test -p cdpr-fmu-controller --test model_description`.
 
 use cdpr_fmu_controller::ControllerFmu;
-use cdpr_fmu_controller::ControllerFmu as FMU;
 
 #[test]
 fn committed_model_description_matches_the_declaration() {
@@ -17,10 +16,9 @@ fn committed_model_description_matches_the_declaration() {
 }
 
 /// Every scenario of the repository gives a consistent declaration with the robot's m
-/// cables, and a robot of 8 cables keeps the paper FMU's value references.
+/// cables; a robot of 8 cables keeps the paper FMU's value references.
 #[test]
 fn every_robot_declaration_is_consistent() {
-    use fmi2_export::Model;
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let scratch = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
         .join(concat!(env!("CARGO_PKG_NAME"), "-robots"));
@@ -32,17 +30,10 @@ fn every_robot_declaration_is_consistent() {
                 .count(),
         )
     };
-    let problems =
-        cdpr_fmu_common::check_every_robot::<FMU>(&root.join("scenarios"), &scratch, tensions);
+    let problems = cdpr_fmu_common::check_every_robot::<ControllerFmu>(
+        &root.join("scenarios"),
+        &scratch,
+        tensions,
+    );
     assert!(problems.is_empty(), "{problems:#?}");
-    // value references: the same name has the same one as in the paper FMU when m = 8
-    let paper = FMU::info();
-    let dir = scratch.join("cogiro");
-    let text = FMU::configuration(&dir).unwrap().unwrap();
-    let cogiro = FMU::declare_configured(&text).unwrap().into_info();
-    assert_eq!(cogiro.variables.len(), paper.variables.len());
-    for (a, b) in paper.variables.iter().zip(&cogiro.variables) {
-        assert_eq!((&a.name, a.vr), (&b.name, b.vr));
-    }
-    assert_ne!(paper.guid, cogiro.guid);
 }

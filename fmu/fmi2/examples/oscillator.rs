@@ -14,6 +14,10 @@
 //! fmi2GetDerivatives panics on purpose, to check that the layer's panic guard turns it into
 //! fmi2Fatal instead of a crash.
 //!
+//! It also shows a model declared per configuration ([`Model::configuration`]): an FMU whose
+//! `resources/` holds `oscillator.cfg` with the line `k = <stiffness>` declares that stiffness
+//! as the start value of `k`, under a GUID of its own (the layer checks it at fmi2Instantiate).
+//!
 //! Build: `cargo build -p fmi2-export --example oscillator` → `target/debug/examples/liboscillator.so`.
 
 use fmi2_export::declare::Vars;
@@ -24,6 +28,39 @@ use serde::{Deserialize, Serialize};
 
 /// The GUID of the example (checked by fmi2Instantiate).
 pub const GUID: &str = "{8c4e810f-3df3-4a00-8276-176fa3c9f000}";
+
+/// The configuration file an FMU of the example may carry in `resources/`.
+pub const CONFIG_FILE: &str = "oscillator.cfg";
+
+/// The stiffness a configuration text (`k = <number>`, > 0) gives.
+fn configured_k(text: &str) -> ModelResult<f64> {
+    let value = text
+        .trim()
+        .strip_prefix('k')
+        .map(str::trim_start)
+        .and_then(|r| r.strip_prefix('='))
+        .map(str::trim)
+        .ok_or_else(|| {
+            ModelError::error(format!(
+                "{CONFIG_FILE}: want one line `k = <number>`, got {text:?}"
+            ))
+        })?;
+    match value.parse::<f64>() {
+        Ok(k) if k.is_finite() && k > 0.0 => Ok(k),
+        _ => Err(ModelError::error(format!(
+            "{CONFIG_FILE}: k must be a finite number > 0, got {value:?}"
+        ))),
+    }
+}
+
+/// The GUID of the example configured with stiffness `k` ([`GUID`] for the default k = 4).
+pub fn configured_guid(k: f64) -> String {
+    if k == 4.0 {
+        GUID.into()
+    } else {
+        format!("{{8c4e810f-3df3-4a00-8277-{:012x}}}", k.to_bits() >> 16)
+    }
+}
 
 /// At most this many RK4 substeps per fmi2DoStep (a longer step is refused, nothing changes).
 const MAX_SUBSTEPS: usize = 1_000_000;
@@ -88,7 +125,7 @@ mod vr {
 
 /// The declaration: every variable once, with its field or getter/setter.
 #[rustfmt::skip] // a table: one variable per statement
-fn declare(d: &mut Vars<Oscillator>) {
+fn declare(d: &mut Vars<Oscillator>, k: f64) {
     d.enumeration(Enumeration::new(
         "Integrator",
         &[("RK4", 1, "classical Runge-Kutta 4"), ("Euler", 2, "explicit Euler")],
@@ -105,7 +142,7 @@ fn declare(d: &mut Vars<Oscillator>) {
         .get(|o, _| Ok(o.derivatives(o.x, o.v).1));
     d.real("F").input().unit("N").start(0.0).about("external force").field(|o| &mut o.force);
     d.real("m").parameter().unit("kg").start(1.0).min(0.0).about("mass (> 0)").field(|o| &mut o.m);
-    d.real("k").parameter().unit("N/m").start(4.0).min(0.0).about("spring stiffness (>= 0)").field(|o| &mut o.k);
+    d.real("k").parameter().unit("N/m").start(k).min(0.0).about("spring stiffness (>= 0)").field(|o| &mut o.k);
     d.real("c").parameter().tunable().unit("N.s/m").start(0.4).min(0.0)
         .about("damping coefficient (>= 0, tunable)")
         .access(|o, _| Ok(o.c), |o, _, c| {
@@ -130,45 +167,66 @@ fn declare(d: &mut Vars<Oscillator>) {
         .about("a free text, echoed in the log at initialization").field(|o| &mut o.label);
 }
 
+/// The example's declaration with stiffness start value `k`.
+fn declare_with(k: f64) -> Vars<Oscillator> {
+    let mut info = ModelInfo::named(
+        "Oscillator",
+        "Damped mass-spring oscillator m x'' + c x' + k x = F (fmi2-export example)",
+    );
+    info.guid = configured_guid(k);
+    info.model_exchange = true;
+    info.default_experiment = Some((0.0, 10.0, 0.01));
+    info.units = [
+        ("m", 0, 1, 0),
+        ("m/s", 0, 1, -1),
+        ("m/s2", 0, 1, -2),
+        ("N", 1, 1, -2),
+        ("kg", 1, 0, 0),
+        ("N/m", 1, 0, -2),
+        ("N.s/m", 1, 0, -1),
+        ("J", 1, 2, -2),
+        ("s", 0, 0, 1),
+    ]
+    .into_iter()
+    .map(|(n, kg, m, s)| UnitDef::new(n, kg, m, s, 0))
+    .collect();
+    info.log_categories = vec![(
+        "logOscillator".into(),
+        "Messages of the oscillator model".into(),
+    )];
+    let mut d = Vars::new(info);
+    declare(&mut d, k);
+    d
+}
+
 impl Model for Oscillator {
     fn declare() -> Vars<Self> {
-        let mut info = ModelInfo::named(
-            "Oscillator",
-            "Damped mass-spring oscillator m x'' + c x' + k x = F (fmi2-export example)",
-        );
-        info.guid = GUID.into();
-        info.model_exchange = true;
-        info.default_experiment = Some((0.0, 10.0, 0.01));
-        info.units = [
-            ("m", 0, 1, 0),
-            ("m/s", 0, 1, -1),
-            ("m/s2", 0, 1, -2),
-            ("N", 1, 1, -2),
-            ("kg", 1, 0, 0),
-            ("N/m", 1, 0, -2),
-            ("N.s/m", 1, 0, -1),
-            ("J", 1, 2, -2),
-            ("s", 0, 0, 1),
-        ]
-        .into_iter()
-        .map(|(n, kg, m, s)| UnitDef::new(n, kg, m, s, 0))
-        .collect();
-        info.log_categories = vec![(
-            "logOscillator".into(),
-            "Messages of the oscillator model".into(),
-        )];
-        let mut d = Vars::new(info);
-        declare(&mut d);
-        d
+        declare_with(4.0)
     }
 
-    fn instantiate(_ctx: &InstanceContext) -> ModelResult<Self> {
+    fn configuration(resource_dir: &std::path::Path) -> ModelResult<Option<String>> {
+        match std::fs::read_to_string(resource_dir.join(CONFIG_FILE)) {
+            Ok(text) => Ok(Some(text)),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
+            Err(e) => Err(ModelError::error(format!("{CONFIG_FILE}: {e}"))),
+        }
+    }
+
+    fn declare_configured(configuration: &str) -> ModelResult<Vars<Self>> {
+        Ok(declare_with(configured_k(configuration)?))
+    }
+
+    fn instantiate(ctx: &InstanceContext) -> ModelResult<Self> {
+        let k = match &ctx.configuration {
+            Some(text) => configured_k(text)?,
+            None => 4.0,
+        };
         Ok(Oscillator {
             x: 1.0,
             v: 0.0,
             force: 0.0,
             m: 1.0,
-            k: 4.0,
+            k,
             c: 0.4,
             max_step: 1e-3,
             steps: 0,

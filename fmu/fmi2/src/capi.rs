@@ -172,12 +172,11 @@ pub struct Strings {
 
 impl Strings {
     fn of(data: &ModelData) -> Self {
-        let c = |s: String| CString::new(s.replace('\0', " ")).unwrap_or_default();
         Strings {
-            xml: c(crate::xml::model_description(&data.info)),
-            html: c(crate::docs::html(&data.info)),
-            identifier: c(data.info.model_identifier.clone()),
-            problems: c(data.problems.join("\n")),
+            xml: c_string(crate::xml::model_description(&data.info)),
+            html: c_string(crate::docs::html(&data.info)),
+            identifier: c_string(data.info.model_identifier.clone()),
+            problems: c_string(data.problems.join("\n")),
         }
     }
 }
@@ -332,9 +331,12 @@ pub fn get_version() -> fmi2String {
 
 /// fmi2Instantiate. Returns NULL (after logging the reason through the given logger when
 /// there is one) for: NULL `functions` or logger, NULL/empty instance name, `fmu_type` not 0/1
-/// or not provided by the model, a GUID different from `info().guid`, an inconsistent model
-/// table, a failing `Model::instantiate`, or a panic. An unusable resource location is only a
-/// warning (the instance gets `resource_dir = None`).
+/// or not provided by the model, a configuration in the resources folder that cannot be read
+/// or declared ([`Model::configuration`]), a GUID different from the declaration's (the
+/// configured one when the resources hold a configuration, else `info().guid`; the message
+/// says which), an inconsistent model table, a failing `Model::instantiate`, or a panic. An
+/// unusable resource location is only a warning (the instance gets `resource_dir = None`
+/// and the model's own declaration).
 ///
 /// # Safety
 /// See the module documentation; `functions` points to a `fmi2CallbackFunctions`.
@@ -1221,10 +1223,12 @@ pub unsafe fn get_string_status<M: Model>(
 
 fn cached(cell: &'static UnloadCell<CString>, make: impl FnOnce() -> String) -> *const c_char {
     catch_unwind(AssertUnwindSafe(|| {
-        cell.get_or_init(|| CString::new(make().replace('\0', " ")).unwrap_or_default())
-            .as_ptr()
+        cell.get_or_init(|| c_string(make())).as_ptr()
     }))
-    .unwrap_or(ptr::null())
+    .unwrap_or_else(|payload| {
+        drop_payload(payload);
+        ptr::null()
+    })
 }
 
 /// `fmi2_export_model_description`: the modelDescription.xml of `M` (NULL after a panic).
@@ -1248,14 +1252,28 @@ pub unsafe fn introspect_configured<M: Model>(
     resource_dir: *const c_char,
     what: i32,
 ) -> *const c_char {
-    // SAFETY: NULL or NUL-terminated (contract).
-    let Some(dir) = (unsafe { string(resource_dir) }) else {
-        return ptr::null();
-    };
-    catch_unwind(AssertUnwindSafe(|| {
-        statics.describe::<M>(Path::new(&dir), what)
-    }))
-    .unwrap_or(ptr::null())
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: NULL or NUL-terminated (contract).
+        match unsafe { string(resource_dir) } {
+            Some(dir) => statics.describe::<M>(Path::new(&dir), what),
+            None => ptr::null(),
+        }
+    }));
+    match result {
+        Ok(p) => p,
+        Err(payload) => {
+            let msg = format!(
+                "panic while describing the configuration: {}",
+                panic_message(&*payload)
+            );
+            drop_payload(payload);
+            if what == 4 {
+                catch_unwind(AssertUnwindSafe(|| statics.error_string(&msg))).unwrap_or(ptr::null())
+            } else {
+                ptr::null()
+            }
+        }
+    }
 }
 
 /// `fmi2_export_documentation`: documentation/index.html of `M`.

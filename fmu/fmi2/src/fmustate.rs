@@ -3,11 +3,11 @@
 //! An FMU state is a [`Snapshot`]: a clone of the model plus the layer's own state
 //! ([`LayerState`]: state-machine state, time, ...). Restoring it is exact by construction.
 //!
-//! # Serialized format (version 1)
+//! # Serialized format (version 2)
 //! ```text
 //! offset  size  content
 //! 0       8     magic "FMI2FMUS"
-//! 8       2     format version, u16 little endian (= 1)
+//! 8       2     format version, u16 little endian (= 2)
 //! 10      2     GUID length n, u16 little endian
 //! 12      n     GUID of the model (UTF-8)
 //! 12+n    8     payload length p, u64 little endian
@@ -27,7 +27,7 @@ use crate::state::State;
 /// Magic bytes at the start of a serialized FMU state.
 pub const MAGIC: [u8; 8] = *b"FMI2FMUS";
 /// Current format version of serialized FMU states.
-pub const FORMAT_VERSION: u16 = 1;
+pub const FORMAT_VERSION: u16 = 2;
 
 /// The layer's part of an instance's state, saved with the model.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -954,7 +954,9 @@ impl<M: Model> Instance<M> {
     }
 
     fn serialize_snapshot(&self, snap: &Snapshot<M>) -> Step<Vec<u8>> {
-        fmustate::serialize(&self.data.info.guid, &snap.layer, &snap.model).map_err(Fail::error)
+        // the GUID of the declaration that saved the state: a state of another configuration
+        // serialized here keeps its own, and is refused where it does not belong
+        fmustate::serialize(&snap.guid, &snap.layer, &snap.model).map_err(Fail::error)
     }
 
     /// fmi2SerializedFMUstateSize.

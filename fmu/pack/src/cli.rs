@@ -396,9 +396,15 @@ fn ssp_of_fmus(o: &Options, out: &Path) -> Result<()> {
             "--fmu writes an SSP: give its file name with --ssp\n\n{USAGE}"
         )));
     };
-    if !o.libs.is_empty() || o.resources.is_some() {
+    if !o.libs.is_empty()
+        || o.resources.is_some()
+        || o.no_ssp
+        || o.xml_dir.is_some()
+        || !o.platforms.is_empty()
+        || o.lib_dir.is_some()
+    {
         return Err(PackError(
-            "--fmu packs nothing: it takes no LIB and no --resources".into(),
+            "--fmu packs nothing: it takes no LIB, --lib-dir, --resources, --platform, --xml-dir or --no-ssp".into(),
         ));
     }
     write_connected_ssp(&out.join(ssp), &o.fmus)

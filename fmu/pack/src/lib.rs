@@ -365,6 +365,14 @@ pub fn pack_libraries_configured(
     if others.len() != libs.len() {
         return err("one list of other-platform binaries per library is needed");
     }
+    // every library described for the configuration first: a refused one writes nothing
+    for lib in libs {
+        match resources {
+            None => read_library(lib),
+            Some(dir) => fmi2_export::introspect::read_library_configured(lib, dir),
+        }
+        .map_err(PackError)?;
+    }
     libs.iter()
         .zip(others)
         .map(|(lib, other)| {
@@ -581,9 +589,30 @@ fn root_attribute(xml: &str, name: &str) -> Option<String> {
     Some(head[i..i + j].to_string())
 }
 
+/// The files with the comment lines (`#` first after white space) of the text ones removed:
+/// what two FMUs of one configuration share even when packed apart (the comments of
+/// `fmu.toml` name the packing tool's version and the paths as typed).
+fn without_comments(files: Vec<(String, Vec<u8>)>) -> Vec<(String, Vec<u8>)> {
+    files
+        .into_iter()
+        .map(|(name, bytes)| match String::from_utf8(bytes) {
+            Ok(text) => {
+                let kept: Vec<&str> = text
+                    .lines()
+                    .filter(|l| !l.trim_start().starts_with('#'))
+                    .map(str::trim_end)
+                    .collect();
+                (name, kept.join("\n").into_bytes())
+            }
+            Err(e) => (name, e.into_bytes()),
+        })
+        .collect()
+}
+
 /// Refuse a system whose FMUs built with fmi2-export were packed for different
-/// configurations (their `resources/` differ: FMUs of different robots, or a robot's and
-/// the paper's): the error names both FMUs, their model names and the first file that differs.
+/// configurations (their `resources/` differ, comments aside: FMUs of different robots, or a
+/// robot's and the paper's): the error names both FMUs, their model names and the first file
+/// that differs.
 fn same_configuration(fmus: &[(&str, &Path)]) -> Result<()> {
     type Files = Vec<(String, Vec<u8>)>;
     let mut first: Option<(&str, &Path, String, Files)> = None;
@@ -593,7 +622,7 @@ fn same_configuration(fmus: &[(&str, &Path)]) -> Result<()> {
             continue;
         }
         let model = root_attribute(&xml, "modelName").unwrap_or_default();
-        let files = fmu_resources(fmu)?;
+        let files = without_comments(fmu_resources(fmu)?);
         let Some((c0, f0, m0, r0)) = &first else {
             first = Some((comp, fmu, model, files));
             continue;

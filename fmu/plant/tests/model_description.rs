@@ -3,7 +3,6 @@
 //! `UPDATE_MODEL_DESCRIPTION=1 cargo test -p cdpr-fmu-plant --test model_description`.
 
 use cdpr_fmu_plant::PlantFmu;
-use cdpr_fmu_plant::PlantFmu as FMU;
 
 #[test]
 fn committed_model_description_matches_the_declaration() {
@@ -17,10 +16,9 @@ fn committed_model_description_matches_the_declaration() {
 }
 
 /// Every scenario of the repository gives a consistent declaration with the robot's m
-/// cables, and a robot of 8 cables keeps the paper FMU's value references.
+/// cables; a robot of 8 cables keeps the paper FMU's value references.
 #[test]
 fn every_robot_declaration_is_consistent() {
-    use fmi2_export::Model;
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let scratch = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
         .join(concat!(env!("CARGO_PKG_NAME"), "-robots"));
@@ -33,16 +31,6 @@ fn every_robot_declaration_is_consistent() {
         )
     };
     let problems =
-        cdpr_fmu_common::check_every_robot::<FMU>(&root.join("scenarios"), &scratch, tensions);
+        cdpr_fmu_common::check_every_robot::<PlantFmu>(&root.join("scenarios"), &scratch, tensions);
     assert!(problems.is_empty(), "{problems:#?}");
-    // value references: the same name has the same one as in the paper FMU when m = 8
-    let paper = FMU::info();
-    let dir = scratch.join("cogiro");
-    let text = FMU::configuration(&dir).unwrap().unwrap();
-    let cogiro = FMU::declare_configured(&text).unwrap().into_info();
-    assert_eq!(cogiro.variables.len(), paper.variables.len());
-    for (a, b) in paper.variables.iter().zip(&cogiro.variables) {
-        assert_eq!((&a.name, a.vr), (&b.name, b.vr));
-    }
-    assert_ne!(paper.guid, cogiro.guid);
 }
