@@ -7,7 +7,8 @@ libcosim and Ecos run in a child process (`run_in_child`): a crash of a master t
 one test instead of ending the test session, and their console logs can be read.
 
 Each loop returns a dict of arrays: `time` (t_1 .. t_n, the communication points after each
-step), `pose`, `pose_ref` (6 columns), `tension` (8 columns), all read after the step.
+step), `pose`, `pose_ref` (6 columns), `tension` (m columns: 8 for the paper's FMUs, the
+robot's m for FMUs packed for a robot), all read after the step.
 """
 
 import json
@@ -22,8 +23,20 @@ from cdpr_loop import Unit
 
 HERE = Path(__file__).resolve().parent
 COMPONENTS = ("plant", "controller", "reference")
-RECORDED = {"plant": [("pose", 6)], "reference": [("pose_ref", 6)],
-            "controller": [("tension", 8)]}
+
+
+def cables(controller_fmu):
+    """The number of cables of a controller FMU: its tension[1..m] outputs."""
+    from fmpy import read_model_description
+
+    md = read_model_description(str(controller_fmu))
+    return sum(1 for v in md.modelVariables if v.name.startswith("tension["))
+
+
+def recorded(m):
+    """The groups each loop records, for a controller of m cables."""
+    return {"plant": [("pose", 6)], "reference": [("pose_ref", 6)],
+            "controller": [("tension", m)]}
 
 
 def metrics(run):
@@ -101,6 +114,7 @@ def jacobi_loop(fmus, duration=10.0, te=1e-3, start=None, iterations=3, inputs_f
     transfer()
 
     n = int(round(duration / te))
+    m = len(units["controller"].vrs("tension"))
     rec = {"time": [], "pose": [], "pose_ref": [], "tension": []}
     for k in range(n):
         t = k * te
@@ -112,14 +126,14 @@ def jacobi_loop(fmus, duration=10.0, te=1e-3, start=None, iterations=3, inputs_f
         rec["time"].append((k + 1) * te)
         rec["pose"].append([last["plant"][f"pose[{j}]"] for j in range(1, 7)])
         rec["pose_ref"].append([last["reference"][f"pose_ref[{j}]"] for j in range(1, 7)])
-        rec["tension"].append([last["controller"][f"tension[{i}]"] for i in range(1, 9)])
+        rec["tension"].append([last["controller"][f"tension[{i}]"] for i in range(1, m + 1)])
         if inputs_first:
             # a master that reads an output after setting the inputs of the next
             # communication point sees the command computed from those inputs (Ecos)
             apply("controller")
             pending["controller"] = {}
             u = units["controller"]
-            rec["tension"][-1] = u.get("tension", 8)
+            rec["tension"][-1] = u.get("tension", m)
     for u in units.values():
         u.free()
     return {k: np.array(v) for k, v in rec.items()}
@@ -157,8 +171,9 @@ def libcosim_loop(ssp, duration=10.0, step=None, start=None, fmus=None):
                 ex.real_initial_value(index[c], vr, float(value))
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
+    groups = recorded(cables(fmus["controller"]))
     refs = {c: {g: _vr(fmus[c], [f"{g}[{i}]" for i in range(1, n + 1)])
-                for g, n in RECORDED[c]} for c in COMPONENTS}
+                for g, n in groups[c]} for c in COMPONENTS}
     vr_time, vr_count = _vr(fmus["controller"], ["sample_time", "sample_count"])
     rec = {"time": [], "pose": [], "pose_ref": [], "tension": [], "sample_time": [],
            "sample_count": []}
@@ -193,6 +208,7 @@ def ecos_loop(ssp, duration=10.0, step=1e-3, start=None, log_level=None):
     if log_level:
         EcosLib.set_log_level(log_level)
 
+    m = cables(Path(ssp).parent / "CdprController.fmu")
     sim = EcosSimulation(ssp_path=str(ssp), step_size=step)
     for c, values in (start or {}).items():
         for name, value in values.items():
@@ -211,7 +227,7 @@ def ecos_loop(ssp, duration=10.0, step=1e-3, start=None, log_level=None):
         rec["sample_count"].append(sim.get_integer("controller::sample_count"))
         rec["pose"].append([sim.get_real(f"plant::pose[{j}]") for j in range(1, 7)])
         rec["pose_ref"].append([sim.get_real(f"reference::pose_ref[{j}]") for j in range(1, 7)])
-        rec["tension"].append([sim.get_real(f"controller::tension[{i}]") for i in range(1, 9)])
+        rec["tension"].append([sim.get_real(f"controller::tension[{i}]") for i in range(1, m + 1)])
     sim.terminate()
     sim.free()
     out = {k: np.array(v) for k, v in rec.items()}
@@ -255,6 +271,7 @@ def ecos_until(ssp, stop, step=1e-3):
     """Ecos's step_until(stop) and then step_for(step / 2) at `step`: the times it ends at."""
     from ecospy import EcosSimulation
 
+    m = cables(Path(ssp).parent / "CdprController.fmu")
     sim = EcosSimulation(ssp_path=str(ssp), step_size=step)
     sim.init()
     sim.step_until(stop)

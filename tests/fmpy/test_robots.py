@@ -243,3 +243,32 @@ def test_wired_by_hand_a_controller_of_another_geometry_loses_the_platform(robot
     print("cogiro controller on the paper plant: largest position error", worst, "m")
     assert worst > 1.0
     assert any("controller at its limits" in m and "cogiro" in m for m in log), log
+
+
+@pytest.mark.parametrize("robot", ["hall12", "nist-robocrane"])
+def test_libcosim_and_ecos_run_a_robots_ssp(robot, robot_dir, tmp_path):
+    """The SSP `cdpr pack` writes for a robot of 12 and of 6 cables, in libcosim and Ecos
+    (Jacobi masters, each FMU reading its robot from its resources/): equal to the same
+    schedule stepped by hand with fmpy, and tracking."""
+    from masters import jacobi_loop, metrics, run_in_child
+
+    d = robot_dir(robot)
+    fmus = {c: str(d / f"{k}.fmu") for c, k in zip(["plant", "controller", "reference"], KINDS)}
+    duration = scenario(robot)["duration"]
+    for master, inputs_first in [("libcosim_loop", False), ("ecos_loop", True)]:
+        kwargs = {"ssp": str(d / "CdprClosedLoop.ssp"), "duration": duration}
+        if master == "ecos_loop":
+            kwargs["step"] = scenario(robot)["sample_period"]
+        run, log = run_in_child(master, tmp_path, **kwargs)
+        if run is None and "libtbb" in log:
+            pytest.fail("Ecos needs Debian's libtbb12 (.ci/run installs it): " + log[-500:])
+        assert run is not None and bool(run["ok"]), log
+        assert run["tension"].shape[1] == cables(robot)
+        ref = jacobi_loop(fmus, duration, scenario(robot)["sample_period"], inputs_first=inputs_first)
+        m = metrics(run)
+        print(f"{robot} in {master}: RMS |e_pos| {m['rms_e_pos'] * 1e3:.3f} mm")
+        assert m["rms_e_pos"] < 5e-3, m
+        for k in ["pose", "pose_ref", "tension"]:
+            size = max(1.0, float(np.abs(ref[k]).max()))
+            diff = float(np.abs(run[k] - ref[k]).max())
+            assert diff <= 1e-9 * size, f"{robot} {master}: {k} differs by {diff} (size {size})"
