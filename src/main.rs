@@ -525,15 +525,19 @@ fn pack_cmd(args: PackArgs) -> Result<(), String> {
         scenario,
         name,
     };
+    // the user's files first: a bad robot or scenario is reported before anything else
+    let resources = request
+        .any()
+        .then(|| cdpr::fmupack::resources(&request))
+        .transpose()?;
     let mut options =
         cdpr_pack::cli::parse(platform.into_iter().flat_map(|p| ["--platform".into(), p]))
             .map_err(|e| e.0)?;
     options.lib_dir = Some(cdpr_pack::cli::find_lib_dir(lib_dir.as_deref()).map_err(|e| e.0)?);
-    if !request.any() {
+    let Some(r) = resources else {
         options.out = Some(out.unwrap_or_else(|| "fmu".into()));
         return cdpr_pack::cli::run(options).map_err(|e| e.0);
-    }
-    let r = cdpr::fmupack::resources(&request)?;
+    };
     let out = out.unwrap_or_else(|| PathBuf::from("fmu").join(&r.name));
     eprintln!(
         "packing for robot '{}' ({} cables) and scenario '{}' as '{}'",

@@ -460,6 +460,76 @@ fn pack_finds_the_built_libraries_and_writes_relative_to_the_working_directory()
     std::fs::remove_dir_all(&d).unwrap();
 }
 
+#[cfg(target_os = "linux")]
+#[test]
+fn pack_for_a_robot_writes_its_fmus_and_refuses_what_does_not_fit() {
+    let libs = built_adapters();
+    let d = tempdir("pack-robot");
+    let run = |args: &[&str]| {
+        cdpr()
+            .current_dir(&d)
+            .env_remove("CDPR_FMU_LIB_DIR")
+            .arg("pack")
+            .args(["--lib-dir", libs.to_str().unwrap()])
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    let hall = root().join("scenarios/hall12.toml");
+    // the scenario's robots, default folder fmu/<name>
+    let r = run(&["--scenario", hall.to_str().unwrap()]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert!(packed(&d.join("fmu/hall12")));
+    let fmu = std::fs::read(d.join("fmu/hall12/CdprPlant.fmu")).unwrap();
+    for entry in [
+        &b"resources/robot.toml"[..],
+        b"resources/fmu.toml",
+        b"resources/scenario.toml",
+    ] {
+        assert!(fmu.windows(entry.len()).any(|w| w == entry));
+    }
+    // the paper's reference does not fit the NIST crane: refused with a hint, nothing written
+    let nist = root().join("robots/nist-robocrane.toml");
+    let r = run(&["--robot", nist.to_str().unwrap(), "--out", "nist"]);
+    assert!(!r.status.success());
+    let e = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        e.contains("wrench-feasible workspace") && e.contains("--scenario"),
+        "{e}"
+    );
+    assert!(!d.join("nist").exists());
+    // a name the model names cannot carry
+    let r = run(&["--scenario", hall.to_str().unwrap(), "--name", "my robot"]);
+    assert!(!r.status.success());
+    assert!(String::from_utf8_lossy(&r.stderr).contains("\"my robot\""));
+    // a reference outside the reference FMU's form: refused before any FMU is written
+    let odd = d.join("odd.toml");
+    let text = std::fs::read_to_string(&hall)
+        .unwrap()
+        .replace("../robots/", &format!("{}/", root().join("robots").display()))
+        .replace(
+            "x     = { offset = 0.0, terms = [{ amplitude = 1.5,  period = 10.0 }] }",
+            "x     = { offset = 0.0, terms = [{ amplitude = 1.5,  period = 10.0 }, { amplitude = 0.1, period = 5.0 }] }",
+        );
+    assert!(
+        text.contains("amplitude = 0.1, period = 5.0"),
+        "the hall12 scenario changed: update this test"
+    );
+    std::fs::write(&odd, text).unwrap();
+    let r = run(&["--scenario", odd.to_str().unwrap(), "--out", "odd"]);
+    assert!(!r.status.success());
+    let e = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        e.contains("one sinusoid per axis") && e.contains("reference.x"),
+        "{e}"
+    );
+    assert!(
+        !d.join("odd").exists(),
+        "nothing is written when one FMU refuses"
+    );
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
 #[test]
 fn workspace_maps_the_paper_robot() {
     let d = tempdir("wsmap");
