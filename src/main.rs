@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use indicatif::{ProgressBar, ProgressStyle};
+use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
 
 use cdpr::claims;
 use cdpr::control::Law;
@@ -238,6 +238,8 @@ struct Progress {
     start: Instant,
     bar: Option<ProgressBar>,
     label: String,
+    /// Runs side by side share one display, a line each.
+    multi: Option<MultiProgress>,
 }
 
 impl Progress {
@@ -246,11 +248,23 @@ impl Progress {
             start: Instant::now(),
             bar: None,
             label: label.to_string(),
+            multi: None,
+        }
+    }
+    /// A progress line of `multi` (runs in parallel).
+    fn within(label: &str, multi: &MultiProgress) -> Self {
+        Self {
+            multi: Some(multi.clone()),
+            ..Self::new(label)
         }
     }
     fn update(&mut self, k: usize, n: usize) {
         if self.bar.is_none() && self.start.elapsed().as_secs_f64() > 1.0 && k < n {
             let bar = ProgressBar::new(n as u64);
+            let bar = match &self.multi {
+                Some(m) => m.add(bar),
+                None => bar,
+            };
             bar.set_style(
                 ProgressStyle::with_template("{msg:>10} [{bar:40}] {pos}/{len} samples, eta {eta}")
                     .expect("template")
@@ -270,8 +284,12 @@ impl Progress {
     }
 }
 
-fn run(s: &Scenario, law: Law, options: RunOptions) -> Result<(Trace, f64), String> {
-    let mut p = Progress::new(law.id());
+fn run_shown(
+    s: &Scenario,
+    law: Law,
+    options: RunOptions,
+    mut p: Progress,
+) -> Result<(Trace, f64), String> {
     let t0 = Instant::now();
     let r = simulate(s, law, options, &mut |k, n| p.update(k, n));
     p.finish();
@@ -345,18 +363,25 @@ fn simulate_cmd(args: SimulateArgs) -> Result<(), String> {
         }),
         allow_infeasible,
     };
-    let mut rec = Decimated::new(&s, law, record_period)?;
+    let rec = Decimated::new(&s, law, record_period)?;
+    mkdir(&out)?;
+    // timeseries.csv is written by a thread of its own while the run goes on
+    let stream = report::TimeseriesStream::create(&out.join("timeseries.csv"), s.plant.cables())
+        .map_err(|e| e.to_string())?;
+    let mut rec = Streamed::new(rec, stream);
     let mut p = Progress::new(law.id());
     let t0 = Instant::now();
     let r = simulate_into(&s, law, options, &mut rec, &mut |k, n| p.update(k, n));
     p.finish();
-    r.map_err(|e| format!("{}: {law}: {e}", s.name))?;
     let wall = t0.elapsed().as_secs_f64();
+    let (rec, stream, recorded) = rec.flush();
+    if let Err(e) = r {
+        stream.abandon();
+        return Err(format!("{}: {law}: {e}", s.name));
+    }
+    stream.finish().map_err(|e| e.to_string())?;
     let m = rec.metrics.finish();
     let samples = rec.samples();
-    let trace = rec.trace;
-    mkdir(&out)?;
-    report::write_timeseries(&trace, &out.join("timeseries.csv")).map_err(|e| e.to_string())?;
     write_metrics(&s, law, samples, m, &out)?;
     let mut table = BTreeMap::new();
     table.insert(law, m);
@@ -365,9 +390,63 @@ fn simulate_cmd(args: SimulateArgs) -> Result<(), String> {
         "{samples} samples simulated in {wall:.3} s ({:.2} µs per control step incl. plant); wrote {}/timeseries.csv ({} samples) and metrics.json",
         wall * 1e6 / samples as f64,
         out.display(),
-        trace.len()
+        recorded
     );
     Ok(())
+}
+
+/// Samples in chunks of this many go to the CSV writer thread of `cdpr simulate`.
+const CSV_CHUNK: usize = 1000;
+
+/// The recorder of `cdpr simulate`: the metrics of every sample and the decimated trace
+/// ([`Decimated`]), whose samples are handed to the timeseries writer in chunks.
+struct Streamed {
+    inner: Decimated,
+    stream: report::TimeseriesStream,
+    recorded: usize,
+}
+
+impl Streamed {
+    fn new(mut inner: Decimated, stream: report::TimeseriesStream) -> Self {
+        inner.trace = fresh_chunk(&inner.trace);
+        Self {
+            inner,
+            stream,
+            recorded: 0,
+        }
+    }
+
+    /// Hand over the samples still held; the recorder, the stream and the number of
+    /// samples recorded.
+    fn flush(mut self) -> (Decimated, report::TimeseriesStream, usize) {
+        let chunk = fresh_chunk(&self.inner.trace);
+        let last = std::mem::replace(&mut self.inner.trace, chunk);
+        self.recorded += last.len();
+        if !last.is_empty() {
+            self.stream.send(last);
+        }
+        (self.inner, self.stream, self.recorded)
+    }
+}
+
+/// An empty trace like `t` (law, sample period, cables) with room for a chunk.
+fn fresh_chunk(t: &Trace) -> Trace {
+    let mut c = Trace::with_capacity(CSV_CHUNK, t.cables);
+    c.law = t.law;
+    c.sample_period = t.sample_period;
+    c
+}
+
+impl cdpr::sim::Recorder for Streamed {
+    fn record(&mut self, x: &cdpr::sim::Sample<'_>) {
+        self.inner.record(x);
+        if self.inner.trace.len() >= CSV_CHUNK {
+            let chunk = fresh_chunk(&self.inner.trace);
+            let full = std::mem::replace(&mut self.inner.trace, chunk);
+            self.recorded += full.len();
+            self.stream.send(full);
+        }
+    }
 }
 
 /// `cdpr paper`: every law of the scenario, the claims, the summary and the figures.
@@ -382,17 +461,31 @@ fn paper_cmd(args: PaperArgs) -> Result<(), String> {
     mkdir(&out)?;
     let mut metrics = BTreeMap::new();
     let mut traces = BTreeMap::new();
-    for &law in &s.laws {
-        let (trace, wall) = run(&s, law, RunOptions::default())?;
-        let m = Metrics::of(&trace);
+    // the laws run side by side (rayon, one per core), each writing its own folder; the
+    // summary is assembled in the scenario's order of the laws
+    let multi = MultiProgress::new();
+    let runs: Vec<Result<(Law, Trace, f64, Metrics), String>> = {
+        use rayon::prelude::*;
+        s.laws
+            .par_iter()
+            .map(|&law| {
+                let p = Progress::within(law.id(), &multi);
+                let (trace, wall) = run_shown(&s, law, RunOptions::default(), p)?;
+                let m = Metrics::of(&trace);
+                let dir = out.join(law.id());
+                mkdir(&dir)?;
+                if !no_timeseries {
+                    report::write_timeseries(&trace, &dir.join("timeseries.csv"))
+                        .map_err(|e| e.to_string())?;
+                }
+                write_metrics(&s, law, trace.len(), m, &dir)?;
+                Ok((law, trace, wall, m))
+            })
+            .collect()
+    };
+    for r in runs {
+        let (law, trace, wall, m) = r?;
         eprintln!("{:>8}: {} samples in {wall:.2} s", law.label(), trace.len());
-        let dir = out.join(law.id());
-        mkdir(&dir)?;
-        if !no_timeseries {
-            report::write_timeseries(&trace, &dir.join("timeseries.csv"))
-                .map_err(|e| e.to_string())?;
-        }
-        write_metrics(&s, law, trace.len(), m, &dir)?;
         metrics.insert(law, m);
         traces.insert(law, trace);
     }

@@ -44,6 +44,16 @@ const AX: [&str; 6] = ["x", "y", "z", "phi", "theta", "psi"];
 pub fn write_timeseries(trace: &Trace, path: &Path) -> Result<(), ReportError> {
     let f = std::fs::File::create(path).map_err(io(path))?;
     let mut w = std::io::BufWriter::new(f);
+    w.write_all(timeseries_header(trace.cables).as_bytes())
+        .map_err(io(path))?;
+    let mut rows = Vec::with_capacity(1 << 16);
+    timeseries_rows(trace, 0..trace.len(), &mut rows);
+    w.write_all(&rows).map_err(io(path))?;
+    w.flush().map_err(io(path))
+}
+
+/// The header row of timeseries.csv (with its newline) for a robot of `cables` cables.
+pub fn timeseries_header(cables: usize) -> String {
     let mut header = vec!["time".to_string()];
     for group in [
         "ref",
@@ -66,16 +76,18 @@ pub fn write_timeseries(trace: &Trace, path: &Path) -> Result<(), ReportError> {
             header.push(format!("{group}_{a}"));
         }
     }
-    for i in 1..=trace.cables {
+    for i in 1..=cables {
         header.push(format!("tension_{i}"));
     }
     header.push("tension_status".into());
-    writeln!(w, "{}", header.join(",")).map_err(io(path))?;
-    let mut line = Vec::with_capacity(4096);
+    header.join(",") + "\n"
+}
+
+/// Append the timeseries.csv rows of the samples `range` of `trace` to `out`.
+pub fn timeseries_rows(trace: &Trace, range: std::ops::Range<usize>, out: &mut Vec<u8>) {
     let mut fmt = zmij::Buffer::new();
-    for k in 0..trace.len() {
-        line.clear();
-        push_f64(&mut line, &mut fmt, trace.time[k]);
+    for k in range {
+        push_f64(out, &mut fmt, trace.time[k]);
         let r = &trace.reference[k];
         for v in [
             &r.pose,
@@ -95,24 +107,98 @@ pub fn write_timeseries(trace: &Trace, path: &Path) -> Result<(), ReportError> {
             &trace.disturbance[k],
         ] {
             for &x in v.iter() {
-                line.push(b',');
-                push_f64(&mut line, &mut fmt, x);
+                out.push(b',');
+                push_f64(out, &mut fmt, x);
             }
         }
         for &x in trace.tensions(k) {
-            line.push(b',');
-            push_f64(&mut line, &mut fmt, x);
+            out.push(b',');
+            push_f64(out, &mut fmt, x);
         }
-        line.push(b',');
-        line.extend_from_slice(
+        out.push(b',');
+        out.extend_from_slice(
             itoa::Buffer::new()
                 .format(trace.status[k].code())
                 .as_bytes(),
         );
-        line.push(b'\n');
-        w.write_all(&line).map_err(io(path))?;
+        out.push(b'\n');
     }
-    w.flush().map_err(io(path))
+}
+
+/// timeseries.csv written on a thread of its own while the run goes on: the run hands over
+/// its samples in chunks ([`TimeseriesStream::send`]), the thread formats and writes them
+/// (the same text as [`write_timeseries`]). The file is written as `<path>.partial` and
+/// renamed by [`TimeseriesStream::finish`]; a run that fails leaves no file
+/// ([`TimeseriesStream::abandon`]).
+#[derive(Debug)]
+pub struct TimeseriesStream {
+    tx: Option<std::sync::mpsc::SyncSender<Trace>>,
+    writer: Option<std::thread::JoinHandle<Result<(), ReportError>>>,
+    partial: PathBuf,
+    path: PathBuf,
+}
+
+impl TimeseriesStream {
+    /// Start writing `path` for a robot of `cables` cables.
+    pub fn create(path: &Path, cables: usize) -> Result<Self, ReportError> {
+        let partial = PathBuf::from(format!("{}.partial", path.display()));
+        let file = std::fs::File::create(&partial).map_err(io(&partial))?;
+        // a few chunks in flight: the run never waits unless the disk is slower than it
+        let (tx, rx) = std::sync::mpsc::sync_channel::<Trace>(4);
+        let p = partial.clone();
+        let writer = std::thread::spawn(move || {
+            let mut w = std::io::BufWriter::with_capacity(1 << 20, file);
+            w.write_all(timeseries_header(cables).as_bytes())
+                .map_err(io(&p))?;
+            let mut rows = Vec::with_capacity(1 << 20);
+            for chunk in rx {
+                rows.clear();
+                timeseries_rows(&chunk, 0..chunk.len(), &mut rows);
+                w.write_all(&rows).map_err(io(&p))?;
+            }
+            w.flush().map_err(io(&p))
+        });
+        Ok(Self {
+            tx: Some(tx),
+            writer: Some(writer),
+            partial,
+            path: path.to_path_buf(),
+        })
+    }
+
+    /// Hand over a chunk of samples (written after the previous ones). When the writer has
+    /// failed the chunk is dropped; the error comes from [`TimeseriesStream::finish`].
+    pub fn send(&mut self, chunk: Trace) {
+        if let Some(tx) = &self.tx {
+            if tx.send(chunk).is_err() {
+                self.tx = None;
+            }
+        }
+    }
+
+    fn join(&mut self) -> Result<(), ReportError> {
+        self.tx = None;
+        match self.writer.take().map(std::thread::JoinHandle::join) {
+            None | Some(Ok(Ok(()))) => Ok(()),
+            Some(Ok(Err(e))) => Err(e),
+            Some(Err(_)) => Err(ReportError::Io {
+                path: self.partial.display().to_string(),
+                source: std::io::Error::other("the writer thread panicked"),
+            }),
+        }
+    }
+
+    /// Wait for every row to be written, then give the file its name.
+    pub fn finish(mut self) -> Result<(), ReportError> {
+        self.join()?;
+        std::fs::rename(&self.partial, &self.path).map_err(io(&self.path))
+    }
+
+    /// Stop writing and remove the partial file (the run failed).
+    pub fn abandon(mut self) {
+        let _ = self.join();
+        let _ = std::fs::remove_file(&self.partial);
+    }
 }
 
 /// Append `x` to `out` as the shortest decimal text that reads back to the same f64 (zmij, the Żmij algorithm):
@@ -352,14 +438,20 @@ pub fn paper_figures(
     let Some(any) = traces.values().next() else {
         return Ok(Vec::new());
     };
-    let figures = [
-        Some(fig2_reference(scenario, any, dir)?),
-        Some(fig3_disturbance(any, dir)?),
-        fig4_sigma(traces, dir)?,
-        Some(fig5_comparison(scenario, traces, dir)?),
-        Some(fig5_tension_zoom(traces, dir)?),
-        fig6_alpha(traces, dir)?,
+    // the figures are independent: drawn side by side (rayon), listed in this order
+    type Job<'a> = Box<dyn Fn() -> Result<Option<PathBuf>, ReportError> + Sync + 'a>;
+    let jobs: [Job; 6] = [
+        Box::new(|| fig2_reference(scenario, any, dir).map(Some)),
+        Box::new(|| fig3_disturbance(any, dir).map(Some)),
+        Box::new(|| fig4_sigma(traces, dir)),
+        Box::new(|| fig5_comparison(scenario, traces, dir).map(Some)),
+        Box::new(|| fig5_tension_zoom(traces, dir).map(Some)),
+        Box::new(|| fig6_alpha(traces, dir)),
     ];
+    let figures: Vec<Option<PathBuf>> = {
+        use rayon::prelude::*;
+        jobs.par_iter().map(|job| job()).collect::<Result<_, _>>()?
+    };
     Ok(figures
         .into_iter()
         .flatten()
