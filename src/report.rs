@@ -46,9 +46,12 @@ pub fn write_timeseries(trace: &Trace, path: &Path) -> Result<(), ReportError> {
     let mut w = std::io::BufWriter::new(f);
     w.write_all(timeseries_header(trace.cables).as_bytes())
         .map_err(io(path))?;
-    let mut rows = Vec::with_capacity(1 << 16);
-    timeseries_rows(trace, 0..trace.len(), &mut rows);
-    w.write_all(&rows).map_err(io(path))?;
+    let mut rows = Vec::with_capacity(1 << 20);
+    for start in (0..trace.len()).step_by(1000) {
+        rows.clear();
+        timeseries_rows(trace, start..(start + 1000).min(trace.len()), &mut rows);
+        w.write_all(&rows).map_err(io(path))?;
+    }
     w.flush().map_err(io(path))
 }
 

@@ -9,7 +9,7 @@
 //! z1 = [p; ν], z2 = [ṗ; ν̇]. All functions are plain functions of an [`Inertial`] parameter
 //! set, so the same code serves the true plant, the nominal model and adapted estimates.
 
-use nalgebra::{Cholesky, Matrix3, Matrix6, Vector3, Vector6, U3};
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -104,32 +104,12 @@ pub fn forward(
     omega: &Vector3<f64>,
     wrench: &Vector6<f64>,
 ) -> Result<Vector6<f64>, DynamicsError> {
-    forward_factored(inertial, &inertia_cholesky(inertial)?, rot, omega, wrench)
-}
-
-/// The Cholesky factor of the body inertia about the centre of mass, which [`forward`]
-/// solves with; an error when the mass or the inertia is not physical. A caller that
-/// evaluates the dynamics many times with one inertial (the plant's RK4 stages) computes
-/// it once and calls [`forward_factored`]: the same numbers, bit for bit.
-pub fn inertia_cholesky(inertial: &Inertial) -> Result<Cholesky<f64, U3>, DynamicsError> {
     let m = inertial.mass;
     let fail = DynamicsError::MassMatrix { mass: m };
     if !(m > 0.0 && m.is_finite()) {
         return Err(fail);
     }
-    inertial.inertia.cholesky().ok_or(fail)
-}
-
-/// [`forward`] with the body inertia's Cholesky factor `chol` ([`inertia_cholesky`] of
-/// `inertial`) already computed.
-pub fn forward_factored(
-    inertial: &Inertial,
-    chol: &Cholesky<f64, U3>,
-    rot: &Matrix3<f64>,
-    omega: &Vector3<f64>,
-    wrench: &Vector6<f64>,
-) -> Result<Vector6<f64>, DynamicsError> {
-    let m = inertial.mass;
+    let chol = inertial.inertia.cholesky().ok_or(fail)?;
     let c = rot * inertial.com;
     let rt = rot.transpose();
     // C ẋ = [m ω × (ω × c); ω × (H ω)], H ω = I_w ω + m c × (ω × c).
@@ -170,25 +150,11 @@ pub fn pose_ddot_at(
     pose_dot: &Vector6<f64>,
     wrench: &Vector6<f64>,
 ) -> Result<Vector6<f64>, DynamicsError> {
-    let chol = inertia_cholesky(inertial)?;
-    pose_ddot_factored(inertial, &chol, trig, rot, pose_dot, wrench)
-}
-
-/// [`pose_ddot_at`] with the body inertia's Cholesky factor ([`inertia_cholesky`]) already
-/// computed: what the plant's RK4 stages evaluate.
-pub fn pose_ddot_factored(
-    inertial: &Inertial,
-    chol: &Cholesky<f64, U3>,
-    trig: &Trig,
-    rot: &Matrix3<f64>,
-    pose_dot: &Vector6<f64>,
-    wrench: &Vector6<f64>,
-) -> Result<Vector6<f64>, DynamicsError> {
     let einv = trig.euler_rate_map_inv()?;
     let e = trig.euler_rate_map();
     let nu_dot = Vector3::new(pose_dot[3], pose_dot[4], pose_dot[5]);
     let omega = e * nu_dot;
-    let xdd = forward_factored(inertial, chol, rot, &omega, wrench)?;
+    let xdd = forward(inertial, rot, &omega, wrench)?;
     let edot = trig.euler_rate_map_dot(pose_dot[4], pose_dot[5]);
     let nu_dd = einv * (Vector3::new(xdd[3], xdd[4], xdd[5]) - edot * nu_dot);
     Ok(Vector6::new(

@@ -12,9 +12,7 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
 
 use crate::control::Measurement;
-use crate::dynamics::{
-    inertia_cholesky, pose_ddot_at, pose_ddot_factored, DynamicsError, Inertial,
-};
+use crate::dynamics::{pose_ddot_at, DynamicsError, Inertial};
 use crate::kinematics::{cable_wrench, check_finite_pose, twist_from_pose_dot, CableState, Trig};
 use crate::robot::Robot;
 
@@ -151,32 +149,11 @@ pub enum PlantError {
     Argument(String),
 }
 
-/// The Cholesky factor of the plant's body inertia, derived from its [`Inertial`] once
-/// instead of at every RK4 stage: not part of the state (not compared, not serialized; after
-/// deserialization it is `None` and each evaluation factors the inertia itself, with the
-/// same numbers).
-#[derive(Debug, Clone, Default)]
-struct InertiaFactor(Option<nalgebra::Cholesky<f64, nalgebra::U3>>);
-
-impl PartialEq for InertiaFactor {
-    fn eq(&self, _: &Self) -> bool {
-        true
-    }
-}
-
-impl InertiaFactor {
-    fn of(inertial: &Inertial) -> Self {
-        Self(inertia_cholesky(inertial).ok())
-    }
-}
-
 /// The plant: true robot, state, held inputs, noise and scratch.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Plant {
     robot: Robot,
     inertial: Inertial,
-    #[serde(skip)]
-    factor: InertiaFactor,
     time: f64,
     pose: Vector6<f64>,
     pose_dot: Vector6<f64>,
@@ -203,7 +180,6 @@ impl Plant {
         let mut p = Self {
             robot: robot.clone(),
             inertial: Inertial::of(robot),
-            factor: InertiaFactor::of(&Inertial::of(robot)),
             time: t0,
             pose,
             pose_dot,
@@ -262,7 +238,6 @@ impl Plant {
 
     /// Replace the true inertial parameters (e.g. a payload picked up), keeping the state.
     pub fn set_inertial(&mut self, inertial: Inertial) {
-        self.factor = InertiaFactor::of(&inertial);
         self.inertial = inertial;
     }
 
@@ -342,11 +317,7 @@ impl Plant {
         let rot = trig.rotation();
         let u =
             cable_wrench(&self.robot, pose, &rot, tension).map_err(|e| err(e.into()))? + external;
-        match &self.factor.0 {
-            Some(chol) => pose_ddot_factored(&self.inertial, chol, &trig, &rot, pose_dot, &u),
-            None => pose_ddot_at(&self.inertial, &trig, &rot, pose_dot, &u),
-        }
-        .map_err(err)
+        pose_ddot_at(&self.inertial, &trig, &rot, pose_dot, &u).map_err(err)
     }
 
     /// Advance by `h` with RK4 substeps of at most `max_step`, tensions held, the external
