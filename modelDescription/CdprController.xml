@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CdprController" guid="{417b41a5-303c-1da6-7d4e-2f3c5b79ebb3}" description="Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)" version="0.1.0" generationTool="fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CdprController" guid="{de770734-2d56-e616-2a60-f1cb74adc44b}" description="Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)" version="0.1.0" generationTool="fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CdprController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -833,6 +833,46 @@
     <ScalarVariable name="sample_count" valueReference="4" description="number of samples computed so far, the one the outputs show included (k + 1)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
+    <!-- index 197 -->
+    <ScalarVariable name="astc_v_init" valueReference="5" description="ASTC: initial value of the integral term v (bumpless start on a suspended robot) (Integer code): 1 = auto: ASTC without FF starts at the nominal static wrench when the cables cannot give the zero wrench with every cable taut (a suspended robot), else at 0 (default); 2 = static: ASTC without FF always starts at the nominal static wrench; 3 = zero: v(0) = 0 (the paper)" causality="parameter" variability="fixed">
+      <Integer min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <!-- index 198 -->
+    <ScalarVariable name="astc_wrench_saturation" valueReference="6" description="ASTC: what the controller does with a demanded wrench no tensions within the limits give (Integer code): 1 = scale: an infeasible demand is scaled back to the cables&apos; limits, with anti-windup (default); 2 = none: the infeasible demand goes to the tension solver (nearest feasible tensions)" causality="parameter" variability="fixed">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 199 -->
+    <ScalarVariable name="wrench_demand[1]" valueReference="191" description="the wrench the law demanded before the saturation, Fx (= wrench unless saturated)" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 200 -->
+    <ScalarVariable name="wrench_demand[2]" valueReference="192" description="the wrench the law demanded before the saturation, Fy (= wrench unless saturated)" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 201 -->
+    <ScalarVariable name="wrench_demand[3]" valueReference="193" description="the wrench the law demanded before the saturation, Fz (= wrench unless saturated)" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 202 -->
+    <ScalarVariable name="wrench_demand[4]" valueReference="194" description="the wrench the law demanded before the saturation, Tx (= wrench unless saturated)" causality="output" variability="discrete">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 203 -->
+    <ScalarVariable name="wrench_demand[5]" valueReference="195" description="the wrench the law demanded before the saturation, Ty (= wrench unless saturated)" causality="output" variability="discrete">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 204 -->
+    <ScalarVariable name="wrench_demand[6]" valueReference="196" description="the wrench the law demanded before the saturation, Tz (= wrench unless saturated)" causality="output" variability="discrete">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 205 -->
+    <ScalarVariable name="saturation" valueReference="197" description="saturation factor λ in [0, 1]: wrench = W t_(k-1) + λ (wrench_demand - W t_(k-1)); 1 = the demand was feasible" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 206 -->
+    <ScalarVariable name="saturated_samples" valueReference="7" description="number of samples so far whose demanded wrench was infeasible and scaled back (the guard&apos;s count; docs/divergence.md)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -877,6 +917,14 @@
       <Unknown index="69"/>
       <Unknown index="195" dependencies=""/>
       <Unknown index="196" dependencies=""/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="31"/>
@@ -920,6 +968,14 @@
       <Unknown index="69"/>
       <Unknown index="195" dependencies=""/>
       <Unknown index="196" dependencies=""/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -272,3 +272,36 @@ def test_libcosim_and_ecos_run_a_robots_ssp(robot, robot_dir, tmp_path):
             size = max(1.0, float(np.abs(ref[k]).max()))
             diff = float(np.abs(run[k] - ref[k]).max())
             assert diff <= 1e-9 * size, f"{robot} {master}: {k} differs by {diff} (size {size})"
+
+
+def test_the_controller_shows_its_saturation_and_takes_the_bumpless_start(robot_dir, tmp_path):
+    """CoGiRo (suspended): the native ASTC+FF run saturates its demand on a few samples;
+    the FMU's `saturation` output is below 1 on exactly as many samples and
+    `saturated_samples` counts them. `astc_v_init` reaches the law: ASTC started at zero
+    (the paper's v(0)) commands another first wrench than the bumpless default."""
+    import json
+
+    d = robot_dir("cogiro")
+    s = scenario("cogiro")
+    loop = closed_loop(d / "CdprPlant.fmu", d / "CdprController.fmu", d / "CdprReference.fmu",
+                       duration=s["duration"], te=s["sample_period"], extra=("saturation",))
+    subprocess.run([str(cdpr_exe()), "simulate", "--scenario", str(REPO / "scenarios" / "cogiro.toml"),
+                    "--disturbance-sampling", "sample", "--out", str(tmp_path)],
+                   cwd=REPO, check=True, capture_output=True)
+    native = json.loads((tmp_path / "metrics.json").read_text())
+    saturated = int(np.sum(loop["saturation"] < 1.0))
+    steps = native.get("saturated_steps", native.get("metrics", {}).get("saturated_steps"))
+    print("cogiro ASTC+FF: saturated samples, FMU", saturated, "native", steps)
+    assert saturated == steps and saturated > 0
+    assert np.all((loop["saturation"] >= 0.0) & (loop["saturation"] <= 1.0))
+    c = Unit(d / "CdprController.fmu", "v_init_controller")
+    c.init({"law": 2})
+    assert c.fmu.getInteger([c.vr["saturated_samples"]])[0] == 0
+    auto = c.get("wrench", 6)
+    c.free()
+    c = Unit(d / "CdprController.fmu", "v_init_controller_zero")
+    c.init({"law": 2, "astc_v_init": 3})
+    zero = c.get("wrench", 6)
+    c.free()
+    print("ASTC first wrench, auto:", auto, "zero:", zero)
+    assert abs(auto[2] - zero[2]) > 100.0  # the static wrench holds up 91 kg

@@ -12,7 +12,7 @@
 // Parallel arrays indexed by axis or cable read clearer with an index.
 #![allow(clippy::needless_range_loop)]
 
-use cdpr::control::astc::{AlphaLaw, AstcGains, MuLaw};
+use cdpr::control::astc::{AlphaLaw, AstcGains, MuLaw, VInit, WrenchSaturation};
 use cdpr::control::atsmc::N_PARAMS;
 use cdpr::control::sampled::{SampledController, SampledError, MIN_SAMPLE_PERIOD};
 use cdpr::control::{Gains, Law, Measurement};
@@ -128,6 +128,35 @@ fn declare_for(setup: Option<&Setup>) -> Vars<ControllerFmu> {
         |v| declare(v, &st),
     )
 }
+
+/// The codes of the Integer parameter `astc_v_init` (docs/choices.md, "bumpless start").
+pub const V_INITS: &[Code<VInit>] = &[
+    Code::new(
+        VInit::Auto,
+        "auto",
+        "ASTC without FF starts at the nominal static wrench when the cables cannot give the zero wrench with every cable taut (a suspended robot), else at 0 (default)",
+    ),
+    Code::new(
+        VInit::Static,
+        "static",
+        "ASTC without FF always starts at the nominal static wrench",
+    ),
+    Code::new(VInit::Zero, "zero", "v(0) = 0 (the paper)"),
+];
+
+/// The codes of the Integer parameter `astc_wrench_saturation`.
+pub const WRENCH_SATURATIONS: &[Code<WrenchSaturation>] = &[
+    Code::new(
+        WrenchSaturation::Scale,
+        "scale",
+        "an infeasible demand is scaled back to the cables' limits, with anti-windup (default)",
+    ),
+    Code::new(
+        WrenchSaturation::None,
+        "none",
+        "the infeasible demand goes to the tension solver (nearest feasible tensions)",
+    ),
+];
 
 /// The variables: one statement each (name, size, causality, unit, start, min, description
 /// and the field or getter/setter), value references in this order.
@@ -245,6 +274,25 @@ fn declare(v: &mut Vars<ControllerFmu>, st: &Starts) {
         .about("number of samples computed so far, the one the outputs show included (k + 1)")
         .get(|m, _| i32::try_from(m.controller()?.sample_count())
             .map_err(|_| ModelError::error("sample_count exceeds the Integer range")));
+    // declared after the paper FMU's first variables, so that their value references stay
+    v.integer("astc_v_init").parameter().codes(V_INITS).start(Code::of(V_INITS, a.v_init))
+        .about("ASTC: initial value of the integral term v (bumpless start on a suspended robot)")
+        .access(|m, _| Ok(Code::of(V_INITS, m.gains.astc.v_init)), |m, _, c| { m.gains.astc.v_init = Code::at(V_INITS, c); Ok(()) });
+    v.integer("astc_wrench_saturation").parameter().codes(WRENCH_SATURATIONS)
+        .start(Code::of(WRENCH_SATURATIONS, a.wrench_saturation))
+        .about("ASTC: what the controller does with a demanded wrench no tensions within the limits give")
+        .access(|m, _| Ok(Code::of(WRENCH_SATURATIONS, m.gains.astc.wrench_saturation)),
+                |m, _, c| { m.gains.astc.wrench_saturation = Code::at(WRENCH_SATURATIONS, c); Ok(()) });
+    v.real("wrench_demand").array(6).output().discrete().unit_each(wrench_unit)
+        .about_each(|j| format!("the wrench the law demanded before the saturation, {} (= wrench unless saturated)", WRENCH[j]))
+        .get(|m, j| Ok(m.command()?.wrench_demand[j]));
+    v.real("saturation").output().discrete()
+        .about("saturation factor λ in [0, 1]: wrench = W t_(k-1) + λ (wrench_demand - W t_(k-1)); 1 = the demand was feasible")
+        .get(|m, _| Ok(m.command()?.saturation));
+    v.integer("saturated_samples").output().discrete().depends(|_| vec![])
+        .about("number of samples so far whose demanded wrench was infeasible and scaled back (the guard's count; docs/divergence.md)")
+        .get(|m, _| i32::try_from(m.controller()?.controller().guard().saturated_samples)
+            .map_err(|_| ModelError::error("saturated_samples exceeds the Integer range")));
 }
 
 /// The controller FMU instance.
