@@ -305,3 +305,44 @@ def test_the_controller_shows_its_saturation_and_takes_the_bumpless_start(robot_
     c.free()
     print("ASTC first wrench, auto:", auto, "zero:", zero)
     assert abs(auto[2] - zero[2]) > 100.0  # the static wrench holds up 91 kg
+
+
+@pytest.mark.parametrize("robot", ["hall12", "nist-robocrane"])
+@pytest.mark.parametrize("fmi_type", ["CoSimulation", "ModelExchange"])
+def test_a_robots_plant_holds_still_under_its_controllers_static_tensions(robot, fmi_type,
+                                                                          robot_dir):
+    """The plant of a robot of 12 and of 6 cables, in Model Exchange (CVode) and
+    Co-Simulation: the tensions the robot's controller commands for the platform at rest
+    at its start pose hold it there (ASTC+FF with the plant's own parameters as its model:
+    the feedforward is the static wrench, the sliding-mode part 0 on the reference)."""
+    from fmpy import simulate_fmu
+
+    d = robot_dir(robot)
+    # the controller's model = the plant's parameters (its nominal one is 25 % heavier)
+    plant_md = read_model_description(str(d / "CdprPlant.fmu"))
+    true = {v.name: float(v.start) for v in plant_md.modelVariables
+            if v.name == "mass" or v.name.startswith(("com[", "inertia["))}
+    c = Unit(d / "CdprController.fmu", f"static_{robot}_{fmi_type}")
+    c.init(true)
+    pose = c.get("pose_meas", 6)
+    c.set("pose_dot_meas", [0.0] * 6)
+    c.set("pose_ref", pose)
+    c.set("pose_dot_ref", [0.0] * 6)
+    c.set("pose_ddot_ref", [0.0] * 6)
+    tension = c.get("tension")
+    c.free()
+    m = cables(robot)
+    assert len(tension) == m
+    start = {f"tension[{i + 1}]": v for i, v in enumerate(tension)}
+    start |= {f"pose_start[{j + 1}]": v for j, v in enumerate(pose)}
+    start |= {f"pose_dot_start[{j + 1}]": 0.0 for j in range(6)}
+    start |= {f"noise_std_pose[{j + 1}]": 0.0 for j in range(6)}
+    start |= {f"noise_std_pose_dot[{j + 1}]": 0.0 for j in range(6)}
+    out = [f"pose[{j}]" for j in range(1, 7)] + [f"cable_length[{m}]"]
+    r = simulate_fmu(str(d / "CdprPlant.fmu"), fmi_type=fmi_type, start_values=start,
+                     stop_time=1.0, output_interval=0.01, output=out, solver="CVode",
+                     relative_tolerance=1e-10)
+    drift = max(float(np.max(np.abs(r[f"pose[{j + 1}]"] - pose[j]))) for j in range(6))
+    print(f"{robot} {fmi_type}: largest drift over 1 s {drift:.2e}")
+    assert drift < 1e-6
+    assert np.all(r[f"cable_length[{m}]"] > 0)
