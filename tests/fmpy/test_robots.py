@@ -172,8 +172,10 @@ def test_an_fmu_state_of_another_robot_is_refused(robot_dir):
     b = Unit(robot_dir("paper") / "CdprPlant.fmu", "plant_paper", logging_on=True)
     a.init()
     b.init()
+    from fmpy.fmi1 import FMICallException
+
     state = a.fmu.getFMUState()
-    with pytest.raises(Exception):
+    with pytest.raises(FMICallException):
         b.fmu.setFMUState(state)
     assert any("another declaration" in m for m in b.messages), b.messages
     # its own state still goes back in
@@ -346,3 +348,26 @@ def test_a_robots_plant_holds_still_under_its_controllers_static_tensions(robot,
     print(f"{robot} {fmi_type}: largest drift over 1 s {drift:.2e}")
     assert drift < 1e-6
     assert np.all(r[f"cable_length[{m}]"] > 0)
+
+
+def test_a_relabelled_state_of_another_robot_is_refused(robot_dir):
+    """A serialized state carries the GUID of the declaration that saved it. One of CoGiRo's
+    plant (8 cables) relabelled by hand with hall12's GUID (12 cables) passes the header
+    check but not the declaration: fmi2DeSerializeFMUstate refuses it with fmi2Error, and
+    the instance goes on."""
+    a = Unit(robot_dir("cogiro") / "CdprPlant.fmu", "relabel_cogiro")
+    b = Unit(robot_dir("hall12") / "CdprPlant.fmu", "relabel_hall12", logging_on=True)
+    a.init()
+    b.init()
+    data = bytes(a.fmu.serializeFMUState(a.fmu.getFMUState()))
+    ga, gb = a.md.guid.encode(), b.md.guid.encode()
+    assert len(ga) == len(gb) and data[12:12 + len(ga)] == ga
+    forged = data[:12] + gb + data[12 + len(ga):]
+    from fmpy.fmi1 import FMICallException
+
+    with pytest.raises(FMICallException):
+        b.fmu.deSerializeFMUstate(forged)
+    assert any("does not fit this FMU's declaration" in m for m in b.messages), b.messages
+    b.step(0.0, 1e-3)  # still usable
+    for u in (a, b):
+        u.free()

@@ -997,6 +997,35 @@ impl<M: Model> Instance<M> {
         })
     }
 
+    /// Whether every declared variable can be read from `model` (on a copy): a serialized
+    /// state carries this FMU's GUID, but its bytes may be anyone's, e.g. a state of another
+    /// robot's FMU relabelled by hand, whose arrays are not the declared size. An accessor that
+    /// panics on it (an index outside the arrays) refuses the state; an accessor that returns
+    /// an error is fine (the state may be one where that output is not available).
+    fn fits_declaration(&self, model: &M) -> Step<()> {
+        let data = self.data.clone();
+        let table = Self::table(&data)?;
+        let mut probe = model.clone();
+        for (v, a) in data.info.variables.iter().zip(table) {
+            let read = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match a {
+                Access::Time => {}
+                Access::Real(a) => drop(a.get(&mut probe)),
+                Access::Integer(a) => drop(a.get(&mut probe)),
+                Access::Boolean(a) => drop(a.get(&mut probe)),
+                Access::String(a) => drop(a.get(&mut probe)),
+            }));
+            if let Err(payload) = read {
+                let _ =
+                    std::panic::catch_unwind(std::panic::AssertUnwindSafe(move || drop(payload)));
+                return Err(Fail::error(format!(
+                    "the FMU state is refused: it does not fit this FMU's declaration ('{}' cannot be read from it: a state of another configuration?); nothing was changed",
+                    v.name
+                )));
+            }
+        }
+        Ok(())
+    }
+
     /// fmi2DeSerializeFMUstate into `existing` (reused) or a new snapshot in `created`.
     pub fn deserialize_fmu_state(
         &mut self,
@@ -1009,6 +1038,7 @@ impl<M: Model> Instance<M> {
             let (layer, model) =
                 fmustate::deserialize::<M>(&s.data.info.guid, bytes).map_err(Fail::error)?;
             restored_state_ok(&layer, &model)?;
+            s.fits_declaration(&model)?;
             match existing {
                 Some(snap) => {
                     snap.layer = layer;
