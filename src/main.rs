@@ -364,6 +364,7 @@ fn simulate_cmd(args: SimulateArgs) -> Result<(), String> {
         allow_infeasible,
     };
     let rec = Decimated::new(&s, law, record_period)?;
+    let created = !out.exists();
     mkdir(&out)?;
     // timeseries.csv is written by a thread of its own while the run goes on
     let stream = report::TimeseriesStream::create(&out.join("timeseries.csv"), s.plant.cables())
@@ -376,7 +377,12 @@ fn simulate_cmd(args: SimulateArgs) -> Result<(), String> {
     let wall = t0.elapsed().as_secs_f64();
     let (rec, stream, recorded) = rec.flush();
     if let Err(e) = r {
+        // nothing of the failed run stays: the partial CSV goes, and the folder if this
+        // run made it (an earlier run's files are left as they were)
         stream.abandon();
+        if created {
+            let _ = std::fs::remove_dir(&out);
+        }
         return Err(format!("{}: {law}: {e}", s.name));
     }
     stream.finish().map_err(|e| e.to_string())?;

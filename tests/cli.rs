@@ -531,6 +531,63 @@ fn pack_for_a_robot_writes_its_fmus_and_refuses_what_does_not_fit() {
 }
 
 #[test]
+fn a_failed_simulate_leaves_nothing_behind() {
+    let d = tempdir("simulate-fails");
+    // the paper's reference on the NIST crane: refused by the workspace check
+    let text = std::fs::read_to_string(root().join("scenarios/paper.toml"))
+        .unwrap()
+        .replace(
+            "../robots/paper.toml",
+            &root()
+                .join("robots/nist-robocrane.toml")
+                .display()
+                .to_string(),
+        )
+        .replace(
+            "../robots/paper-nominal.toml",
+            &root()
+                .join("robots/nist-robocrane-nominal.toml")
+                .display()
+                .to_string(),
+        );
+    assert!(
+        text.contains("nist-robocrane-nominal"),
+        "scenarios/paper.toml changed: update this test"
+    );
+    let scenario = d.join("nist-paper.toml");
+    std::fs::write(&scenario, text).unwrap();
+    let run = |out: &Path| {
+        cdpr()
+            .args(["simulate", "--scenario"])
+            .arg(&scenario)
+            .arg("--out")
+            .arg(out)
+            .output()
+            .unwrap()
+    };
+    let fresh = d.join("fresh");
+    let r = run(&fresh);
+    assert!(!r.status.success());
+    assert!(String::from_utf8_lossy(&r.stderr).contains("wrench-feasible workspace"));
+    assert!(
+        !fresh.exists(),
+        "a folder made for the failed run is removed"
+    );
+    // an earlier run's files are left as they were, and no partial file stays
+    let earlier = d.join("earlier");
+    std::fs::create_dir_all(&earlier).unwrap();
+    std::fs::write(earlier.join("timeseries.csv"), "earlier run\n").unwrap();
+    let r = run(&earlier);
+    assert!(!r.status.success());
+    assert_eq!(
+        std::fs::read_to_string(earlier.join("timeseries.csv")).unwrap(),
+        "earlier run\n"
+    );
+    assert!(!earlier.join("timeseries.csv.partial").exists());
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+#[test]
 fn workspace_maps_the_paper_robot() {
     let d = tempdir("wsmap");
     let out = d.join("out");
