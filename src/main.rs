@@ -363,8 +363,13 @@ fn simulate_cmd(args: SimulateArgs) -> Result<(), String> {
         }),
         allow_infeasible,
     };
-    let rec = Decimated::new(&s, law, record_period)?;
-    let created = !out.exists();
+    let rec = Decimated::with_capacity(&s, law, record_period, Some(CSV_CHUNK))?;
+    // the folders this run makes (removed again if it fails)
+    let made: Vec<PathBuf> = out
+        .ancestors()
+        .take_while(|a| !a.as_os_str().is_empty() && !a.exists())
+        .map(Path::to_path_buf)
+        .collect();
     mkdir(&out)?;
     // timeseries.csv is written by a thread of its own while the run goes on
     let stream = report::TimeseriesStream::create(&out.join("timeseries.csv"), s.plant.cables())
@@ -380,8 +385,9 @@ fn simulate_cmd(args: SimulateArgs) -> Result<(), String> {
         // nothing of the failed run stays: the partial CSV goes, and the folder if this
         // run made it (an earlier run's files are left as they were)
         stream.abandon();
-        if created {
-            let _ = std::fs::remove_dir(&out);
+        for dir in &made {
+            // innermost first; remove_dir leaves a folder that is not empty
+            let _ = std::fs::remove_dir(dir);
         }
         return Err(format!("{}: {law}: {e}", s.name));
     }
@@ -413,8 +419,7 @@ struct Streamed {
 }
 
 impl Streamed {
-    fn new(mut inner: Decimated, stream: report::TimeseriesStream) -> Self {
-        inner.trace = fresh_chunk(&inner.trace);
+    fn new(inner: Decimated, stream: report::TimeseriesStream) -> Self {
         Self {
             inner,
             stream,

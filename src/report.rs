@@ -144,7 +144,9 @@ pub struct TimeseriesStream {
 impl TimeseriesStream {
     /// Start writing `path` for a robot of `cables` cables.
     pub fn create(path: &Path, cables: usize) -> Result<Self, ReportError> {
-        let partial = PathBuf::from(format!("{}.partial", path.display()));
+        let mut partial = path.as_os_str().to_owned();
+        partial.push(".partial");
+        let partial = PathBuf::from(partial);
         let file = std::fs::File::create(&partial).map_err(io(&partial))?;
         // a few chunks in flight: the run never waits unless the disk is slower than it
         let (tx, rx) = std::sync::mpsc::sync_channel::<Trace>(4);
@@ -191,16 +193,29 @@ impl TimeseriesStream {
         }
     }
 
-    /// Wait for every row to be written, then give the file its name.
+    /// Wait for every row to be written, then give the file its name. On an error (the
+    /// writer failed, the rename failed) the partial file is removed.
     pub fn finish(mut self) -> Result<(), ReportError> {
         self.join()?;
-        std::fs::rename(&self.partial, &self.path).map_err(io(&self.path))
+        std::fs::rename(&self.partial, &self.path).map_err(io(&self.path))?;
+        self.partial = PathBuf::new();
+        Ok(())
     }
 
     /// Stop writing and remove the partial file (the run failed).
-    pub fn abandon(mut self) {
+    pub fn abandon(self) {
+        drop(self);
+    }
+}
+
+impl Drop for TimeseriesStream {
+    /// Unless [`TimeseriesStream::finish`] renamed it, the partial file goes (a run that
+    /// failed or panicked leaves no file).
+    fn drop(&mut self) {
         let _ = self.join();
-        let _ = std::fs::remove_file(&self.partial);
+        if !self.partial.as_os_str().is_empty() {
+            let _ = std::fs::remove_file(&self.partial);
+        }
     }
 }
 

@@ -499,9 +499,17 @@ fn pack_for_a_robot_writes_its_fmus_and_refuses_what_does_not_fit() {
     );
     assert!(!d.join("nist").exists());
     // a name the model names cannot carry
-    let r = run(&["--scenario", hall.to_str().unwrap(), "--name", "my robot"]);
+    let r = run(&[
+        "--scenario",
+        hall.to_str().unwrap(),
+        "--name",
+        "my robot",
+        "--out",
+        "named",
+    ]);
     assert!(!r.status.success());
     assert!(String::from_utf8_lossy(&r.stderr).contains("\"my robot\""));
+    assert!(!d.join("named").exists());
     // a reference outside the reference FMU's form: refused before any FMU is written
     let odd = d.join("odd.toml");
     let text = std::fs::read_to_string(&hall)
@@ -573,6 +581,9 @@ fn a_failed_simulate_leaves_nothing_behind() {
         !fresh.exists(),
         "a folder made for the failed run is removed"
     );
+    let nested = d.join("a/b/c");
+    assert!(!run(&nested).status.success());
+    assert!(!d.join("a").exists(), "and every folder it made for it");
     // an earlier run's files are left as they were, and no partial file stays
     let earlier = d.join("earlier");
     std::fs::create_dir_all(&earlier).unwrap();

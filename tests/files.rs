@@ -405,6 +405,12 @@ fn bad_scenarios_name_the_key() {
     assert_key(&e, "laws[2]", "pid");
 
     let e = scenario_err(
+        &scenario_toml("laws = [\"astc\", \"atsmc\", \"astc\"]", "paper.toml", REF),
+        "a law twice",
+    );
+    assert_key(&e, "laws[3]", "listed twice");
+
+    let e = scenario_err(
         &scenario_toml("", "missing-robot.toml", REF),
         "missing robot file",
     );

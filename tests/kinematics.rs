@@ -452,3 +452,79 @@ fn gimbal_lock_is_a_typed_error_in_controller_command() {
         );
     }
 }
+
+/// The cable wrench as the plant computed it before it was blocked for the compiler to
+/// vectorize (Σ t_i [n_i; R b_i × n_i] with nalgebra's vector operations, cable by cable):
+/// the reference [`cdpr::kinematics::cable_wrench`] must equal bit for bit.
+fn cable_wrench_vector_form(
+    robot: &Robot,
+    pose: &Vector6<f64>,
+    rot: &Matrix3<f64>,
+    t: &[f64],
+) -> Result<Vector6<f64>, usize> {
+    let p = Vector3::new(pose[0], pose[1], pose[2]);
+    let (mut f, mut moment) = (Vector3::zeros(), Vector3::zeros());
+    for (i, (a, b)) in robot
+        .world_anchors
+        .iter()
+        .zip(&robot.platform_anchors)
+        .enumerate()
+    {
+        let rb = rot * b;
+        let l = a - p - rb;
+        let rho = l.norm();
+        if rho < cdpr::kinematics::MIN_CABLE_LENGTH {
+            return Err(i + 1);
+        }
+        let fi = l * (t[i] / rho);
+        f += fi;
+        moment += rb.cross(&fi);
+    }
+    Ok(Vector6::new(f.x, f.y, f.z, moment.x, moment.y, moment.z))
+}
+
+#[test]
+fn the_blocked_cable_wrench_is_the_vector_form_bit_for_bit() {
+    let mut rng = Rng::new(41);
+    // m below, at and above the block of 8, and a second partial block
+    for m in [6, 7, 8, 9, 12, 16, 17, 24] {
+        let robot = common::synthetic_robot(m);
+        for _ in 0..200 {
+            let pose = Vector6::new(
+                rng.uniform(-0.5, 0.5),
+                rng.uniform(-0.5, 0.5),
+                rng.uniform(4.0, 6.0),
+                rng.uniform(-0.3, 0.3),
+                rng.uniform(-0.3, 0.3),
+                rng.uniform(-1.0, 1.0),
+            );
+            let t: Vec<f64> = (0..m).map(|_| rng.uniform(10.0, 5000.0)).collect();
+            let rot = rotation(pose[3], pose[4], pose[5]);
+            let got = cdpr::kinematics::cable_wrench(&robot, &pose, &rot, &t).unwrap();
+            let want = cable_wrench_vector_form(&robot, &pose, &rot, &t).unwrap();
+            for j in 0..6 {
+                assert_eq!(
+                    got[j].to_bits(),
+                    want[j].to_bits(),
+                    "m = {m}, component {j}"
+                );
+            }
+        }
+    }
+    // a degenerate cable in the second block is named by its number
+    let mut robot = common::synthetic_robot(12);
+    let pose = Vector6::new(0.1, -0.2, 5.0, 0.05, -0.05, 0.2);
+    let rot = rotation(pose[3], pose[4], pose[5]);
+    let p = Vector3::new(pose[0], pose[1], pose[2]);
+    robot.world_anchors[9] = p + rot * robot.platform_anchors[9];
+    robot.world_anchors[10] = p + rot * robot.platform_anchors[10];
+    let e = cdpr::kinematics::cable_wrench(&robot, &pose, &rot, &[100.0; 12]).unwrap_err();
+    assert!(
+        matches!(e, KinematicsError::DegenerateCable { cable: 10, .. }),
+        "{e:?}"
+    );
+    assert_eq!(
+        cable_wrench_vector_form(&robot, &pose, &rot, &[100.0; 12]),
+        Err(10)
+    );
+}

@@ -280,6 +280,10 @@ impl Scenario {
             .enumerate()
         {
             match Law::parse(l) {
+                Some(law) if laws.contains(&law) => bad(
+                    &format!("laws[{}]", i + 1),
+                    format!("{l:?} is listed twice (each law runs once, into its own folder)"),
+                ),
                 Some(law) => laws.push(law),
                 None => bad(
                     &format!("laws[{}]", i + 1),

@@ -267,6 +267,17 @@ impl Decimated {
     /// For a run of `s` with `law`, recording every `record_period` seconds (a whole
     /// multiple of the sampling period, within 1e-9 relative); `None`: every sample.
     pub fn new(s: &Scenario, law: Law, record_period: Option<f64>) -> Result<Self, String> {
+        Self::with_capacity(s, law, record_period, None)
+    }
+
+    /// [`Decimated::new`] with room for `capacity` recorded samples (`None`: all of the run;
+    /// a recorder that hands its samples on in chunks reserves a chunk).
+    pub fn with_capacity(
+        s: &Scenario,
+        law: Law,
+        record_period: Option<f64>,
+        capacity: Option<usize>,
+    ) -> Result<Self, String> {
         let te = s.sample_period;
         let every = match record_period {
             None => 1,
@@ -280,7 +291,9 @@ impl Decimated {
                 q as usize
             }
         };
-        let mut trace = Trace::with_capacity(s.samples() / every + 1, s.plant.cables());
+        let all = s.samples() / every + 1;
+        let mut trace =
+            Trace::with_capacity(capacity.map_or(all, |c| c.min(all)), s.plant.cables());
         trace.law = Some(law);
         trace.sample_period = te * every as f64;
         Ok(Self {

@@ -98,12 +98,14 @@ class Unit:
 
 
 def closed_loop(plant_fmu, controller_fmu, reference_fmu, duration=10.0, te=1e-3,
-                law=1, progress=None, sample_period=None, controller_start=None, extra=()):
+                law=1, progress=None, sample_period=None, controller_start=None, extra=(),
+                integers=()):
     """The three FMUs connected by equal names, stepped at te; returns a dict of arrays
     with the columns of `cdpr simulate`'s timeseries.csv (time, pose_*, pose_dot_*,
     pose_meas_*, tension_i, ...). The controller samples at `sample_period` (default te),
-    with the parameters `controller_start` ({name: value}) set too; `extra` names scalar
-    Real outputs of the controller recorded as well (key = the name)."""
+    with the parameters `controller_start` ({name: value}) set too; `extra` and `integers`
+    name scalar Real and Integer outputs of the controller recorded as well (key = the
+    name)."""
     plant = Unit(plant_fmu, "plant")
     ctrl = Unit(controller_fmu, "controller")
     ref = Unit(reference_fmu, "reference")
@@ -113,7 +115,7 @@ def closed_loop(plant_fmu, controller_fmu, reference_fmu, duration=10.0, te=1e-3
     n = int(round(duration / te))
     cols = {k: [] for k in ["time", "pose", "pose_dot", "pose_meas", "pose_dot_meas",
                             "ref", "wrench", "sigma", "alpha", "tension", "wrench_ext",
-                            *extra]}
+                            *extra, *integers]}
     for k in range(n + 1):
         t = k * te
         r = {g: ref.get(g, 6) for g in ["pose_ref", "pose_dot_ref", "pose_ddot_ref", "wrench_ext"]}
@@ -136,6 +138,8 @@ def closed_loop(plant_fmu, controller_fmu, reference_fmu, duration=10.0, te=1e-3
         cols["wrench_ext"].append(r["wrench_ext"])
         for name in extra:
             cols[name].append(ctrl.fmu.getReal([ctrl.vr[name]])[0])
+        for name in integers:
+            cols[name].append(ctrl.fmu.getInteger([ctrl.vr[name]])[0])
         if k == n:
             break
         plant.set("tension", tension)

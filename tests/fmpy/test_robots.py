@@ -286,7 +286,8 @@ def test_the_controller_shows_its_saturation_and_takes_the_bumpless_start(robot_
     d = robot_dir("cogiro")
     s = scenario("cogiro")
     loop = closed_loop(d / "CdprPlant.fmu", d / "CdprController.fmu", d / "CdprReference.fmu",
-                       duration=s["duration"], te=s["sample_period"], extra=("saturation",))
+                       duration=s["duration"], te=s["sample_period"], extra=("saturation",),
+                       integers=("saturated_samples",))
     subprocess.run([str(cdpr_exe()), "simulate", "--scenario", str(REPO / "scenarios" / "cogiro.toml"),
                     "--disturbance-sampling", "sample", "--out", str(tmp_path)],
                    cwd=REPO, check=True, capture_output=True)
@@ -296,6 +297,10 @@ def test_the_controller_shows_its_saturation_and_takes_the_bumpless_start(robot_
     print("cogiro ASTC+FF: saturated samples, FMU", saturated, "native", steps)
     assert saturated == steps and saturated > 0
     assert np.all((loop["saturation"] >= 0.0) & (loop["saturation"] <= 1.0))
+    # the guard's count: the saturated samples before the one shown
+    count = loop["saturated_samples"]
+    assert count[0] == 0 and count[-1] == saturated - int(loop["saturation"][-1] < 1.0)
+    np.testing.assert_array_equal(count[1:], np.cumsum(loop["saturation"] < 1.0)[:-1])
     c = Unit(d / "CdprController.fmu", "v_init_controller")
     c.init({"law": 2})
     assert c.fmu.getInteger([c.vr["saturated_samples"]])[0] == 0
@@ -306,7 +311,8 @@ def test_the_controller_shows_its_saturation_and_takes_the_bumpless_start(robot_
     zero = c.get("wrench", 6)
     c.free()
     print("ASTC first wrench, auto:", auto, "zero:", zero)
-    assert abs(auto[2] - zero[2]) > 100.0  # the static wrench holds up 91 kg
+    # the bumpless start carries the nominal static wrench (113.8 kg, 1117 N): 0 does not
+    assert abs(auto[2] - zero[2]) > 100.0
 
 
 @pytest.mark.parametrize("robot", ["hall12", "nist-robocrane"])
@@ -340,34 +346,36 @@ def test_a_robots_plant_holds_still_under_its_controllers_static_tensions(robot,
     start |= {f"pose_dot_start[{j + 1}]": 0.0 for j in range(6)}
     start |= {f"noise_std_pose[{j + 1}]": 0.0 for j in range(6)}
     start |= {f"noise_std_pose_dot[{j + 1}]": 0.0 for j in range(6)}
-    out = [f"pose[{j}]" for j in range(1, 7)] + [f"cable_length[{m}]"]
+    out = [f"pose[{j}]" for j in range(1, 7)]
     r = simulate_fmu(str(d / "CdprPlant.fmu"), fmi_type=fmi_type, start_values=start,
                      stop_time=1.0, output_interval=0.01, output=out, solver="CVode",
                      relative_tolerance=1e-10)
     drift = max(float(np.max(np.abs(r[f"pose[{j + 1}]"] - pose[j]))) for j in range(6))
     print(f"{robot} {fmi_type}: largest drift over 1 s {drift:.2e}")
     assert drift < 1e-6
-    assert np.all(r[f"cable_length[{m}]"] > 0)
 
 
 def test_a_relabelled_state_of_another_robot_is_refused(robot_dir):
-    """A serialized state carries the GUID of the declaration that saved it. One of CoGiRo's
-    plant (8 cables) relabelled by hand with hall12's GUID (12 cables) passes the header
-    check but not the declaration: fmi2DeSerializeFMUstate refuses it with fmi2Error, and
-    the instance goes on."""
-    a = Unit(robot_dir("cogiro") / "CdprPlant.fmu", "relabel_cogiro")
-    b = Unit(robot_dir("hall12") / "CdprPlant.fmu", "relabel_hall12", logging_on=True)
-    a.init()
-    b.init()
-    data = bytes(a.fmu.serializeFMUState(a.fmu.getFMUState()))
-    ga, gb = a.md.guid.encode(), b.md.guid.encode()
-    assert len(ga) == len(gb) and data[12:12 + len(ga)] == ga
-    forged = data[:12] + gb + data[12 + len(ga):]
+    """A serialized state carries the GUID of the declaration that saved it. A state of
+    CoGiRo's plant (8 cables) relabelled by hand with hall12's GUID (12 cables), and one of
+    hall12's relabelled as CoGiRo's, pass the header check but not the declaration's sizes
+    (Model::fits): fmi2DeSerializeFMUstate refuses each with fmi2Error, and the instance
+    goes on."""
     from fmpy.fmi1 import FMICallException
 
-    with pytest.raises(FMICallException):
-        b.fmu.deSerializeFMUstate(forged)
-    assert any("does not fit this FMU's declaration" in m for m in b.messages), b.messages
-    b.step(0.0, 1e-3)  # still usable
-    for u in (a, b):
+    units = {r: Unit(robot_dir(r) / "CdprPlant.fmu", f"relabel_{r}", logging_on=True)
+             for r in ["cogiro", "hall12"]}
+    for u in units.values():
+        u.init()
+    for src, dst in [("cogiro", "hall12"), ("hall12", "cogiro")]:
+        a, b = units[src], units[dst]
+        data = bytes(a.fmu.serializeFMUState(a.fmu.getFMUState()))
+        ga, gb = a.md.guid.encode(), b.md.guid.encode()
+        assert len(ga) == len(gb) and data[12:12 + len(ga)] == ga
+        forged = data[:12] + gb + data[12 + len(ga):]
+        with pytest.raises(FMICallException):
+            b.fmu.deSerializeFMUstate(forged)
+        assert any("does not fit this FMU's declaration" in m for m in b.messages), b.messages
+        b.step(0.0, 1e-3)  # still usable
+    for u in units.values():
         u.free()

@@ -287,10 +287,10 @@ fn declare(v: &mut Vars<ControllerFmu>, st: &Starts) {
         .about_each(|j| format!("the wrench the law demanded before the saturation, {} (= wrench unless saturated)", WRENCH[j]))
         .get(|m, j| Ok(m.command()?.wrench_demand[j]));
     v.real("saturation").output().discrete()
-        .about("saturation factor λ in [0, 1]: wrench = W t_(k-1) + λ (wrench_demand - W t_(k-1)); 1 = the demand was feasible")
+        .about("saturation factor λ in [0, 1]: wrench = W t_(k-1) + λ (wrench_demand - W t_(k-1)); 1 = not scaled back (a feasible demand, or the ATSMC, or astc_wrench_saturation = none: see tension_status)")
         .get(|m, _| Ok(m.command()?.saturation));
     v.integer("saturated_samples").output().discrete().depends(|_| vec![])
-        .about("number of samples so far whose demanded wrench was infeasible and scaled back (the guard's count; docs/divergence.md)")
+        .about("number of samples before the one the outputs show whose demanded wrench was infeasible and scaled back (the guard's count of committed samples, docs/divergence.md; the sample shown counts once the controller steps past it)")
         .get(|m, _| i32::try_from(m.controller()?.controller().guard().saturated_samples)
             .map_err(|_| ModelError::error("saturated_samples exceeds the Integer range")));
 }
@@ -464,6 +464,18 @@ impl Model for ControllerFmu {
         }
         Ok(())
     }
+    fn fits(&self, current: &Self) -> ModelResult<()> {
+        let sizes = |m: &Self| (m.robot.world_anchors.len(), m.robot.platform_anchors.len());
+        if sizes(self) != sizes(current) {
+            return Err(ModelError::error(format!(
+                "(world anchors, platform anchors) = {:?}, this FMU has {:?}",
+                sizes(self),
+                sizes(current)
+            )));
+        }
+        Ok(())
+    }
+
     fn validate_restored(&self, _time: f64) -> ModelResult<()> {
         let mut fresh = self.clone();
         fresh.controller = None;

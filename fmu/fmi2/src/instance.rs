@@ -182,9 +182,10 @@ impl Fail {
 type Step<T> = Result<T, Fail>;
 
 /// A restored FMU state (fmi2SetFMUstate, fmi2DeSerializeFMUstate) is accepted only when the
-/// layer's times and the model's own rules ([`Model::validate_restored`]) accept it; a
-/// refusal is an fmi2Error that changes nothing.
-fn restored_state_ok<M: Model>(layer: &LayerState, model: &M) -> Step<()> {
+/// layer's times, the shape of the instance's declaration ([`Model::fits`], against the
+/// instance's model `current`) and the model's own rules ([`Model::validate_restored`])
+/// accept it; a refusal is an fmi2Error that changes nothing.
+fn restored_state_ok<M: Model>(layer: &LayerState, model: &M, current: &M) -> Step<()> {
     let refuse = |why: String| {
         Fail::error(format!(
             "the FMU state is refused: {why}; nothing was changed"
@@ -193,6 +194,12 @@ fn restored_state_ok<M: Model>(layer: &LayerState, model: &M) -> Step<()> {
     if let Some(p) = layer.problem() {
         return Err(refuse(p));
     }
+    model.fits(current).map_err(|e| {
+        refuse(format!(
+            "it does not fit this FMU's declaration ({}): a state of another configuration?",
+            e.message
+        ))
+    })?;
     model
         .validate_restored(layer.time)
         .map_err(|e| refuse(e.message))
@@ -937,7 +944,7 @@ impl<M: Model> Instance<M> {
                     snap.guid, s.data.info.guid
                 )));
             }
-            restored_state_ok(&snap.layer, &snap.model)?;
+            restored_state_ok(&snap.layer, &snap.model, &s.model)?;
             s.model.clone_from(&snap.model);
             s.layer = snap.layer;
             Ok(fmi2Status::Ok)
@@ -997,35 +1004,6 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    /// Whether every declared variable can be read from `model` (on a copy): a serialized
-    /// state carries this FMU's GUID, but its bytes may be anyone's, e.g. a state of another
-    /// robot's FMU relabelled by hand, whose arrays are not the declared size. An accessor that
-    /// panics on it (an index outside the arrays) refuses the state; an accessor that returns
-    /// an error is fine (the state may be one where that output is not available).
-    fn fits_declaration(&self, model: &M) -> Step<()> {
-        let data = self.data.clone();
-        let table = Self::table(&data)?;
-        let mut probe = model.clone();
-        for (v, a) in data.info.variables.iter().zip(table) {
-            let read = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match a {
-                Access::Time => {}
-                Access::Real(a) => drop(a.get(&mut probe)),
-                Access::Integer(a) => drop(a.get(&mut probe)),
-                Access::Boolean(a) => drop(a.get(&mut probe)),
-                Access::String(a) => drop(a.get(&mut probe)),
-            }));
-            if let Err(payload) = read {
-                let _ =
-                    std::panic::catch_unwind(std::panic::AssertUnwindSafe(move || drop(payload)));
-                return Err(Fail::error(format!(
-                    "the FMU state is refused: it does not fit this FMU's declaration ('{}' cannot be read from it: a state of another configuration?); nothing was changed",
-                    v.name
-                )));
-            }
-        }
-        Ok(())
-    }
-
     /// fmi2DeSerializeFMUstate into `existing` (reused) or a new snapshot in `created`.
     pub fn deserialize_fmu_state(
         &mut self,
@@ -1037,8 +1015,7 @@ impl<M: Model> Instance<M> {
             s.trace(|| format!("fmi2DeSerializeFMUstate(size={})", bytes.len()));
             let (layer, model) =
                 fmustate::deserialize::<M>(&s.data.info.guid, bytes).map_err(Fail::error)?;
-            restored_state_ok(&layer, &model)?;
-            s.fits_declaration(&model)?;
+            restored_state_ok(&layer, &model, &s.model)?;
             match existing {
                 Some(snap) => {
                     snap.layer = layer;

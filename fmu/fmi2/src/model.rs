@@ -348,6 +348,17 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
         Ok(())
     }
 
+    /// Check that a restored state (`self`) has the shape of this instance's declaration,
+    /// which `current` (the instance's model before the restore) has: the sizes of its
+    /// arrays. A model declared per configuration ([`Model::configuration`]) must check
+    /// them: a serialized state carries the GUID of the declaration that saved it, but its
+    /// bytes may be anyone's (a state relabelled by hand). An error refuses the state, as
+    /// [`Model::validate_restored`]; the default accepts every state (a model with one
+    /// declaration).
+    fn fits(&self, _current: &Self) -> ModelResult<()> {
+        Ok(())
+    }
+
     /// CS: advance from `t` by `h` (> 0, already checked).
     fn do_step(&mut self, _t: f64, _h: f64, _log: &mut dyn Log) -> ModelResult<()> {
         Err(ModelError::error(

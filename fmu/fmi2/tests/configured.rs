@@ -189,6 +189,11 @@ fn fmu_states_do_not_cross_configurations() {
         unsafe { (api.fmi2DeSerializeFMUstate)(conf.c, bytes.as_ptr(), size, &mut restored) };
     assert_eq!(status, fmi2Status::Error);
     assert!(restored.is_null());
+    assert!(
+        has(conf.log, "belongs to another model"),
+        "{:?}",
+        messages(conf.log)
+    );
     // ... and accepted by the instance of its own declaration
     // SAFETY: as above
     let status =

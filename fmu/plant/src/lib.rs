@@ -359,6 +359,24 @@ impl Model for PlantFmu {
             .map_err(|e| ModelError::error(format!("doStep: {e}; the state is unchanged")))
     }
 
+    fn fits(&self, current: &Self) -> ModelResult<()> {
+        let sizes = |m: &Self| {
+            (
+                m.tension.len(),
+                m.robot.world_anchors.len(),
+                m.robot.platform_anchors.len(),
+            )
+        };
+        if sizes(self) != sizes(current) {
+            return Err(ModelError::error(format!(
+                "(tensions, world anchors, platform anchors) = {:?}, this FMU has {:?}",
+                sizes(self),
+                sizes(current)
+            )));
+        }
+        Ok(())
+    }
+
     fn validate_restored(&self, _time: f64) -> ModelResult<()> {
         let mut fresh = self.clone();
         fresh.invalidate();

@@ -252,6 +252,19 @@ impl Model for ReferenceFmu {
         self.check()
     }
 
+    fn fits(&self, current: &Self) -> ModelResult<()> {
+        let (a, b) = (
+            self.disturbance.pulses.len(),
+            current.disturbance.pulses.len(),
+        );
+        if a != b {
+            return Err(ModelError::error(format!(
+                "{a} disturbance pulses, this FMU has {b}"
+            )));
+        }
+        Ok(())
+    }
+
     fn validate_restored(&self, _time: f64) -> ModelResult<()> {
         if self.trajectory.axes.iter().any(|a| a.terms.len() != 1)
             || self.disturbance.pulses.is_empty()
