@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CdprController" guid="{de770734-2d56-e616-2a60-f1cb74adc44b}" description="Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)" version="0.1.0" generationTool="fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CdprController" guid="{3df983b5-f0d1-8f75-ed00-1b5fbcdd58ce}" description="Cable-robot controller: adaptive super-twisting with feedforward (ASTC+FF), ASTC, or adaptive terminal sliding mode (ATSMC), followed by the tension distribution; sampled at sample_period (Schenk et al., ICSTCC 2015)" version="0.1.0" generationTool="fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CdprController" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -866,11 +866,11 @@
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 205 -->
-    <ScalarVariable name="saturation" valueReference="197" description="saturation factor λ in [0, 1]: wrench = W t_(k-1) + λ (wrench_demand - W t_(k-1)); 1 = the demand was feasible" causality="output" variability="discrete">
+    <ScalarVariable name="saturation" valueReference="197" description="saturation factor λ in [0, 1]: wrench = W t_(k-1) + λ (wrench_demand - W t_(k-1)); 1 = not scaled back (a feasible demand, or the ATSMC, or astc_wrench_saturation = none: see tension_status)" causality="output" variability="discrete">
       <Real/>
     </ScalarVariable>
     <!-- index 206 -->
-    <ScalarVariable name="saturated_samples" valueReference="7" description="number of samples so far whose demanded wrench was infeasible and scaled back (the guard&apos;s count; docs/divergence.md)" causality="output" variability="discrete">
+    <ScalarVariable name="saturated_samples" valueReference="7" description="number of samples before the one the outputs show whose demanded wrench was infeasible and scaled back (the guard&apos;s count of committed samples, docs/divergence.md; the sample shown counts once the controller steps past it)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
