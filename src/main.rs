@@ -73,9 +73,11 @@ enum Command {
     /// Run a study (studies/*.toml): many runs in parallel over the cores; writes
     /// study.json, study.md and figures.
     Study(StudyArgs),
-    /// Pack the built FMU shared libraries into <OUT>/*.fmu and the SSP (build them first:
-    /// `cargo build --release -p cdpr-fmu-plant -p cdpr-fmu-controller -p
-    /// cdpr-fmu-reference`, or run scripts/pack, which also cross-builds every platform).
+    /// Pack the built FMU shared libraries into <OUT>/*.fmu and the SSP: the paper's FMUs,
+    /// or with --robot/--scenario those of any robot (docs/fmu.md, "FMUs for your robot").
+    /// Build the libraries first: `cargo build --release -p cdpr-fmu-plant -p
+    /// cdpr-fmu-controller -p cdpr-fmu-reference`, or run scripts/pack, which also
+    /// cross-builds every platform.
     Pack(PackArgs),
     /// Map a robot's static wrench-feasible workspace on a grid at one orientation, with
     /// the tension margin: writes workspace.csv (3-D points), slices.csv, slices.png and

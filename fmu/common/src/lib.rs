@@ -214,6 +214,17 @@ pub fn check_every_robot<M: fmi2_export::Model>(
     out
 }
 
+/// The number of cables a declaration shows: its `tension[i]` variables (for
+/// [`check_every_robot`]).
+pub fn declared_tensions(info: &ModelInfo) -> Option<usize> {
+    Some(
+        info.variables
+            .iter()
+            .filter(|v| v.name.starts_with("tension["))
+            .count(),
+    )
+}
+
 #[derive(serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ConfigFile {

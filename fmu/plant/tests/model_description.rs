@@ -22,15 +22,10 @@ fn every_robot_declaration_is_consistent() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let scratch = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
         .join(concat!(env!("CARGO_PKG_NAME"), "-robots"));
-    let tensions = |info: &fmi2_export::ModelInfo| {
-        Some(
-            info.variables
-                .iter()
-                .filter(|v| v.name.starts_with("tension["))
-                .count(),
-        )
-    };
-    let problems =
-        cdpr_fmu_common::check_every_robot::<PlantFmu>(&root.join("scenarios"), &scratch, tensions);
+    let problems = cdpr_fmu_common::check_every_robot::<PlantFmu>(
+        &root.join("scenarios"),
+        &scratch,
+        cdpr_fmu_common::declared_tensions,
+    );
     assert!(problems.is_empty(), "{problems:#?}");
 }
