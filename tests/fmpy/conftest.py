@@ -4,7 +4,8 @@
   (``scripts/pack fmu`` writes them there);
 * ``fmu_path(name)``: the path of ``<fmu_dir>/<name>`` (``.fmu`` added when missing), failing
   with a hint when it has not been packed; ``plant_fmu``, ``controller_fmu``,
-  ``reference_fmu`` and ``closed_loop_ssp`` for the project's FMUs;
+  ``reference_fmu`` and ``closed_loop_ssp`` for the project's FMUs; ``robot_dir(robot)`` for
+  the folder of the FMUs packed for scenarios/<robot>.toml;
 * ``example_fmu``: the fmi2-export example (a damped oscillator), built with cargo and packed
   with cdpr-pack into a temporary folder, once per session (``$CDPR_EXAMPLE_FMU`` may point
   to an already packed one).
@@ -65,6 +66,19 @@ def fmu_path(fmu_dir):
         if not path.is_file():
             pytest.fail(f"{path} not found: pack the FMUs first (scripts/pack {fmu_dir})")
         return path
+
+    return find
+
+
+@pytest.fixture(scope="session")
+def robot_dir(fmu_dir):
+    """``robot_dir(robot)``: ``<fmu_dir>/<robot>``, where scripts/pack writes the FMUs packed
+    for scenarios/<robot>.toml (``cdpr pack --scenario``)."""
+    def find(robot):
+        d = fmu_dir / robot
+        if not (d / "CdprPlant.fmu").is_file():
+            pytest.fail(f"{d}/CdprPlant.fmu not found: pack the FMUs first (scripts/pack)")
+        return d
 
     return find
 

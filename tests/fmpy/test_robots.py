@@ -38,17 +38,6 @@ def cables(robot):
     return len(tomllib.loads(robot_file(robot).read_text())["cable"])
 
 
-@pytest.fixture(scope="session")
-def robot_dir(fmu_dir):
-    def find(robot):
-        d = fmu_dir / robot
-        if not (d / "CdprPlant.fmu").is_file():
-            pytest.fail(f"{d}/CdprPlant.fmu not found: pack the FMUs first (scripts/pack)")
-        return d
-
-    return find
-
-
 @pytest.mark.parametrize("robot", ROBOTS)
 def test_packed_fmus_validate_and_declare_the_robot(robot, robot_dir):
     d = robot_dir(robot)
