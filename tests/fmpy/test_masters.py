@@ -89,7 +89,7 @@ def test_ecos_runs_the_ssp_and_equals_the_fmpy_jacobi_loop(closed_loop_ssp, jaco
     run, log = run_in_child("ecos_loop", tmp_path, ssp=str(closed_loop_ssp), duration=DURATION,
                             step=TE, start={"controller": {"law": law}})
     if run is None and "libtbb" in log:
-        pytest.fail("Ecos needs Debian's libtbb12 (.ci/run installs it): " + log[-500:])
+        pytest.fail("Ecos needs Debian's libtbb12 (scripts/deps test installs it): " + log[-500:])
     assert run is not None, log
     m = metrics(run)
     print_metrics(f"Ecos, {LAWS[law]}", m)

@@ -252,7 +252,7 @@ def test_libcosim_and_ecos_run_a_robots_ssp(robot, robot_dir, tmp_path):
             kwargs["step"] = scenario(robot)["sample_period"]
         run, log = run_in_child(master, tmp_path, **kwargs)
         if run is None and "libtbb" in log:
-            pytest.fail("Ecos needs Debian's libtbb12 (.ci/run installs it): " + log[-500:])
+            pytest.fail("Ecos needs Debian's libtbb12 (scripts/deps test installs it): " + log[-500:])
         assert run is not None and bool(run["ok"]), log
         assert run["tension"].shape[1] == cables(robot)
         ref = jacobi_loop(fmus, duration, scenario(robot)["sample_period"], inputs_first=inputs_first)
