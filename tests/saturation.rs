@@ -142,3 +142,34 @@ fn a_saturated_command_lies_on_the_line_from_the_last_tensions_and_the_cables_gi
 fn nalgebra_vec(v: &[f64]) -> cdpr::nalgebra::DVector<f64> {
     cdpr::nalgebra::DVector::from_column_slice(v)
 }
+
+/// docs/robots.md, claim 5 on the NIST RoboCrane: the ATSMC's gains K1, K2 are forces and
+/// torques (the paper's Table III, for its 40 kg platform). On the 1 kg crane they demand a
+/// wrench its six cables cannot give on every sample; scaled by the weight ratio 1/40 they
+/// demand none, and the ASTC+FF (the paper's gains, unscaled: its α adapts) still tracks
+/// better.
+#[test]
+fn nist_robocrane_atsmc_gains_scaled_by_the_weight_ratio_command_feasible_wrenches() {
+    let s = scenario("nist-robocrane", 1);
+    let paper = Robot::load(&root().join("robots/paper.toml")).unwrap();
+    let ratio = s.plant.mass / paper.mass;
+    assert_eq!(ratio, 1.0 / 40.0);
+    let unscaled = run(&s, Law::Atsmc);
+    assert!(unscaled.infeasible_steps > 9900, "{unscaled:?}");
+    let mut scaled = s.clone();
+    let atsmc_gains = &mut scaled.gains.atsmc;
+    for k in atsmc_gains.k1.iter_mut().chain(atsmc_gains.k2.iter_mut()) {
+        *k *= ratio;
+    }
+    let atsmc = run(&scaled, Law::Atsmc);
+    assert_eq!(atsmc.infeasible_steps, 0, "{atsmc:?}");
+    assert!(
+        atsmc.rms_e_pos < 0.2 * unscaled.rms_e_pos,
+        "{atsmc:?} vs {unscaled:?}"
+    );
+    let astc_ff = run(&scaled, Law::AstcFf);
+    assert!(
+        astc_ff.rms_e_pos * 5.0 < atsmc.rms_e_pos,
+        "{astc_ff:?} vs {atsmc:?}"
+    );
+}
