@@ -14,10 +14,24 @@ use std::path::{Path, PathBuf};
 use cdpr_core::scenario::Scenario;
 use cdpr_core::sim::check_workspace;
 
-/// The paper scenario and its robots, for `--robot` without `--scenario`.
-const PAPER_SCENARIO: &str = include_str!("../scenarios/paper.toml");
-const PAPER_ROBOT: &str = include_str!("../robots/paper.toml");
-const PAPER_NOMINAL: &str = include_str!("../robots/paper-nominal.toml");
+/// The paper scenario (scenarios/paper.toml as built in), for `--robot` without
+/// `--scenario` and as `cdpr scenario`'s default template.
+pub const PAPER_SCENARIO: &str = include_str!("../scenarios/paper.toml");
+/// The paper robot (robots/paper.toml as built in).
+pub const PAPER_ROBOT: &str = include_str!("../robots/paper.toml");
+/// The paper's nominal model (robots/paper-nominal.toml as built in).
+pub const PAPER_NOMINAL: &str = include_str!("../robots/paper-nominal.toml");
+
+/// The paper scenario with its two robots, as built in.
+pub fn paper_scenario() -> Scenario {
+    Scenario::from_toml_str_with_robots(
+        PAPER_SCENARIO,
+        "the paper scenario",
+        (PAPER_ROBOT, "the paper robot"),
+        (PAPER_NOMINAL, "the paper's nominal robot"),
+    )
+    .expect("the built-in paper scenario is valid")
+}
 
 /// What to pack for: each file as given on the command line.
 #[derive(Debug, Clone, Default)]

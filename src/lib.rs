@@ -6,15 +6,17 @@
 //! items as `cdpr_core::robot`, `cdpr_core::control`, ….
 //!
 //! Modules: the core's [`robot`], [`kinematics`], [`dynamics`], [`tension`], [`control`],
-//! [`reference`], [`plant`], [`scenario`], [`sim`], [`metrics`], [`workspace`]; this crate's [`claims`], [`fmupack`] (FMUs packed for a robot),
-//! [`report`], [`plot`], [`study`], [`wsmap`] (workspace maps).
+//! [`reference`](mod@reference), [`plant`], [`scenario`], [`sim`], [`metrics`], [`workspace`], [`fit`] (a
+//! scenario fitted to a robot); this crate's [`claims`], [`fmupack`] (FMUs packed for a
+//! robot), [`scenariofile`] (a scenario written as a file), [`report`], [`plot`], [`study`],
+//! [`wsmap`] (workspace maps).
 
 #![warn(missing_docs)]
 // Parallel arrays indexed by axis or cable read clearer with an index.
 #![allow(clippy::needless_range_loop)]
 
 pub use cdpr_core::{
-    control, dynamics, kinematics, metrics, nalgebra, plant, reference, robot, scenario, sim,
+    control, dynamics, fit, kinematics, metrics, nalgebra, plant, reference, robot, scenario, sim,
     tension, workspace,
 };
 
@@ -22,5 +24,6 @@ pub mod claims;
 pub mod fmupack;
 pub mod plot;
 pub mod report;
+pub mod scenariofile;
 pub mod study;
 pub mod wsmap;

@@ -11,6 +11,7 @@ use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
 use cdpr::claims;
 use cdpr::control::Law;
 use cdpr::metrics::Metrics;
+use cdpr::nalgebra::Vector3;
 use cdpr::report;
 use cdpr::robot::Robot;
 use cdpr::scenario::{DisturbanceSampling, Scenario};
@@ -79,6 +80,11 @@ enum Command {
     /// cdpr-fmu-controller -p cdpr-fmu-reference`, or run scripts/pack, which also
     /// cross-builds every platform.
     Pack(PackArgs),
+    /// Write a scenario for a robot that has none: the paper's study (or --template's)
+    /// moved into the robot's wrench-feasible workspace and scaled to its weight
+    /// (docs/robots.md, "A scenario for your robot"); check, simulate, paper and pack take
+    /// it.
+    Scenario(ScenarioArgs),
     /// Map a robot's static wrench-feasible workspace on a grid at one orientation, with
     /// the tension margin: writes workspace.csv (3-D points), slices.csv, slices.png and
     /// workspace.json (docs/workspace.md).
@@ -171,6 +177,29 @@ struct PackArgs {
     /// win64=target/x86_64-pc-windows-gnu/release (repeatable).
     #[arg(long, value_name = "PLATFORM=DIR")]
     platform: Vec<String>,
+}
+
+#[derive(Args)]
+struct ScenarioArgs {
+    /// Robot file (robots/*.toml): the plant.
+    robot: PathBuf,
+    /// The controller's nominal model (default: the robot itself, no mismatch).
+    #[arg(long)]
+    nominal: Option<PathBuf>,
+    /// Template scenario (default: the paper's, as built in).
+    #[arg(long)]
+    template: Option<PathBuf>,
+    /// Home X,Y,Z [m] the reference moves about (default: the grid point of the largest
+    /// static tension margin in the anchor box).
+    #[arg(long, value_parser = triple, allow_hyphen_values = true)]
+    home: Option<[f64; 3]>,
+    /// Scenario name (default: the robot's name).
+    #[arg(long)]
+    name: Option<String>,
+    /// Output file (default: out/scenario/<NAME>.toml); its [robot] section names the
+    /// robot files relative to it.
+    #[arg(long)]
+    out: Option<PathBuf>,
 }
 
 #[derive(Args)]
@@ -321,6 +350,7 @@ fn execute(cmd: Command) -> Result<(), String> {
         Command::Check(args) => check_cmd(args),
         Command::Study(args) => study_cmd(args),
         Command::Pack(args) => pack_cmd(args),
+        Command::Scenario(args) => scenario_cmd(args),
         Command::Workspace(args) => workspace_cmd(args),
     }
 }
@@ -677,6 +707,84 @@ fn pack_cmd(args: PackArgs) -> Result<(), String> {
 }
 
 /// `cdpr workspace`: the static wrench-feasible workspace of a robot on a grid.
+/// `cdpr scenario`: fit the template to the robot (cdpr_core::fit) and write it.
+fn scenario_cmd(args: ScenarioArgs) -> Result<(), String> {
+    let load = |p: &Path| Robot::load(p).map_err(|e| e.to_string());
+    let plant = load(&args.robot)?;
+    let nominal_path = args.nominal.as_ref().unwrap_or(&args.robot);
+    let nominal = load(nominal_path)?;
+    let template = match &args.template {
+        Some(p) => Scenario::load(p).map_err(|e| e.to_string())?,
+        None => cdpr::fmupack::paper_scenario(),
+    };
+    let name = args.name.unwrap_or_else(|| plant.name.clone());
+    let (cables, robot_name) = (plant.cables(), plant.name.clone());
+    let home = args.home.map(Vector3::from);
+    let f = cdpr::fit::fit(&template, plant, nominal, home, &name)
+        .map_err(|e| format!("robot '{robot_name}' ({}): {e}", args.robot.display()))?;
+    let out = args
+        .out
+        .unwrap_or_else(|| PathBuf::from("out/scenario").join(format!("{name}.toml")));
+    let dir = out
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let rel = |p: &Path| cdpr::scenariofile::relative_path(p, dir);
+    let h = f.home;
+    let header = format!(
+        "Written by `cdpr scenario` (docs/robots.md, \"A scenario for your robot\"): the study of\n\
+         '{}' fitted to robot '{robot_name}' ({cables} cables).\n\
+         - home ({:.3}, {:.3}, {:.3}) m, {}: the reference's translation offsets;\n\
+         - the ATSMC's k1, k2 = the template's x w = {:.6}, the nominal model's weight over\n  \
+         the template's;\n\
+         - reference.scale = the template's x {} and disturbance_scale = the template's x w x {}:\n  \
+         the first pair, larger amplitudes first, that passes the workspace check (`cdpr\n  \
+         check`) and keeps the ASTC laws from diverging (docs/divergence.md);\n\
+         - everything else is the template's. Units: SI (s, m, rad, N, N m).",
+        template.name,
+        h[0],
+        h[1],
+        h[2],
+        if f.home_searched {
+            format!(
+                "the largest static tension margin ({:.3}) on a {n}x{n}x{n} grid of the anchor box",
+                f.home_margin,
+                n = cdpr::fit::HOME_GRID
+            )
+        } else {
+            format!("as given (static tension margin {:.3})", f.home_margin)
+        },
+        f.weight_ratio,
+        f.amplitude_scale,
+        f.disturbance_factor,
+    );
+    let text = cdpr::scenariofile::to_toml(
+        &f.scenario,
+        &rel(&args.robot)?,
+        &rel(nominal_path)?,
+        &header,
+    )?;
+    std::fs::write(&out, text).map_err(|e| format!("{}: {e}", out.display()))?;
+    // what was written reads back as the scenario fitted
+    Scenario::load(&out).map_err(|e| format!("{} does not read back: {e}", out.display()))?;
+    println!(
+        "{}: robot '{robot_name}' ({cables} cables), home ({:.3}, {:.3}, {:.3}) m, the template's amplitudes x {}, pulses x {:.4}, ATSMC gains x {:.4}",
+        out.display(),
+        h[0],
+        h[1],
+        h[2],
+        f.amplitude_scale,
+        f.weight_ratio * f.disturbance_factor,
+        f.weight_ratio
+    );
+    println!(
+        "next: cdpr paper --scenario {0}; cdpr pack --scenario {0}",
+        out.display()
+    );
+    Ok(())
+}
+
 fn workspace_cmd(args: WorkspaceArgs) -> Result<(), String> {
     use cdpr::nalgebra::Vector6;
     use cdpr::workspace::{anchor_box, largest_static_rotation};

@@ -673,3 +673,58 @@ fn workspace_maps_the_paper_robot() {
         .unwrap();
     assert!((roll - 0.1732).abs() < 1e-3, "roll limit {roll}");
 }
+
+/// `cdpr scenario` writes a scenario for a robot that has none, which `cdpr check` and `cdpr
+/// paper` take, with the robot files named relative to it; a home outside the workspace is
+/// refused with the reason.
+#[test]
+fn scenario_fits_the_paper_study_to_a_robot() {
+    let dir = tempdir("scenario");
+    let out = dir.join("sub").join("crane.toml");
+    let r = cdpr()
+        .current_dir(root())
+        .args(["scenario", "robots/nist-robocrane.toml", "--name", "crane"])
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let said = String::from_utf8_lossy(&r.stdout);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert!(said.contains("home (0.000, 0.000, 2.750) m"), "{said}");
+    assert!(said.contains("next: cdpr paper --scenario"), "{said}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(text.starts_with("# Written by `cdpr scenario`"), "{text}");
+    assert!(text.contains("name = \"crane\""), "{text}");
+    // the robot file relative to the scenario's folder; no nominal given: the robot itself
+    let rel = cdpr::scenariofile::relative_path(
+        &root().join("robots/nist-robocrane.toml"),
+        &dir.join("sub"),
+    )
+    .unwrap();
+    assert!(
+        text.contains(&format!("plant = \"{rel}\"\nnominal = \"{rel}\"")),
+        "{text}"
+    );
+    let s = cdpr::scenario::Scenario::load(&out).unwrap();
+    assert_eq!(s.plant, s.nominal);
+    let r = cdpr().arg("check").arg(&out).output().unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let summary = run_paper(&out, &dir.join("paper"), &["--no-figures"]);
+    assert_eq!(summary["scenario"], "crane", "{summary}");
+
+    let r = cdpr()
+        .current_dir(root())
+        .args(["scenario", "robots/nist-robocrane.toml", "--home", "0,0,30"])
+        .arg("--out")
+        .arg(dir.join("far.toml"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(!r.status.success());
+    assert!(
+        err.contains("robot 'nist-robocrane'")
+            && err.contains("does not hold the platform at rest"),
+        "{err}"
+    );
+    assert!(!dir.join("far.toml").exists());
+}

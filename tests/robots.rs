@@ -1,11 +1,13 @@
 //! The robots shipped in robots/: each CASPR-derived file holds the numbers of its source
 //! (copied here from CASPR, github darwinlau/CASPR,
 //! data/model_config/models/SCDM/spatial_manipulators/…), each nominal file is its plant
-//! with mass and inertia +25 %, and each robot's scenario loads and keeps its reference in
-//! the wrench-feasible workspace.
+//! with mass and inertia +25 %, each robot's scenario loads and keeps its reference in the
+//! wrench-feasible workspace, and `cdpr scenario`'s fit (cdpr::fit) gives each robot a
+//! scenario its ASTC laws hold on.
 
 use std::path::{Path, PathBuf};
 
+use cdpr::fit::{fit, holds};
 use cdpr::robot::Robot;
 use cdpr::scenario::Scenario;
 use cdpr::sim::check_workspace;
@@ -163,8 +165,8 @@ fn the_synthetic_robot_has_twelve_cables_and_a_nominal_model_25_percent_heavier(
 /// Every robot shipped has a scenario of the same name, whose plant and nominal model are
 /// that robot and its `-nominal` file, and whose reference stays in the wrench-feasible
 /// workspace with the disturbance included.
-#[test]
-fn every_robot_has_a_scenario_inside_its_workspace() {
+/// The robots of robots/ (not their `-nominal` files), sorted.
+fn robots() -> Vec<String> {
     let mut robots: Vec<String> = std::fs::read_dir(root().join("robots"))
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -173,6 +175,12 @@ fn every_robot_has_a_scenario_inside_its_workspace() {
         .filter(|n| !n.ends_with("-nominal"))
         .collect();
     robots.sort();
+    robots
+}
+
+#[test]
+fn every_robot_has_a_scenario_inside_its_workspace() {
+    let robots = robots();
     assert!(robots.len() >= 5, "{robots:?}");
     for name in robots {
         let path = root().join("scenarios").join(format!("{name}.toml"));
@@ -189,4 +197,78 @@ fn every_robot_has_a_scenario_inside_its_workspace() {
         );
         check_workspace(&s).unwrap_or_else(|v| panic!("{name}: {v}"));
     }
+}
+
+/// `cdpr scenario` for every robot, with the paper's study as the template: the fitted
+/// scenario passes the workspace check and the ASTC laws hold on it. The numbers of each
+/// fit are pinned (docs/robots.md, "A scenario for your robot"): the home, the factor on
+/// the paper's amplitudes, the factor on the weight-scaled pulses.
+#[test]
+fn every_robot_gets_a_fitted_scenario_its_astc_laws_hold_on() {
+    let template = Scenario::load(&root().join("scenarios/paper.toml")).unwrap();
+    // robot: (home, amplitude scale, disturbance factor, weight ratio)
+    let expected: &[(&str, [f64; 3], f64, f64, f64)] = &[
+        ("cogiro", [0.031, -0.029, 4.172], 0.5, 0.5, 91.058 / 40.0),
+        ("hall12", [0.0, 0.0, 4.25], 1.0, 1.0, 1.5),
+        ("mpi-crs", [5.86, 8.9, 4.3], 1.0, 1.0, 2.5),
+        ("nist-robocrane", [0.0, 0.0, 2.75], 0.2, 1.0, 1.0 / 40.0),
+        ("paper", [0.0, 0.0, 5.5], 1.0, 1.0, 1.0),
+    ];
+    assert_eq!(
+        robots(),
+        expected.iter().map(|e| e.0).collect::<Vec<_>>(),
+        "a robot without pinned numbers"
+    );
+    for &(name, home, a, d, w) in expected {
+        let f = fit(
+            &template,
+            robot(name),
+            robot(&format!("{name}-nominal")),
+            None,
+            name,
+        )
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(
+            (f.home - cdpr::nalgebra::Vector3::from(home)).amax() < 5e-4,
+            "{name}: {f:?}"
+        );
+        assert_eq!((f.amplitude_scale, f.disturbance_factor), (a, d), "{name}");
+        assert!(
+            (f.weight_ratio - w).abs() < 1e-12,
+            "{name}: {}",
+            f.weight_ratio
+        );
+        assert_eq!(f.scenario.disturbance.scale, w * d, "{name}");
+        assert_eq!(
+            f.scenario.gains.astc, template.gains.astc,
+            "{name}: ASTC gains kept"
+        );
+        for j in 0..6 {
+            assert_eq!(f.scenario.gains.atsmc.k1[j], template.gains.atsmc.k1[j] * w);
+            assert_eq!(f.scenario.gains.atsmc.k2[j], template.gains.atsmc.k2[j] * w);
+        }
+        check_workspace(&f.scenario).unwrap_or_else(|v| panic!("{name}: {v}"));
+        holds(&f.scenario).unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
+}
+
+/// Why the fit runs the closed loop: on CoGiRo the workspace check passes the paper's half
+/// amplitudes with the pulses scaled by the full weight ratio (2.3), and the ASTC then loses
+/// the platform (saturated for thousands of samples in a row).
+#[test]
+fn on_cogiro_the_workspace_check_alone_would_pass_a_scenario_the_astc_loses() {
+    let template = Scenario::load(&root().join("scenarios/paper.toml")).unwrap();
+    let f = fit(
+        &template,
+        robot("cogiro"),
+        robot("cogiro-nominal"),
+        None,
+        "c",
+    )
+    .unwrap();
+    let mut s = f.scenario.clone();
+    s.disturbance.scale = template.disturbance.scale * f.weight_ratio;
+    check_workspace(&s).unwrap();
+    let why = holds(&s).unwrap_err();
+    assert!(why.contains("consecutive samples"), "{why}");
 }

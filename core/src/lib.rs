@@ -11,7 +11,9 @@
 //! command line, plotting or thread pool (those live in the application crate `cdpr`).
 //!
 //! Modules, bottom to top: [`robot`] (description), [`kinematics`], [`dynamics`],
-//! [`tension`], [`control`], [`reference`], [`plant`], [`scenario`], [`sim`], [`metrics`], [`workspace`] (the static wrench-feasible workspace and its margin).
+//! [`tension`], [`control`], [`reference`](mod@reference), [`plant`], [`scenario`], [`sim`], [`metrics`],
+//! [`workspace`] (the static wrench-feasible workspace and its margin), [`fit`] (a scenario
+//! fitted to a robot that has none).
 
 #![warn(missing_docs)]
 // Parallel arrays indexed by axis or cable read clearer with an index.
@@ -22,6 +24,7 @@ pub use nalgebra;
 
 pub mod control;
 pub mod dynamics;
+pub mod fit;
 pub mod kinematics;
 pub mod metrics;
 pub mod plant;

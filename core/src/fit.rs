@@ -1,0 +1,338 @@
+//! A scenario fitted to a robot that has none: a template scenario (the paper's study) moved
+//! into the robot's wrench-feasible workspace and scaled to its weight.
+//!
+//! What [`fit`] changes in the template, and why (docs/robots.md, "A scenario for your
+//! robot"):
+//! - **Home.** The point the reference moves about: given, or [`best_home`], the grid point of
+//!   the largest static tension margin (docs/workspace.md) in the robot's anchor box at zero
+//!   orientation (reaching below the anchors for a suspended robot, [`search_box`]). The translation offsets of the reference become the home. The rotation
+//!   offsets become 0.
+//! - **Weight.** w = the nominal model's weight over the template's nominal weight. The
+//!   ATSMC's K1 and K2, which are forces and torques, are scaled by w: the paper's Table III
+//!   gains demand wrenches a robot 40 times lighter cannot give (docs/robots.md, claim 5 on
+//!   the NIST crane). The ASTC's gains are kept, since its α adapts (scaling them too made it
+//!   track worse there).
+//! - **Amplitudes and pulses.** The template's sinusoids are kept (periods, phases, and the
+//!   amplitudes' proportions), and so are its pulses (times, edges, directions). The
+//!   reference's `scale` is multiplied by a factor a of [`AMPLITUDE_SCALES`], and the
+//!   `disturbance_scale` by w times a factor d of [`DISTURBANCE_FACTORS`]. The first pair,
+//!   largest a first and for each a the largest d, that passes two tests is taken:
+//!   1. the loader's workspace check ([`check_workspace`]: the exact inverse dynamics along
+//!      the reference, disturbance included, within the tension limits);
+//!   2. the closed loop holds ([`holds`]): each ASTC law of the template's `laws` runs the
+//!      scenario without the divergence of docs/divergence.md §4 (no infeasible commanded
+//!      wrench, no 10 consecutive saturated demands). The check alone is not enough: on
+//!      CoGiRo it passed the paper's half amplitudes with 2.3 times its pulses, and the ASTC
+//!      then saturated on 6 000 samples in a row and lost the platform by metres.
+//! - **Everything else** is the template's: duration, sample period, plant step, noise,
+//!   laws, the other gains. The run starts on the reference: the template's initial pose and
+//!   payload change belong to its own robot, and are dropped.
+
+use nalgebra::{Vector3, Vector6};
+use thiserror::Error;
+
+use crate::control::{Law, INFEASIBLE_RUN_WARNING};
+use crate::metrics::MetricsAccumulator;
+use crate::robot::Robot;
+use crate::scenario::Scenario;
+use crate::sim::{check_workspace, simulate_into, RunOptions, WorkspaceViolation};
+use crate::workspace::{anchor_box, linspace, Evaluator};
+
+/// The factors tried, largest first, on the template's reference amplitudes.
+pub const AMPLITUDE_SCALES: [f64; 8] = [1.0, 0.5, 0.2, 0.1, 0.05, 0.02, 0.01, 0.0];
+
+/// The factors tried, largest first, on the weight-scaled disturbance pulses.
+pub const DISTURBANCE_FACTORS: [f64; 5] = [1.0, 0.5, 0.2, 0.1, 0.0];
+
+/// Grid points per axis of [`best_home`]'s search, inside the anchor box (its faces
+/// excluded).
+pub const HOME_GRID: usize = 11;
+
+/// A fitted scenario and the numbers that made it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fit {
+    /// The scenario; it passes [`check_workspace`].
+    pub scenario: Scenario,
+    /// The home [m].
+    pub home: Vector3<f64>,
+    /// The static tension margin at the home (docs/workspace.md; 1 = every cable at mid
+    /// range).
+    pub home_margin: f64,
+    /// Whether the home was searched ([`best_home`]) rather than given.
+    pub home_searched: bool,
+    /// The factor on the template's reference amplitudes (one of [`AMPLITUDE_SCALES`]).
+    pub amplitude_scale: f64,
+    /// The factor on the weight-scaled pulses (one of [`DISTURBANCE_FACTORS`]): the
+    /// scenario's `disturbance_scale` is the template's times `weight_ratio` times this.
+    pub disturbance_factor: f64,
+    /// The weight ratio w (module text).
+    pub weight_ratio: f64,
+}
+
+/// Why no scenario could be fitted.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum FitError {
+    /// The nominal model's geometry differs from the plant's.
+    #[error("the nominal model must have the plant's geometry (the kinematics are known exactly; only the dynamic parameters are uncertain)")]
+    Geometry,
+    /// No grid point of the anchor box holds the platform at rest.
+    #[error("no point of the search box ({HOME_GRID}³ grid, zero orientation; the anchor box, reaching below the anchors for a suspended robot) holds the platform at rest with tensions within [{tension_min}, {tension_max}] N: check the tension limits and the mass (`cdpr workspace` maps it)")]
+    NoStaticPose {
+        /// The robot's lowest tension [N].
+        tension_min: f64,
+        /// The robot's highest tension [N].
+        tension_max: f64,
+    },
+    /// The given home does not hold the platform at rest.
+    #[error("the home ({:.3}, {:.3}, {:.3}) m does not hold the platform at rest with tensions within the limits; choose a point inside the workspace (`cdpr workspace` maps it) or leave the home out to search it", home[0], home[1], home[2])]
+    HomeInfeasible {
+        /// The home given [m].
+        home: Vector3<f64>,
+    },
+    /// Not even the reference held still at home, without pulses, passes the workspace
+    /// check.
+    #[error("even with the reference held at home and no pulses the workspace check fails: {0}")]
+    NoReference(Box<WorkspaceViolation>),
+    /// Every candidate that passed the workspace check lost the closed loop.
+    #[error("no reference and pulses about the home both pass the workspace check and keep the closed loop from diverging; the last candidate tried: {0}")]
+    DoesNotHold(String),
+}
+
+/// Does the closed loop hold on `s`? Each ASTC law (ASTC+FF, ASTC) of `s.laws` runs the
+/// scenario; it fails when a run fails, commands an infeasible wrench on some sample, or
+/// has its demanded wrench saturated to the cables' limits on
+/// [`INFEASIBLE_RUN_WARNING`] or more consecutive samples (docs/divergence.md §4). The
+/// error says which law and what happened.
+pub fn holds(s: &Scenario) -> Result<(), String> {
+    for &law in s.laws.iter().filter(|l| **l != Law::Atsmc) {
+        let mut acc = MetricsAccumulator::new(s.plant.cables());
+        simulate_into(s, law, RunOptions::default(), &mut acc, &mut |_, _| {})
+            .map_err(|e| format!("{law}: {e}"))?;
+        let m = acc.finish();
+        if m.infeasible_steps > 0 {
+            return Err(format!(
+                "{law} commanded {} infeasible wrenches",
+                m.infeasible_steps
+            ));
+        }
+        if m.longest_saturated_run >= INFEASIBLE_RUN_WARNING as usize {
+            return Err(format!(
+                "{law} saturated its demanded wrench on {} consecutive samples (RMS |e_pos| {:.3} mm)",
+                m.longest_saturated_run,
+                m.rms_e_pos * 1e3
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The grid point of the largest static tension margin in `robot`'s [`search_box`] at zero
+/// orientation ([`HOME_GRID`] points per axis, the box's faces excluded), with that margin;
+/// `None` when no grid point is feasible.
+pub fn best_home(robot: &Robot) -> Option<(Vector3<f64>, f64)> {
+    let b = search_box(robot);
+    let axis = |k: usize| {
+        let mut v = linspace(b[k][0], b[k][1], HOME_GRID + 2);
+        v.pop();
+        v.remove(0);
+        v
+    };
+    let (xs, ys, zs) = (axis(0), axis(1), axis(2));
+    let mut ev = Evaluator::new(robot);
+    let mut best: Option<(Vector3<f64>, f64)> = None;
+    for &z in &zs {
+        for &y in &ys {
+            for &x in &xs {
+                let e = ev.evaluate(&Vector6::new(x, y, z, 0.0, 0.0, 0.0));
+                if e.feasible && e.margin.is_finite() && best.is_none_or(|(_, m)| e.margin > m) {
+                    best = Some((Vector3::new(x, y, z), e.margin));
+                }
+            }
+        }
+    }
+    best
+}
+
+/// Where [`best_home`] searches: the anchor box; for a suspended robot, whose anchors lie in
+/// a thin layer (less than a quarter of the box's width deep), the box reaches down from its
+/// top by half its width, so that the platform can hang below the anchors.
+pub fn search_box(robot: &Robot) -> [[f64; 2]; 3] {
+    let mut b = anchor_box(robot);
+    let width = (b[0][1] - b[0][0]).max(b[1][1] - b[1][0]);
+    if b[2][1] - b[2][0] < 0.25 * width {
+        b[2][0] = b[2][1] - 0.5 * width;
+    }
+    b
+}
+
+/// Fit `template` to the robot `plant` with the controller's model `nominal` (module text):
+/// about `home` when given, else about [`best_home`]. The scenario is named `name`.
+pub fn fit(
+    template: &Scenario,
+    plant: Robot,
+    nominal: Robot,
+    home: Option<Vector3<f64>>,
+    name: &str,
+) -> Result<Fit, FitError> {
+    if plant.world_anchors != nominal.world_anchors
+        || plant.platform_anchors != nominal.platform_anchors
+    {
+        return Err(FitError::Geometry);
+    }
+    let (home, home_margin, home_searched) = match home {
+        Some(h) => {
+            let e = Evaluator::new(&plant).evaluate(&Vector6::new(h[0], h[1], h[2], 0., 0., 0.));
+            if !e.feasible {
+                return Err(FitError::HomeInfeasible { home: h });
+            }
+            (h, e.margin, false)
+        }
+        None => {
+            let (h, m) = best_home(&plant).ok_or(FitError::NoStaticPose {
+                tension_min: plant.tension_min,
+                tension_max: plant.tension_max,
+            })?;
+            (h, m, true)
+        }
+    };
+    let weight = |r: &Robot| r.mass * r.gravity;
+    let weight_ratio = weight(&nominal) / weight(&template.nominal);
+
+    let mut s = template.clone();
+    s.name = name.to_string();
+    s.source = None;
+    s.plant = plant;
+    s.nominal = nominal;
+    s.initial_pose = None;
+    s.initial_pose_dot = None;
+    s.payload = None;
+    for (k, axis) in s.reference.axes.iter_mut().enumerate() {
+        axis.offset = if k < 3 { home[k] } else { 0.0 };
+    }
+    for k in s
+        .gains
+        .atsmc
+        .k1
+        .iter_mut()
+        .chain(s.gains.atsmc.k2.iter_mut())
+    {
+        *k *= weight_ratio;
+    }
+    let mut violation = None;
+    let mut lost = None;
+    for a in AMPLITUDE_SCALES {
+        s.reference.scale = template.reference.scale * a;
+        for d in DISTURBANCE_FACTORS {
+            s.disturbance.scale = template.disturbance.scale * weight_ratio * d;
+            if let Err(v) = check_workspace(&s) {
+                violation = Some(v);
+                continue;
+            }
+            if let Err(why) = holds(&s) {
+                lost = Some(format!(
+                    "amplitudes x {a}, pulses x {d} of the weight-scaled: {why}"
+                ));
+                continue;
+            }
+            s.description = format!(
+                "{} fitted to robot '{}': about ({:.3}, {:.3}, {:.3}) m, amplitudes x {a}, pulses x {:.4}",
+                template.name,
+                s.plant.name,
+                home[0],
+                home[1],
+                home[2],
+                weight_ratio * d
+            );
+            return Ok(Fit {
+                scenario: s,
+                home,
+                home_margin,
+                home_searched,
+                amplitude_scale: a,
+                disturbance_factor: d,
+                weight_ratio,
+            });
+        }
+    }
+    Err(match lost {
+        Some(why) => FitError::DoesNotHold(why),
+        None => FitError::NoReference(violation.expect("a candidate was checked")),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    fn paper() -> Scenario {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        Scenario::load(&root.join("scenarios/paper.toml")).unwrap()
+    }
+
+    #[test]
+    fn the_paper_robot_fitted_to_the_paper_scenario_keeps_its_numbers_but_the_home() {
+        let t = paper();
+        let f = fit(&t, t.plant.clone(), t.nominal.clone(), None, "again").unwrap();
+        assert_eq!(f.weight_ratio, 1.0);
+        assert_eq!(f.scenario.gains, t.gains);
+        assert_eq!(f.scenario.disturbance, t.disturbance);
+        assert!(f.home_searched && f.home_margin > 0.0 && f.home_margin <= 1.0);
+        assert!(check_workspace(&f.scenario).is_ok());
+        // the search lands on the paper's own home, where the paper's study fits as it is
+        assert_eq!(f.home, Vector3::new(0.0, 0.0, 5.5));
+        assert_eq!((f.amplitude_scale, f.disturbance_factor), (1.0, 1.0));
+        assert_eq!(f.scenario.reference, t.reference);
+        // a home given: the reference moves about it
+        let home = Vector3::new(0.5, -0.5, 5.0);
+        let f = fit(&t, t.plant.clone(), t.nominal.clone(), Some(home), "again").unwrap();
+        assert!(!f.home_searched);
+        let offsets: Vec<f64> = f.scenario.reference.axes.iter().map(|a| a.offset).collect();
+        assert_eq!(offsets, [0.5, -0.5, 5.0, 0.0, 0.0, 0.0]);
+        assert!(check_workspace(&f.scenario).is_ok());
+        assert!(holds(&f.scenario).is_ok());
+    }
+
+    #[test]
+    fn the_home_is_the_grid_point_of_largest_margin() {
+        let t = paper();
+        let (home, margin) = best_home(&t.plant).unwrap();
+        let mut ev = Evaluator::new(&t.plant);
+        let at = |p: Vector3<f64>| Vector6::new(p[0], p[1], p[2], 0.0, 0.0, 0.0);
+        assert_eq!(ev.evaluate(&at(home)).margin, margin);
+        // no other grid point does better (a sample of them: the box centre and its corners)
+        let b = search_box(&t.plant);
+        let c = Vector3::new(
+            0.5 * (b[0][0] + b[0][1]),
+            0.5 * (b[1][0] + b[1][1]),
+            0.5 * (b[2][0] + b[2][1]),
+        );
+        let e = ev.evaluate(&at(c));
+        assert!(!e.feasible || e.margin <= margin, "{e:?} vs {margin}");
+    }
+
+    #[test]
+    fn bad_homes_and_mismatched_models_are_refused() {
+        let t = paper();
+        let far = Vector3::new(100.0, 0.0, 5.5);
+        let e = fit(&t, t.plant.clone(), t.nominal.clone(), Some(far), "x").unwrap_err();
+        assert_eq!(e, FitError::HomeInfeasible { home: far });
+        assert!(e.to_string().contains("(100.000, 0.000, 5.500) m"), "{e}");
+        let mut other = t.nominal.clone();
+        other.world_anchors[0][0] += 0.1;
+        assert_eq!(
+            fit(&t, t.plant.clone(), other, None, "x").unwrap_err(),
+            FitError::Geometry
+        );
+        let mut weak = t.plant.clone();
+        weak.tension_max = weak.tension_min + 1.0;
+        let nominal = Robot {
+            tension_max: weak.tension_max,
+            ..t.nominal.clone()
+        };
+        assert!(matches!(
+            fit(&t, weak, nominal, None, "x").unwrap_err(),
+            FitError::NoStaticPose { .. }
+        ));
+    }
+}
