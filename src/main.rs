@@ -190,7 +190,8 @@ struct ScenarioArgs {
     #[arg(long)]
     template: Option<PathBuf>,
     /// Home X,Y,Z [m] the reference moves about (default: the grid point of the largest
-    /// static tension margin in the anchor box).
+    /// static tension margin in the anchor box, which reaches below the anchors of a
+    /// suspended robot).
     #[arg(long, value_parser = triple, allow_hyphen_values = true)]
     home: Option<[f64; 3]>,
     /// Scenario name (default: the robot's name).
@@ -706,7 +707,6 @@ fn pack_cmd(args: PackArgs) -> Result<(), String> {
     result
 }
 
-/// `cdpr workspace`: the static wrench-feasible workspace of a robot on a grid.
 /// `cdpr scenario`: fit the template to the robot (cdpr_core::fit) and write it.
 fn scenario_cmd(args: ScenarioArgs) -> Result<(), String> {
     let load = |p: &Path| Robot::load(p).map_err(|e| e.to_string());
@@ -718,6 +718,11 @@ fn scenario_cmd(args: ScenarioArgs) -> Result<(), String> {
         None => cdpr::fmupack::paper_scenario(),
     };
     let name = args.name.unwrap_or_else(|| plant.name.clone());
+    if !cdpr::fmupack::valid_name(&name) {
+        return Err(format!(
+            "scenario name {name:?}: use 1 to 64 of A-Z a-z 0-9 _ - (it names the default output file)"
+        ));
+    }
     let (cables, robot_name) = (plant.cables(), plant.name.clone());
     let home = args.home.map(Vector3::from);
     let f = cdpr::fit::fit(&template, plant, nominal, home, &name)
@@ -725,20 +730,27 @@ fn scenario_cmd(args: ScenarioArgs) -> Result<(), String> {
     let out = args
         .out
         .unwrap_or_else(|| PathBuf::from("out/scenario").join(format!("{name}.toml")));
+    let file_name = out
+        .file_name()
+        .ok_or_else(|| format!("{}: not a file name", out.display()))?;
     let dir = out
         .parent()
         .filter(|d| !d.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let rel = |p: &Path| cdpr::scenariofile::relative_path(p, dir);
+    // the folder and the robot files as the file system resolves them (symbolic links
+    // followed), so that the relative paths hold from where the file really is
+    let real = |p: &Path| std::fs::canonicalize(p).map_err(|e| format!("{}: {e}", p.display()));
+    let dir = real(dir)?;
+    let rel = |p: &Path| cdpr::scenariofile::relative_path(&real(p)?, &dir);
     let h = f.home;
     let header = format!(
         "Written by `cdpr scenario` (docs/robots.md, \"A scenario for your robot\"): the study of\n\
          '{}' fitted to robot '{robot_name}' ({cables} cables).\n\
          - home ({:.3}, {:.3}, {:.3}) m, {}: the reference's translation offsets;\n\
-         - the ATSMC's k1, k2 = the template's x w = {:.6}, the nominal model's weight over\n  \
-         the template's;\n\
-         - reference.scale = the template's x {} and disturbance_scale = the template's x w x {}:\n  \
+         - the ATSMC's k1, k2 = the template's x w = {:.6}, the robot's weight over the\n  \
+         template robot's;\n\
+         - reference.scale = the template's x {} and disturbance_scale = {:.4} (the template's x w x {}):\n  \
          the first pair, larger amplitudes first, that passes the workspace check (`cdpr\n  \
          check`) and keeps the ASTC laws from diverging (docs/divergence.md);\n\
          - everything else is the template's. Units: SI (s, m, rad, N, N m).",
@@ -748,7 +760,8 @@ fn scenario_cmd(args: ScenarioArgs) -> Result<(), String> {
         h[2],
         if f.home_searched {
             format!(
-                "the largest static tension margin ({:.3}) on a {n}x{n}x{n} grid of the anchor box",
+                "the largest static tension margin ({:.3}) on a {n}x{n}x{n} grid of the anchor box \
+                 (reaching below the anchors of a suspended robot)",
                 f.home_margin,
                 n = cdpr::fit::HOME_GRID
             )
@@ -757,6 +770,7 @@ fn scenario_cmd(args: ScenarioArgs) -> Result<(), String> {
         },
         f.weight_ratio,
         f.amplitude_scale,
+        f.scenario.disturbance.scale,
         f.disturbance_factor,
     );
     let text = cdpr::scenariofile::to_toml(
@@ -765,17 +779,36 @@ fn scenario_cmd(args: ScenarioArgs) -> Result<(), String> {
         &rel(nominal_path)?,
         &header,
     )?;
-    std::fs::write(&out, text).map_err(|e| format!("{}: {e}", out.display()))?;
-    // what was written reads back as the scenario fitted
-    Scenario::load(&out).map_err(|e| format!("{} does not read back: {e}", out.display()))?;
+    // written next to its place, read back and compared, then renamed into it: a file that
+    // would not give the scenario fitted is never left behind
+    let target = dir.join(file_name);
+    let partial = dir.join(format!(".{}.partial", file_name.to_string_lossy()));
+    let written = std::fs::write(&partial, text)
+        .map_err(|e| format!("{}: {e}", partial.display()))
+        .and_then(|()| {
+            let mut back = Scenario::load(&partial)
+                .map_err(|e| format!("{} does not read back: {e}", out.display()))?;
+            back.source = None;
+            if back != f.scenario {
+                return Err(format!(
+                    "{} does not read back as the scenario fitted",
+                    out.display()
+                ));
+            }
+            std::fs::rename(&partial, &target).map_err(|e| format!("{}: {e}", target.display()))
+        });
+    if written.is_err() {
+        let _ = std::fs::remove_file(&partial);
+    }
+    written?;
     println!(
-        "{}: robot '{robot_name}' ({cables} cables), home ({:.3}, {:.3}, {:.3}) m, the template's amplitudes x {}, pulses x {:.4}, ATSMC gains x {:.4}",
+        "{}: robot '{robot_name}' ({cables} cables), home ({:.3}, {:.3}, {:.3}) m, the template's amplitudes x {}, disturbance_scale {:.4}, ATSMC gains x {:.4}",
         out.display(),
         h[0],
         h[1],
         h[2],
         f.amplitude_scale,
-        f.weight_ratio * f.disturbance_factor,
+        f.scenario.disturbance.scale,
         f.weight_ratio
     );
     println!(
@@ -785,6 +818,7 @@ fn scenario_cmd(args: ScenarioArgs) -> Result<(), String> {
     Ok(())
 }
 
+/// `cdpr workspace`: the static wrench-feasible workspace of a robot on a grid.
 fn workspace_cmd(args: WorkspaceArgs) -> Result<(), String> {
     use cdpr::nalgebra::Vector6;
     use cdpr::workspace::{anchor_box, largest_static_rotation};

@@ -695,16 +695,18 @@ fn scenario_fits_the_paper_study_to_a_robot() {
     let text = std::fs::read_to_string(&out).unwrap();
     assert!(text.starts_with("# Written by `cdpr scenario`"), "{text}");
     assert!(text.contains("name = \"crane\""), "{text}");
-    // the robot file relative to the scenario's folder; no nominal given: the robot itself
-    let rel = cdpr::scenariofile::relative_path(
-        &root().join("robots/nist-robocrane.toml"),
-        &dir.join("sub"),
-    )
-    .unwrap();
-    assert!(
-        text.contains(&format!("plant = \"{rel}\"\nnominal = \"{rel}\"")),
-        "{text}"
+    // the robot file named relative to the scenario's folder; no nominal given: the robot
+    // itself, and the weight ratio is the robot's (1 kg over the paper's 40 kg)
+    let table: toml::Table = toml::from_str(&text).unwrap();
+    let (plant, nominal) = (&table["robot"]["plant"], &table["robot"]["nominal"]);
+    assert_eq!(plant, nominal, "{text}");
+    assert!(!Path::new(plant.as_str().unwrap()).is_absolute(), "{text}");
+    let named = out.parent().unwrap().join(plant.as_str().unwrap());
+    assert_eq!(
+        std::fs::canonicalize(named).unwrap(),
+        std::fs::canonicalize(root().join("robots/nist-robocrane.toml")).unwrap()
     );
+    assert!(said.contains("ATSMC gains x 0.0250"), "{said}");
     let s = cdpr::scenario::Scenario::load(&out).unwrap();
     assert_eq!(s.plant, s.nominal);
     let r = cdpr().arg("check").arg(&out).output().unwrap();
@@ -727,4 +729,12 @@ fn scenario_fits_the_paper_study_to_a_robot() {
         "{err}"
     );
     assert!(!dir.join("far.toml").exists());
+    let r = cdpr()
+        .current_dir(root())
+        .args(["scenario", "robots/nist-robocrane.toml", "--name", "../up"])
+        .output()
+        .unwrap();
+    assert!(!r.status.success());
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(err.contains("scenario name \"../up\""), "{err}");
 }

@@ -162,9 +162,6 @@ fn the_synthetic_robot_has_twelve_cables_and_a_nominal_model_25_percent_heavier(
     assert!((n.inertia - 1.25 * r.inertia).norm() < 1e-12);
 }
 
-/// Every robot shipped has a scenario of the same name, whose plant and nominal model are
-/// that robot and its `-nominal` file, and whose reference stays in the wrench-feasible
-/// workspace with the disturbance included.
 /// The robots of robots/ (not their `-nominal` files), sorted.
 fn robots() -> Vec<String> {
     let mut robots: Vec<String> = std::fs::read_dir(root().join("robots"))
@@ -178,6 +175,9 @@ fn robots() -> Vec<String> {
     robots
 }
 
+/// Every robot shipped has a scenario of the same name, whose plant and nominal model are
+/// that robot and its `-nominal` file, and whose reference stays in the wrench-feasible
+/// workspace with the disturbance included.
 #[test]
 fn every_robot_has_a_scenario_inside_its_workspace() {
     let robots = robots();
@@ -238,6 +238,7 @@ fn every_robot_gets_a_fitted_scenario_its_astc_laws_hold_on() {
             "{name}: {}",
             f.weight_ratio
         );
+        let w = f.weight_ratio;
         assert_eq!(f.scenario.disturbance.scale, w * d, "{name}");
         assert_eq!(
             f.scenario.gains.astc, template.gains.astc,
@@ -249,6 +250,9 @@ fn every_robot_gets_a_fitted_scenario_its_astc_laws_hold_on() {
         }
         check_workspace(&f.scenario).unwrap_or_else(|v| panic!("{name}: {v}"));
         holds(&f.scenario).unwrap_or_else(|e| panic!("{name}: {e}"));
+        // the weight ratio is the robot's: the same without a nominal model of its own
+        let alone = fit(&template, robot(name), robot(name), Some(f.home), name).unwrap();
+        assert_eq!(alone.weight_ratio, w, "{name}");
     }
 }
 

@@ -7,7 +7,7 @@
 //!   the largest static tension margin (docs/workspace.md) in the robot's anchor box at zero
 //!   orientation (reaching below the anchors for a suspended robot, [`search_box`]). The translation offsets of the reference become the home. The rotation
 //!   offsets become 0.
-//! - **Weight.** w = the nominal model's weight over the template's nominal weight. The
+//! - **Weight.** w = the robot's (the plant's) weight over the template's plant weight. The
 //!   ATSMC's K1 and K2, which are forces and torques, are scaled by w: the paper's Table III
 //!   gains demand wrenches a robot 40 times lighter cannot give (docs/robots.md, claim 5 on
 //!   the NIST crane). The ASTC's gains are kept, since its α adapts (scaling them too made it
@@ -15,12 +15,14 @@
 //! - **Amplitudes and pulses.** The template's sinusoids are kept (periods, phases, and the
 //!   amplitudes' proportions), and so are its pulses (times, edges, directions). The
 //!   reference's `scale` is multiplied by a factor a of [`AMPLITUDE_SCALES`], and the
-//!   `disturbance_scale` by w times a factor d of [`DISTURBANCE_FACTORS`]. The first pair,
-//!   largest a first and for each a the largest d, that passes two tests is taken:
+//!   `disturbance_scale` by w times a factor d of [`DISTURBANCE_FACTORS`]. The first pair
+//!   that passes two tests is taken, in this order: largest a first and for each a the
+//!   largest d > 0; only when no pair with pulses passes, d = 0 (no pulses), largest a first.
+//!   A template without pulses (or without motion) tries its single value.
 //!   1. the loader's workspace check ([`check_workspace`]: the exact inverse dynamics along
 //!      the reference, disturbance included, within the tension limits);
-//!   2. the closed loop holds ([`holds`]): each ASTC law of the template's `laws` runs the
-//!      scenario without the divergence of docs/divergence.md §4 (no infeasible commanded
+//!   2. the closed loop holds ([`holds`]): ASTC+FF and ASTC, whatever the template's `laws`,
+//!      run the scenario without the divergence of docs/divergence.md §4 (no infeasible commanded
 //!      wrench, no 10 consecutive saturated demands). The check alone is not enough: on
 //!      CoGiRo it passed the paper's half amplitudes with 2.3 times its pulses, and the ASTC
 //!      then saturated on 6 000 samples in a row and lost the platform by metres.
@@ -41,7 +43,8 @@ use crate::workspace::{anchor_box, linspace, Evaluator};
 /// The factors tried, largest first, on the template's reference amplitudes.
 pub const AMPLITUDE_SCALES: [f64; 8] = [1.0, 0.5, 0.2, 0.1, 0.05, 0.02, 0.01, 0.0];
 
-/// The factors tried, largest first, on the weight-scaled disturbance pulses.
+/// The factors tried, largest first, on the weight-scaled disturbance pulses (0, no pulses,
+/// only once no factor with pulses fits at any amplitude).
 pub const DISTURBANCE_FACTORS: [f64; 5] = [1.0, 0.5, 0.2, 0.1, 0.0];
 
 /// Grid points per axis of [`best_home`]'s search, inside the anchor box (its faces
@@ -94,17 +97,17 @@ pub enum FitError {
     #[error("even with the reference held at home and no pulses the workspace check fails: {0}")]
     NoReference(Box<WorkspaceViolation>),
     /// Every candidate that passed the workspace check lost the closed loop.
-    #[error("no reference and pulses about the home both pass the workspace check and keep the closed loop from diverging; the last candidate tried: {0}")]
+    #[error("no reference and pulses about the home both pass the workspace check and keep the closed loop from diverging; the last one that passed the check: {0}")]
     DoesNotHold(String),
 }
 
-/// Does the closed loop hold on `s`? Each ASTC law (ASTC+FF, ASTC) of `s.laws` runs the
+/// Does the closed loop hold on `s`? ASTC+FF and ASTC (whatever `s.laws` lists) run the
 /// scenario; it fails when a run fails, commands an infeasible wrench on some sample, or
 /// has its demanded wrench saturated to the cables' limits on
 /// [`INFEASIBLE_RUN_WARNING`] or more consecutive samples (docs/divergence.md §4). The
 /// error says which law and what happened.
 pub fn holds(s: &Scenario) -> Result<(), String> {
-    for &law in s.laws.iter().filter(|l| **l != Law::Atsmc) {
+    for law in [Law::AstcFf, Law::Astc] {
         let mut acc = MetricsAccumulator::new(s.plant.cables());
         simulate_into(s, law, RunOptions::default(), &mut acc, &mut |_, _| {})
             .map_err(|e| format!("{law}: {e}"))?;
@@ -196,7 +199,7 @@ pub fn fit(
         }
     };
     let weight = |r: &Robot| r.mass * r.gravity;
-    let weight_ratio = weight(&nominal) / weight(&template.nominal);
+    let weight_ratio = weight(&plant) / weight(&template.plant);
 
     let mut s = template.clone();
     s.name = name.to_string();
@@ -220,39 +223,53 @@ pub fn fit(
     }
     let mut violation = None;
     let mut lost = None;
-    for a in AMPLITUDE_SCALES {
-        s.reference.scale = template.reference.scale * a;
-        for d in DISTURBANCE_FACTORS {
-            s.disturbance.scale = template.disturbance.scale * weight_ratio * d;
-            if let Err(v) = check_workspace(&s) {
-                violation = Some(v);
-                continue;
+    // the candidates in order (module text); a template without motion or without pulses
+    // has one value of a or of d
+    let amplitudes: &[f64] = if template.reference.scale == 0.0 {
+        &[1.0]
+    } else {
+        &AMPLITUDE_SCALES
+    };
+    let pulses = template.disturbance.scale != 0.0 && !template.disturbance.pulses.is_empty();
+    let mut candidates: Vec<(f64, f64)> = Vec::new();
+    if pulses {
+        for &a in amplitudes {
+            for &d in DISTURBANCE_FACTORS.iter().filter(|d| **d > 0.0) {
+                candidates.push((a, d));
             }
-            if let Err(why) = holds(&s) {
-                lost = Some(format!(
-                    "amplitudes x {a}, pulses x {d} of the weight-scaled: {why}"
-                ));
-                continue;
-            }
-            s.description = format!(
-                "{} fitted to robot '{}': about ({:.3}, {:.3}, {:.3}) m, amplitudes x {a}, pulses x {:.4}",
-                template.name,
-                s.plant.name,
-                home[0],
-                home[1],
-                home[2],
-                weight_ratio * d
-            );
-            return Ok(Fit {
-                scenario: s,
-                home,
-                home_margin,
-                home_searched,
-                amplitude_scale: a,
-                disturbance_factor: d,
-                weight_ratio,
-            });
         }
+    }
+    candidates.extend(
+        amplitudes
+            .iter()
+            .map(|&a| (a, if pulses { 0.0 } else { 1.0 })),
+    );
+    for (a, d) in candidates {
+        s.reference.scale = template.reference.scale * a;
+        s.disturbance.scale = template.disturbance.scale * weight_ratio * d;
+        if let Err(v) = check_workspace(&s) {
+            violation = Some(v);
+            continue;
+        }
+        if let Err(why) = holds(&s) {
+            lost = Some(format!(
+                "amplitudes x {a}, pulses x {d} of the weight-scaled: {why}"
+            ));
+            continue;
+        }
+        s.description = format!(
+            "{} fitted to robot '{}': about ({:.3}, {:.3}, {:.3}) m, amplitudes x {a}, disturbance_scale {:.4}",
+            template.name, s.plant.name, home[0], home[1], home[2], s.disturbance.scale
+        );
+        return Ok(Fit {
+            scenario: s,
+            home,
+            home_margin,
+            home_searched,
+            amplitude_scale: a,
+            disturbance_factor: d,
+            weight_ratio,
+        });
     }
     Err(match lost {
         Some(why) => FitError::DoesNotHold(why),
@@ -298,17 +315,36 @@ mod tests {
         let t = paper();
         let (home, margin) = best_home(&t.plant).unwrap();
         let mut ev = Evaluator::new(&t.plant);
-        let at = |p: Vector3<f64>| Vector6::new(p[0], p[1], p[2], 0.0, 0.0, 0.0);
-        assert_eq!(ev.evaluate(&at(home)).margin, margin);
-        // no other grid point does better (a sample of them: the box centre and its corners)
+        let at = |x: f64, y: f64, z: f64| Vector6::new(x, y, z, 0.0, 0.0, 0.0);
+        assert_eq!(ev.evaluate(&at(home[0], home[1], home[2])).margin, margin);
+        // no grid point does better: every one of them, from the box's own bounds
         let b = search_box(&t.plant);
-        let c = Vector3::new(
-            0.5 * (b[0][0] + b[0][1]),
-            0.5 * (b[1][0] + b[1][1]),
-            0.5 * (b[2][0] + b[2][1]),
-        );
-        let e = ev.evaluate(&at(c));
-        assert!(!e.feasible || e.margin <= margin, "{e:?} vs {margin}");
+        let step = |k: usize, i: usize| {
+            b[k][0] + (b[k][1] - b[k][0]) * (i + 1) as f64 / (HOME_GRID + 1) as f64
+        };
+        let mut seen = 0;
+        for i in 0..HOME_GRID {
+            for j in 0..HOME_GRID {
+                for k in 0..HOME_GRID {
+                    let e = ev.evaluate(&at(step(0, i), step(1, j), step(2, k)));
+                    assert!(!e.feasible || e.margin <= margin, "{e:?} vs {margin}");
+                    seen += usize::from(e.feasible);
+                }
+            }
+        }
+        assert!(seen > 100, "{seen} feasible grid points");
+    }
+
+    #[test]
+    fn without_motion_or_pulses_the_template_keeps_its_single_value() {
+        let mut t = paper();
+        t.disturbance.scale = 0.0;
+        let f = fit(&t, t.plant.clone(), t.nominal.clone(), None, "calm").unwrap();
+        assert_eq!((f.amplitude_scale, f.disturbance_factor), (1.0, 1.0));
+        assert_eq!(f.scenario.disturbance.scale, 0.0);
+        t.reference.scale = 0.0;
+        let f = fit(&t, t.plant.clone(), t.nominal.clone(), None, "still").unwrap();
+        assert_eq!(f.scenario.reference.scale, 0.0);
     }
 
     #[test]

@@ -36,10 +36,21 @@ KINDS = ("CdprPlant", "CdprController", "CdprReference")
 TOOLBOX_LOGGER = "fmu_manipulation_toolbox"
 
 
-def fmutool():
-    """The toolbox's command line tool, installed in the venv next to this Python."""
-    path = Path(sys.executable).parent / "fmutool"
-    return str(path) if path.exists() else shutil.which("fmutool")
+def toolbox_command(name):
+    """One of the toolbox's command line tools (fmutool, fmucontainer), installed in the venv
+    next to this Python."""
+    path = Path(sys.executable).parent / name
+    found = str(path) if path.exists() else shutil.which(name)
+    if found is None:
+        pytest.fail(f"{name} not found: scripts/venv installs fmu-manipulation-toolbox")
+    return found
+
+
+def assert_bit_for_bit(run, ref, what):
+    """docs/fmu.md says "bit for bit": the same numbers, not only within 1e-9."""
+    for k in ("pose_ref", "tension", "pose"):
+        if len(run[k]):
+            assert np.array_equal(run[k], ref[k]), f"{what}: {k} is not bit for bit"
 
 
 def component_fmus(d):
@@ -140,7 +151,7 @@ def test_the_toolbox_checker_accepts_every_fmu(robot, robot_dir):
     (causality/variability, initial/start, ModelStructure, unique names and references)."""
     for kind in KINDS:
         path = robot_dir(robot) / f"{kind}.fmu"
-        proc = subprocess.run([fmutool(), "-input", str(path), "-check"], capture_output=True,
+        proc = subprocess.run([toolbox_command("fmutool"), "-input", str(path), "-check"], capture_output=True,
                               text=True)
         out = proc.stdout + proc.stderr
         assert proc.returncode == 0, out
@@ -162,6 +173,7 @@ def test_the_toolbox_container_of_each_robot_equals_the_fmpy_jacobi_loop(
     print(f"{robot}: RMS |e_pos| {mt['rms_e_pos'] * 1e3:.3f} mm, tensions "
           f"{mt['tension_min']:.1f} .. {mt['tension_max']:.1f} N")
     assert_equal_runs(run, ref, f"toolbox container, {robot}")
+    assert_bit_for_bit(run, ref, f"toolbox container, {robot}")
 
 
 def test_the_toolbox_container_passes_start_values_and_runs_its_fmus_in_threads(
@@ -177,30 +189,31 @@ def test_the_toolbox_container_passes_start_values_and_runs_its_fmus_in_threads(
     assert any("PARALLEL mode with MULTI thread" in line for line in said), said
     ref = jacobi_loop(component_fmus(d), DURATION, TE, start={"controller": {"law": 3}})
     assert_equal_runs(run, ref, "toolbox container, hall12, mt, ATSMC")
+    assert_bit_for_bit(run, ref, "toolbox container, hall12, mt, ATSMC")
     # the ATSMC's own numbers, not those of the default law
     default = jacobi_loop(component_fmus(d), 1.0, TE)
     assert float(np.abs(ref["tension"][:1000] - default["tension"]).max()) > 1.0
 
 
-def test_the_toolbox_turns_the_packed_ssp_into_one_fmu(robot_dir, tmp_path, caplog):
-    """`fmucontainer -container CdprClosedLoop.ssp:0.001`: the SSP's connections become the
-    container's links (the toolbox marks its SSP import alpha). The SSP declares no system
-    outputs, so the container exposes only the linked signals, as locals."""
-    from fmu_manipulation_toolbox.assembly import Assembly
-
+def test_the_toolbox_turns_the_packed_ssp_into_one_fmu(robot_dir, tmp_path):
+    """`fmucontainer -container CdprClosedLoop.ssp:0.001`, the command line of docs/fmu.md: the
+    SSP's connections become the container's links (the toolbox marks its SSP import alpha).
+    The SSP declares no system outputs, so the container exposes only the linked signals, as
+    locals."""
     d = robot_dir("nist-robocrane")
     m = cables(d / "CdprController.fmu")
     shutil.copy(d / "CdprClosedLoop.ssp", tmp_path)
-    with caplog.at_level(logging.INFO, logger=TOOLBOX_LOGGER):
-        caplog.clear()
-        Assembly("CdprClosedLoop.ssp", default_step_size=TE, fmu_directory=tmp_path).make_fmu()
-        errors = [r.getMessage() for r in caplog.records if r.levelno >= logging.ERROR]
-    assert errors == [], errors
+    proc = subprocess.run([toolbox_command("fmucontainer"), "-container",
+                           f"CdprClosedLoop.ssp:{TE}"], cwd=tmp_path, capture_output=True,
+                          text=True)
+    said = proc.stdout + proc.stderr
+    assert proc.returncode == 0, said
+    assert "ERROR" not in said and "FATAL" not in said, said
     path = tmp_path / "CdprClosedLoop.fmu"
+    assert path.is_file(), said
     run, _ = simulate_container(path, m, locals_only=True)
     ref = jacobi_loop(component_fmus(d), DURATION, TE)
     for key in ("pose_ref", "tension"):
-        size = max(1.0, float(np.abs(ref[key]).max()))
         diff = float(np.abs(run[key] - ref[key]).max())
         print(f"toolbox container from the SSP: max |{key} - fmpy Jacobi| = {diff:.3g}")
-        assert diff <= 1e-9 * size, (key, diff)
+    assert_bit_for_bit(run, ref, "toolbox container from the SSP")
