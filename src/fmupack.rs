@@ -119,7 +119,7 @@ pub fn resources(request: &Request) -> Result<Resources, String> {
     .map_err(|e| e.to_string())?;
     check_workspace(&scenario).map_err(|v| {
         format!(
-            "{scenario_source} on robot '{}' ({robot_source}): {v}; give a scenario whose reference suits this robot (--scenario, see scenarios/ and `cdpr workspace`)",
+            "{scenario_source} on robot '{}' ({robot_source}): {v}; give a scenario whose reference suits this robot (--scenario; `cdpr scenario ROBOT.toml` writes one, scenarios/ has one per shipped robot, `cdpr workspace` maps where it can hold its platform)",
             scenario.plant.name
         )
     })?;
