@@ -3,7 +3,8 @@ them to <fmu_dir>/ROBOT/): for every scenario in scenarios/ the three FMUs valid
 the robot's m cables with its values, close the loop under fmpy like the native run to 1e-9,
 and are told apart from other robots' FMUs (model names, GUIDs, the SSP packer, FMU states).
 What a user sees who wires a controller and a plant of different robots by hand is measured
-here and stated in docs/fmu.md ("FMUs for your robot")."""
+here and stated in docs/fmu.md ("FMUs for your robot"). And the way from a robot file alone
+(`cdpr scenario`, then `cdpr pack`) to FMUs that reproduce the native loop."""
 
 import shutil
 import subprocess
@@ -368,3 +369,50 @@ def test_a_relabelled_state_of_another_robot_is_refused(robot_dir):
         b.step(0.0, 1e-3)  # still usable
     for u in units.values():
         u.free()
+
+
+def test_a_robot_file_alone_gives_fmus_that_reproduce_the_native_loop(tmp_path):
+    """The whole way of a user with a robot of their own and nothing else (docs/robots.md, "A
+    scenario for your robot"; docs/fmu.md, "FMUs for your robot"): `cdpr scenario` writes the
+    scenario, `cdpr pack` the FMUs, and their loop under fmpy equals `cdpr simulate` of that
+    scenario to 1e-9. The robot is hall12 made 30 kg and renamed: in no file shipped."""
+    text = (REPO / "robots" / "hall12.toml").read_text()
+    assert 'name = "hall12"' in text and "mass = 60.0" in text
+    robot = tmp_path / "my-hall.toml"
+    robot.write_text(text.replace('name = "hall12"', 'name = "my-hall"')
+                     .replace("mass = 60.0", "mass = 30.0"))
+    exe = str(cdpr_exe())
+    scen = tmp_path / "scenario" / "my-hall.toml"
+    r = subprocess.run([exe, "scenario", str(robot), "--out", str(scen)], cwd=tmp_path,
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "ATSMC gains x 0.7500" in r.stdout, r.stdout      # 30 kg over the paper's 40 kg
+    # the adapters for this machine (scripts/pack builds them for the FMUs' platforms)
+    subprocess.run([_cargo(), "build", "-q", "--release", "--locked", "-p", "cdpr-fmu-plant",
+                    "-p", "cdpr-fmu-controller", "-p", "cdpr-fmu-reference"], cwd=REPO, check=True)
+    out = tmp_path / "fmu"
+    r = subprocess.run([exe, "pack", "--scenario", str(scen), "--out", str(out),
+                        "--lib-dir", str(target_dir() / "release")], cwd=tmp_path,
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    for kind in KINDS:
+        path = out / f"{kind}.fmu"
+        assert validate_fmu(str(path)) == [], (path, validate_fmu(str(path)))
+        assert read_model_description(str(path)).modelName == f"{kind}_my-hall"
+    s = tomllib.loads(scen.read_text())
+    loop = closed_loop(out / "CdprPlant.fmu", out / "CdprController.fmu", out / "CdprReference.fmu",
+                       duration=s["duration"], te=s["sample_period"])
+    subprocess.run([exe, "simulate", "--scenario", str(scen), "--disturbance-sampling", "sample",
+                    "--out", str(tmp_path / "native")], cwd=tmp_path, check=True,
+                   capture_output=True)
+    native = read_native(tmp_path / "native" / "timeseries.csv")
+    assert loop["tension"].shape == native["tension"].shape == (len(native["time"]), 12)
+    diff, size = max_difference(loop, native), scale(native)
+    print("my-hall: FMU loop vs native, max |difference| / size:",
+          {k: diff[k] / size[k] for k in diff})
+    for k, v in diff.items():
+        assert v <= 1e-9 * size[k], f"my-hall {k}: {v} (size {size[k]})"
+    e = loop["pose"][:, :3] - loop["ref"][:, :3]
+    rms = float(np.sqrt(np.mean(np.sum(e ** 2, axis=1))))
+    print(f"my-hall: RMS |e_pos| {rms * 1e3:.3f} mm")
+    assert rms < 2e-3
