@@ -46,16 +46,17 @@ def metrics(run):
             "tension_min": float(run["tension"].min()), "tension_max": float(run["tension"].max())}
 
 
-def _connections(units):
-    """Equal names connect: (source unit, name, target unit, name) for every Real input with an
-    output of the same name on another unit, in the order of the target's variables."""
+def connections(descriptions):
+    """Equal names connect: (source, name, target, name) for every Real input with an output
+    of the same name on another component, in the order of the target's variables.
+    `descriptions` maps a component's name to its model description (fmpy's)."""
     out = []
-    for tname, tu in units.items():
-        for v in tu.md.modelVariables:
+    for tname, tmd in descriptions.items():
+        for v in tmd.modelVariables:
             if v.causality != "input" or v.type != "Real":
                 continue
-            for sname, su in units.items():
-                sv = next((w for w in su.md.modelVariables if w.name == v.name), None)
+            for sname, smd in descriptions.items():
+                sv = next((w for w in smd.modelVariables if w.name == v.name), None)
                 if sname != tname and sv is not None and sv.causality == "output":
                     out.append((sname, v.name, tname, v.name))
     return out
@@ -71,7 +72,7 @@ def jacobi_loop(fmus, duration=10.0, te=1e-3, start=None, iterations=3, inputs_f
     outputs. A component's inputs at t_k + te are the others' outputs at t_k + te, so the
     controller → plant path carries one sample of delay."""
     units = {c: Unit(fmus[c], c) for c in COMPONENTS}
-    conns = _connections(units)
+    conns = connections({c: u.md for c, u in units.items()})
     outputs = {c: [v.name for v in u.md.modelVariables if v.causality == "output"
                    and v.type == "Real"] for c, u in units.items()}
     last = {}

@@ -28,7 +28,7 @@ import pytest
 from fmpy import read_model_description
 
 from cdpr_loop import Unit
-from masters import cables, jacobi_loop, metrics
+from masters import cables, connections, jacobi_loop, metrics
 from test_masters import DURATION, TE, assert_equal_runs
 from test_robots import ROBOTS
 
@@ -59,21 +59,18 @@ def component_fmus(d):
 
 
 def links(d):
-    """Equal names connect, element by element, as in CdprClosedLoop.ssp: [source FMU, name,
-    target FMU, name] for every Real input with an output of the same name on another FMU.
-    (The toolbox's auto_link would link whole FMI-2 arrays, `tension` for `tension[1..m]`, and
-    then log an error for each array it cannot expose as a local of the container.)"""
+    """Equal names connect, element by element, as in CdprClosedLoop.ssp (masters.connections):
+    [source FMU, name, target FMU, name]. (The toolbox's auto_link would link whole FMI-2
+    arrays, `tension` for `tension[1..m]`, and then log an error for each array it cannot
+    expose as a local of the container.)"""
     mds = {f"{k}.fmu": read_model_description(str(d / f"{k}.fmu")) for k in KINDS}
-    outputs = {f: {v.name for v in md.modelVariables if v.causality == "output"}
-               for f, md in mds.items()}
-    out = []
+    out = [list(c) for c in connections(mds)]
+    # every Real input is fed, by exactly one source
     for target, md in mds.items():
         for v in md.modelVariables:
-            if v.causality != "input" or v.type != "Real":
-                continue
-            sources = [f for f in mds if f != target and v.name in outputs[f]]
-            assert len(sources) == 1, (target, v.name, sources)
-            out.append([sources[0], v.name, target, v.name])
+            if v.causality == "input" and v.type == "Real":
+                sources = [c[0] for c in out if c[2] == target and c[3] == v.name]
+                assert len(sources) == 1, (target, v.name, sources)
     return out
 
 
