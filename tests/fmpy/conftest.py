@@ -3,7 +3,8 @@
 * ``fmu_dir``: the folder of the packed FMUs, ``$CDPR_FMU_DIR`` or ``<repo>/dist``
   (``scripts/pack dist`` writes them there);
 * ``fmu_path(name)``: the path of ``<fmu_dir>/<name>`` (``.fmu`` added when missing), failing
-  with a hint when it has not been packed; ``plant_fmu``, ``controller_fmu``,
+  with a hint when it has not been packed; ``fmi3_path(name)`` the same for the FMI 3.0
+  ``<fmu_dir>/fmi3/<name>.fmu``; ``plant_fmu``, ``controller_fmu``,
   ``reference_fmu`` and ``closed_loop_ssp`` for the project's FMUs; ``robot_dir(robot)`` for
   the folder of the FMUs packed for scenarios/<robot>.toml;
 * ``example_fmu``: the fmi2-export example (a damped oscillator), built with cargo and packed
@@ -68,6 +69,11 @@ def fmu_path(fmu_dir):
         return path
 
     return find
+
+
+@pytest.fixture(scope="session")
+def fmi3_path(fmu_path):
+    return lambda name: fmu_path(f"fmi3/{name}.fmu")
 
 
 @pytest.fixture(scope="session")

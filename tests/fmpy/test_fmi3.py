@@ -18,17 +18,6 @@ from cdpr_loop import Unit3, closed_loop
 NAMES = ["CdprPlant", "CdprController", "CdprReference"]
 
 
-@pytest.fixture(scope="session")
-def fmi3_path(fmu_dir):
-    def find(name):
-        path = fmu_dir / "fmi3" / f"{name}.fmu"
-        if not path.is_file():
-            pytest.fail(f"{path} not found: pack the FMUs first (scripts/pack {fmu_dir})")
-        return path
-
-    return find
-
-
 @pytest.mark.parametrize("name", NAMES)
 def test_fmpy_validates_the_fmi3_fmu(fmi3_path, name):
     assert validate_fmu(str(fmi3_path(name))) == []
