@@ -34,6 +34,7 @@
 
 pub mod arrays;
 pub mod capi;
+pub mod docs;
 mod xml;
 
 pub use capi::Export3;

@@ -9,7 +9,8 @@
 //!   `binaries/win64/<modelIdentifier>.dll`) next to the one the description is read from;
 //! * [`pack_fmu_version`] packs the same library as an FMI 3.0 FMU ([`FmiVersion::Three`]:
 //!   the FMI 3.0 description the library exports, [`fmi3_export::read_library`], and the
-//!   FMI 3.0 platform folders `binaries/x86_64-linux/…`, [`fmi3_platform`]);
+//!   FMI 3.0 platform folders `binaries/x86_64-linux/…`, [`fmi3_platform`]; its own
+//!   `documentation/index.html`, [`fmi3_export::docs::html`]);
 //! * [`cli`] is the `cdpr-pack` command line (also behind `cdpr pack`), [`cli::find_lib_dir`]
 //!   finds the built libraries without the source tree;
 //! * [`write_ssp`] writes an SSP 1.0 archive (`SystemStructure.ssd` + `resources/*.fmu`);
@@ -356,9 +357,10 @@ pub fn pack_fmu_configured(
 
 /// [`pack_fmu_configured`] as an FMU of `version`: for FMI 3.0 the description is the
 /// FMI 3.0 one the library exports for the configuration ([`fmi3_export::read_library`],
-/// returned as the [`LibraryDescription::model_description`]) and the binaries go to the
-/// FMI 3.0 platform folders ([`fmi3_platform`]); the documentation and resources are the
-/// same.
+/// returned as the [`LibraryDescription::model_description`]), the documentation the page
+/// of that description ([`fmi3_export::docs::html`]: the FMI 3.0 variables and value
+/// references), and the binaries go to the FMI 3.0 platform folders ([`fmi3_platform`]);
+/// the resources are the same.
 pub fn pack_fmu_version(
     version: FmiVersion,
     shared_lib: &Path,
@@ -371,6 +373,8 @@ pub fn pack_fmu_version(
         d.model_description =
             fmi3_export::read_library(shared_lib, resources.map(|r| r.dir.as_path()))
                 .map_err(PackError::Library)?;
+        d.documentation = fmi3_export::docs::html(&d.model_description)
+            .map_err(|e| PackError::Library(format!("{}: {e}", shared_lib.display())))?;
     }
     let files = match resources {
         None => Vec::new(),

@@ -329,4 +329,28 @@ fn an_fmi3_fmu_holds_the_committed_fmi3_description_and_the_fmi3_platform_folder
     .unwrap();
     assert_eq!(read_model_description(&out).unwrap(), committed);
     assert_eq!(d.model_description, committed);
+    // its own documentation: the FMI 3.0 variables and value references (pose_ref[1] is
+    // vr 1 in FMI 3.0, 0 in FMI 2.0), the arrays with their dimensions
+    let file = std::fs::File::open(&out).unwrap();
+    let mut zip = zip::ZipArchive::new(file).unwrap();
+    let mut html = String::new();
+    std::io::Read::read_to_string(
+        &mut zip.by_name("documentation/index.html").unwrap(),
+        &mut html,
+    )
+    .unwrap();
+    assert_eq!(html, d.documentation);
+    assert!(
+        html.contains("<title>CdprReference (FMI 3.0)</title>"),
+        "{html}"
+    );
+    assert!(
+        html.contains("<tr><td><code>pose_ref[1]</code></td><td>Float64</td><td></td><td>1</td><td>output</td>"),
+        "{html}"
+    );
+    assert!(
+        html.contains("<tr><td><code>period</code></td><td>Float64</td><td>6</td><td>29</td><td>parameter</td>"),
+        "{html}"
+    );
+    assert!(!html.contains("fmi2Error"), "{html}");
 }
