@@ -227,8 +227,9 @@ thread_local! {
 /// inside an FMI call is logged through the importer's logger ("panic in fmi2DoStep: ..."),
 /// never printed to the host's stderr. The library's panic hook is installed on the first
 /// call (each FMU library has its own Rust runtime, so the hook is the library's); a panic
-/// outside the guarded calls is printed as Rust's default hook prints it.
-fn catch_unwind<F: FnOnce() -> R + std::panic::UnwindSafe, R>(f: F) -> std::thread::Result<R> {
+/// outside the guarded calls is printed as Rust's default hook prints it. Public for the
+/// FMI 3.0 layer (fmi3-export), whose own code runs under the same guard.
+pub fn catch_unwind<F: FnOnce() -> R + std::panic::UnwindSafe, R>(f: F) -> std::thread::Result<R> {
     static HOOK: std::sync::Once = std::sync::Once::new();
     HOOK.call_once(|| {
         // a closure without captures: its box allocates nothing (nothing to free at unload)
@@ -245,7 +246,8 @@ fn catch_unwind<F: FnOnce() -> R + std::panic::UnwindSafe, R>(f: F) -> std::thre
     r
 }
 
-fn panic_message(payload: &(dyn Any + Send)) -> String {
+/// The message of a caught panic (its `&str` or `String` payload).
+pub fn panic_message(payload: &(dyn Any + Send)) -> String {
     if let Some(s) = payload.downcast_ref::<&str>() {
         (*s).to_owned()
     } else if let Some(s) = payload.downcast_ref::<String>() {

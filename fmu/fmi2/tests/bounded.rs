@@ -148,14 +148,7 @@ fn panic_child() {
 /// the host's stderr (Rust's default panic hook printed "thread ... panicked at ...").
 #[test]
 fn a_panic_is_logged_not_printed_to_stderr() {
-    let out = std::process::Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", "panic_child", "--nocapture", "--test-threads=1"])
-        .env("FMI2_PANIC_CHILD", "1")
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{stderr}");
-    assert!(stderr.contains("child done"), "{stderr}");
+    let stderr = cargo::panic_child_stderr("FMI2_PANIC_CHILD");
     assert!(!stderr.contains("panicked"), "{stderr}");
 }
 

@@ -25,6 +25,11 @@
 //!   derivatives, variable dependencies, Scheduled Execution) returns fmi3Error with a log
 //!   (a get or set of no value reference is fmi3OK).
 //!
+//! An FMU state is the shared layer's (the model, the time, the FMI 2.0 state): it does not
+//! record Event Mode, and fmi3SetFMUState leaves the instance in the mode it is in. A panic
+//! in this layer is caught by the shared layer's guard ([`c2::catch_unwind`]), logged with
+//! its message and answered with fmi3Fatal.
+//!
 //! The messages of the shared layer name the FMI 3.0 functions; they name the variables by
 //! their FMI 2.0 names and value references (those of the shared declaration, in
 //! the FMU's FMI 2.0 description).
@@ -89,7 +94,7 @@ pub trait Export3: Model {
     fn cables(_info: &ModelInfo) -> usize {
         0
     }
-    /// The first time event after `time` [s] (Co-Simulation with event mode: the next
+    /// The first time event after `time` (s) (Co-Simulation with event mode: the next
     /// sample), `None` when there is none.
     fn next_event_time(&self, _time: f64) -> Option<f64> {
         None
@@ -274,7 +279,9 @@ impl<M: Export3> Instance3<M> {
 }
 
 /// Run `body` on the FMI 3.0 instance behind `instance`: fmi3Error for NULL or a foreign
-/// pointer (nothing to log with), a failure logged under `f`, a panic caught (fmi3Fatal).
+/// pointer (nothing to log with), a failure logged under `f`, a panic caught (fmi3Fatal;
+/// logged as "`f`: panic in the FMI 3.0 layer: <message>" through the importer's logger,
+/// not printed to stderr: the FMI 2.0 layer's guard, [`c2::catch_unwind`]).
 ///
 /// # Safety
 /// See the module documentation.
@@ -298,15 +305,23 @@ unsafe fn with<M: Export3>(
     }
     // SAFETY: a live instance (checked header), used by this call only (contract).
     let w = unsafe { &mut *p };
-    let r = std::panic::catch_unwind(AssertUnwindSafe(|| body(&mut *w)));
+    let r = c2::catch_unwind(AssertUnwindSafe(|| body(&mut *w)));
     match r {
         Ok(Ok(s)) => s,
         Ok(Err(Fail(s, m))) => {
             w.log_error(f, &m);
             s
         }
-        Err(_) => {
-            w.log_error(f, "panic in the FMI 3.0 layer");
+        Err(payload) => {
+            let message = format!(
+                "{f}: panic in the FMI 3.0 layer: {}",
+                c2::panic_message(&*payload)
+            );
+            // a panicking drop of the payload or logger stays inside the guard
+            let _ = c2::catch_unwind(AssertUnwindSafe(move || {
+                drop(payload);
+                w.inner().logger().log_status(fmi2Status::Fatal, &message);
+            }));
             Fmi3Status::Fatal
         }
     }
@@ -791,7 +806,7 @@ pub unsafe fn instantiate<M: Export3>(
     if inner.is_null() {
         return ptr::null_mut();
     }
-    let built = std::panic::catch_unwind(AssertUnwindSafe(|| {
+    let built = c2::catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: `inner` is the live instance just created, of this model.
         let info = unsafe { &*inner.cast::<Instance<M>>() }.info();
         let options = options::<M>(info);
@@ -804,10 +819,13 @@ pub unsafe fn instantiate<M: Export3>(
             unsafe { c2::free_instance::<M>(inner) };
             return refuse(&format!("fmi3Instantiate: the FMI 3.0 variables: {e}"));
         }
-        Err(_) => {
+        Err(payload) => {
             // SAFETY: as above.
             unsafe { c2::free_instance::<M>(inner) };
-            return refuse("fmi3Instantiate: panic while building the FMI 3.0 variables");
+            return refuse(&format!(
+                "fmi3Instantiate: panic while building the FMI 3.0 variables: {}",
+                c2::panic_message(&*payload)
+            ));
         }
     };
     let w = Instance3::<M> {

@@ -18,6 +18,7 @@ type Inst = *mut c_void;
 type S = i32;
 const OK: S = 0;
 const ERROR: S = 3;
+const FATAL: S = 4;
 
 /// The adapters' cdylibs, built once in the profile of this test.
 fn library(stem: &str) -> PathBuf {
@@ -316,6 +317,61 @@ fn plant() -> Fmu {
     Fmu::load("cdpr_fmu_plant", "plant", "CdprPlant")
 }
 
+/// This crate's example FMU (examples/ticker.rs), built in the profile of this test, with
+/// the FMI 3.0 description it exports.
+fn ticker() -> Fmu {
+    let dir = cargo::cargo_build(&["-p", "fmi3-export", "--example", "ticker"]);
+    let path = cargo::library_in(&dir.join("examples"), "ticker");
+    let xml3 = fmi3_export::read_library(&path, None).unwrap();
+    // SAFETY: the example cdylib of this crate.
+    let lib = unsafe { libloading::Library::new(&path) }.unwrap();
+    Fmu {
+        lib,
+        xml3,
+        xml2: String::new(),
+    }
+}
+
+/// The child of [`a_panic_in_the_fmi3_layer_is_logged_not_printed_to_stderr`]: the
+/// example's next_event_time panics on purpose (does nothing unless run as that child).
+#[test]
+fn panic_child() {
+    if std::env::var_os("FMI3_PANIC_CHILD").is_none() {
+        return;
+    }
+    let fmu = ticker();
+    let log = Mutex::new(Vec::new());
+    let c = fmu.instantiate_cs(&log, true, false);
+    assert!(!c.is_null(), "{:?}", log.lock().unwrap());
+    let set: unsafe extern "C" fn(Inst, *const u32, usize, *const bool, usize) -> S =
+        fmu.sym("fmi3SetBoolean");
+    let vr = fmu.vr("panic_on_event", true);
+    // SAFETY: a live instance, one value reference and one value.
+    assert_eq!(unsafe { set(c, &vr, 1, &true, 1) }, OK);
+    fmu.init(c);
+    assert_eq!(fmu.update(c).0, FATAL);
+    assert!(
+        logged(
+            &log,
+            "fmi3UpdateDiscreteStates: panic in the FMI 3.0 layer: deliberate test panic in next_event_time at t = 0"
+        ),
+        "{:?}",
+        log.lock().unwrap()
+    );
+    fmu.free(c);
+    eprintln!("child done");
+}
+
+/// A panic inside the FMI 3.0 layer (here in the model's next_event_time, which the layer
+/// calls itself) is logged through the importer's logger with its message and returns
+/// fmi3Fatal; it is not printed to the host's stderr (Rust's default panic hook printed
+/// "thread ... panicked at ...").
+#[test]
+fn a_panic_in_the_fmi3_layer_is_logged_not_printed_to_stderr() {
+    let stderr = cargo::panic_child_stderr("FMI3_PANIC_CHILD");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+}
+
 #[test]
 fn every_fmi3_function_is_exported_by_the_three_fmus() {
     for (stem, folder, model) in [
@@ -371,6 +427,39 @@ fn the_controller_samples_are_time_events_and_its_arrays_its_fmi2_elements() {
     fmu.init(c);
     assert_eq!(fmu.call("fmi3EnterEventMode", c), ERROR);
     assert_eq!(fmu.do_step(c, 0.0, 2.5e-3), (OK, false, false, 2.5e-3));
+    fmu.free(c);
+}
+
+/// What docs/fmu.md says of the FMU state and Event Mode, measured: a state holds the model
+/// and the FMI 2.0 layer's state (time, samples), not the FMI 3.0 mode; fmi3SetFMUState
+/// leaves the instance in the mode it is in.
+#[test]
+fn an_fmu_state_does_not_record_event_mode() {
+    let fmu = controller();
+    let log = Mutex::new(Vec::new());
+    let c = fmu.instantiate_cs(&log, true, false);
+    fmu.init(c);
+    let get_state: unsafe extern "C" fn(Inst, *mut *mut c_void) -> S = fmu.sym("fmi3GetFMUState");
+    let set_state: unsafe extern "C" fn(Inst, *mut c_void) -> S = fmu.sym("fmi3SetFMUState");
+    let free_state: unsafe extern "C" fn(Inst, *mut *mut c_void) -> S = fmu.sym("fmi3FreeFMUState");
+    let mut st = ptr::null_mut();
+    // SAFETY: a live instance and an out-argument.
+    assert_eq!(unsafe { get_state(c, &mut st) }, OK); // taken in Event Mode at t = 0
+    assert_eq!(fmu.update(c), (OK, true, 1e-3));
+    assert_eq!(fmu.call("fmi3EnterStepMode", c), OK);
+    assert_eq!(fmu.do_step(c, 0.0, 1e-3), (OK, true, false, 1e-3));
+    // restored in Step Mode: the time is 0 again, the mode stays Step Mode (a step from 0
+    // is accepted, as it would not be in Event Mode)
+    // SAFETY: the state of this instance.
+    assert_eq!(unsafe { set_state(c, st) }, OK);
+    assert_eq!(fmu.do_step(c, 0.0, 1e-3), (OK, true, false, 1e-3));
+    // and restored in Event Mode it stays in Event Mode
+    assert_eq!(fmu.call("fmi3EnterEventMode", c), OK);
+    // SAFETY: as above.
+    assert_eq!(unsafe { set_state(c, st) }, OK);
+    assert_eq!(fmu.do_step(c, 0.0, 1e-3).0, ERROR);
+    // SAFETY: as above; not used afterwards.
+    assert_eq!(unsafe { free_state(c, &mut st) }, OK);
     fmu.free(c);
 }
 

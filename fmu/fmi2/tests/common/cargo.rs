@@ -53,3 +53,19 @@ pub fn library_in(dir: &std::path::Path, stem: &str) -> PathBuf {
     assert!(lib.is_file(), "{} missing", lib.display());
     lib
 }
+
+/// Run this test binary's test `panic_child` alone, with the environment variable `env`
+/// set (the child of a test that a panic is logged, not printed), check that it passed and
+/// printed "child done", and return its stderr.
+pub fn panic_child_stderr(env: &str) -> String {
+    let exe = std::env::current_exe().expect("current_exe");
+    let out = Command::new(exe)
+        .args(["--exact", "panic_child", "--nocapture", "--test-threads=1"])
+        .env(env, "1")
+        .output()
+        .expect("run the panic child");
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(out.status.success(), "{stderr}");
+    assert!(stderr.contains("child done"), "{stderr}");
+    stderr
+}
