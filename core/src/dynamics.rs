@@ -9,7 +9,7 @@
 //! z1 = [p; ν], z2 = [ṗ; ν̇]. All functions are plain functions of an [`Inertial`] parameter
 //! set, so the same code serves the true plant, the nominal model and adapted estimates.
 
-use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use nalgebra::{Cholesky, Matrix3, Matrix6, Vector3, Vector6, U3};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -104,12 +104,35 @@ pub fn forward(
     omega: &Vector3<f64>,
     wrench: &Vector6<f64>,
 ) -> Result<Vector6<f64>, DynamicsError> {
+    let chol = inertia_factor(inertial)?;
+    forward_factored(inertial, &chol, rot, omega, wrench)
+}
+
+/// The Cholesky factor of the body inertia of `inertial`, checked with its mass (what
+/// [`forward`] solves with; a caller that solves often with the same parameters keeps it
+/// and calls [`forward_factored`]).
+pub fn inertia_factor(inertial: &Inertial) -> Result<Cholesky<f64, U3>, DynamicsError> {
     let m = inertial.mass;
     let fail = DynamicsError::MassMatrix { mass: m };
     if !(m > 0.0 && m.is_finite()) {
         return Err(fail);
     }
-    let chol = inertial.inertia.cholesky().ok_or(fail)?;
+    inertial.inertia.cholesky().ok_or(fail)
+}
+
+/// [`forward`] with the Cholesky factor `chol` of the body inertia already computed
+/// ([`inertia_factor`] of `inertial`): the same numbers, bit for bit.
+pub fn forward_factored(
+    inertial: &Inertial,
+    chol: &Cholesky<f64, U3>,
+    rot: &Matrix3<f64>,
+    omega: &Vector3<f64>,
+    wrench: &Vector6<f64>,
+) -> Result<Vector6<f64>, DynamicsError> {
+    let m = inertial.mass;
+    if !(m > 0.0 && m.is_finite()) {
+        return Err(DynamicsError::MassMatrix { mass: m });
+    }
     let c = rot * inertial.com;
     let rt = rot.transpose();
     // C ẋ = [m ω × (ω × c); ω × (H ω)], H ω = I_w ω + m c × (ω × c).
@@ -150,11 +173,28 @@ pub fn pose_ddot_at(
     pose_dot: &Vector6<f64>,
     wrench: &Vector6<f64>,
 ) -> Result<Vector6<f64>, DynamicsError> {
+    pose_ddot_factored(inertial, None, trig, rot, pose_dot, wrench)
+}
+
+/// [`pose_ddot_at`] with the Cholesky factor of the body inertia `chol`
+/// ([`inertia_factor`] of `inertial`) when the caller keeps it (`None`: computed here):
+/// the same numbers, bit for bit.
+pub fn pose_ddot_factored(
+    inertial: &Inertial,
+    chol: Option<&Cholesky<f64, U3>>,
+    trig: &Trig,
+    rot: &Matrix3<f64>,
+    pose_dot: &Vector6<f64>,
+    wrench: &Vector6<f64>,
+) -> Result<Vector6<f64>, DynamicsError> {
     let einv = trig.euler_rate_map_inv()?;
     let e = trig.euler_rate_map();
     let nu_dot = Vector3::new(pose_dot[3], pose_dot[4], pose_dot[5]);
     let omega = e * nu_dot;
-    let xdd = forward(inertial, rot, &omega, wrench)?;
+    let xdd = match chol {
+        Some(chol) => forward_factored(inertial, chol, rot, &omega, wrench)?,
+        None => forward(inertial, rot, &omega, wrench)?,
+    };
     let edot = trig.euler_rate_map_dot(pose_dot[4], pose_dot[5]);
     let nu_dd = einv * (Vector3::new(xdd[3], xdd[4], xdd[5]) - edot * nu_dot);
     Ok(Vector6::new(

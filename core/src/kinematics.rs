@@ -345,11 +345,9 @@ pub fn cable_wrench(
     rot: &Matrix3<f64>,
     t: &[f64],
 ) -> Result<Vector6<f64>, KinematicsError> {
-    // Cables in blocks of BLOCK: the per-cable numbers of a block are computed in loops
-    // without branches (the compiler vectorizes them), then checked and summed in cable
-    // order. Each number is the same expression, in the same order, as the vector form
-    // (R b, a - p - R b, |l|, l t/|l|, R b × f): the result is the same to the bit.
-    const BLOCK: usize = 8;
+    // One pass over the cables, in cable order: each number is the same expression, in the
+    // same order, as the vector form (R b, a - p - R b, |l|, l t/|l|, R b × f), so the
+    // result is the same to the bit.
     let (px, py, pz) = (pose[0], pose[1], pose[2]);
     let r = |i: usize, j: usize| rot[(i, j)];
     let (r00, r01, r02) = (r(0, 0), r(0, 1), r(0, 2));
@@ -358,47 +356,27 @@ pub fn cable_wrench(
     let m = robot.world_anchors.len();
     let mut f = Vector3::zeros();
     let mut moment = Vector3::zeros();
-    let mut start = 0;
-    while start < m {
-        let n = (m - start).min(BLOCK);
-        let a = &robot.world_anchors[start..start + n];
-        let b = &robot.platform_anchors[start..start + n];
-        let tb = &t[start..start + n];
-        let mut rb = [[0.0f64; BLOCK]; 3];
-        let mut fi = [[0.0f64; BLOCK]; 3];
-        let mut rho = [0.0f64; BLOCK];
-        for i in 0..n {
-            let (bx, by, bz) = (b[i].x, b[i].y, b[i].z);
-            let (x, y, z) = (
-                r00 * bx + r01 * by + r02 * bz,
-                r10 * bx + r11 * by + r12 * bz,
-                r20 * bx + r21 * by + r22 * bz,
-            );
-            let (lx, ly, lz) = (a[i].x - px - x, a[i].y - py - y, a[i].z - pz - z);
-            let len = (lx * lx + ly * ly + lz * lz).sqrt();
-            let s = tb[i] / len;
-            rb[0][i] = x;
-            rb[1][i] = y;
-            rb[2][i] = z;
-            fi[0][i] = lx * s;
-            fi[1][i] = ly * s;
-            fi[2][i] = lz * s;
-            rho[i] = len;
+    let cables = robot.world_anchors.iter().zip(&robot.platform_anchors);
+    for (i, ((a, b), ti)) in cables.zip(&t[..m]).enumerate() {
+        let (bx, by, bz) = (b.x, b.y, b.z);
+        let (x, y, z) = (
+            r00 * bx + r01 * by + r02 * bz,
+            r10 * bx + r11 * by + r12 * bz,
+            r20 * bx + r21 * by + r22 * bz,
+        );
+        let (lx, ly, lz) = (a.x - px - x, a.y - py - y, a.z - pz - z);
+        let len = (lx * lx + ly * ly + lz * lz).sqrt();
+        // a NaN length is degenerate too
+        if len.is_nan() || len < MIN_CABLE_LENGTH {
+            return Err(KinematicsError::DegenerateCable {
+                cable: i + 1,
+                length: len,
+            });
         }
-        for i in 0..n {
-            // a NaN length is degenerate too
-            if rho[i].is_nan() || rho[i] < MIN_CABLE_LENGTH {
-                return Err(KinematicsError::DegenerateCable {
-                    cable: start + i + 1,
-                    length: rho[i],
-                });
-            }
-            let fv = Vector3::new(fi[0][i], fi[1][i], fi[2][i]);
-            let rbv = Vector3::new(rb[0][i], rb[1][i], rb[2][i]);
-            f += fv;
-            moment += rbv.cross(&fv);
-        }
-        start += n;
+        let s = ti / len;
+        let fv = Vector3::new(lx * s, ly * s, lz * s);
+        f += fv;
+        moment += Vector3::new(x, y, z).cross(&fv);
     }
     Ok(Vector6::new(f.x, f.y, f.z, moment.x, moment.y, moment.z))
 }

@@ -5,14 +5,14 @@
 //! The plant FMU wraps exactly this type, so the native loop and an FMI master that
 //! drives the FMUs compute the same numbers.
 
-use nalgebra::Vector6;
+use nalgebra::{Cholesky, Matrix3, Vector6, U3};
 use rand::SeedableRng;
 use rand_distr::{Distribution, StandardNormal};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
 
 use crate::control::Measurement;
-use crate::dynamics::{pose_ddot_at, DynamicsError, Inertial};
+use crate::dynamics::{inertia_factor, pose_ddot_factored, DynamicsError, Inertial};
 use crate::kinematics::{cable_wrench, check_finite_pose, twist_from_pose_dot, CableState, Trig};
 use crate::robot::Robot;
 
@@ -248,6 +248,29 @@ pub struct Plant {
     /// Scratch: the true cable speeds of the current sample.
     #[serde(skip)]
     true_speed: Vec<f64>,
+    /// Cache: the Cholesky factor of `inertial`'s body inertia.
+    #[serde(skip)]
+    inertia_factor: InertiaFactor,
+}
+
+/// The Cholesky factor of the true body inertia ([`inertia_factor`] of the plant's
+/// inertial parameters), computed when they are set so that the RK4 stages do not factor
+/// it again; `None` (a plant restored by serde, or parameters that do not factor): each
+/// stage factors it, with the same numbers. A function of the inertial parameters, so it
+/// compares equal always.
+#[derive(Debug, Clone, Default)]
+struct InertiaFactor(Option<Cholesky<f64, U3>>);
+
+impl InertiaFactor {
+    fn of(inertial: &Inertial) -> Self {
+        Self(inertia_factor(inertial).ok())
+    }
+}
+
+impl PartialEq for InertiaFactor {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 /// What the cable sensors measure: m lengths [m] and m speeds [m/s].
@@ -306,6 +329,7 @@ impl Plant {
             cables,
             cable_measured,
             true_speed,
+            inertia_factor: _, // follows `inertial`
         } = other;
         self.time = *time;
         self.pose = *pose;
@@ -343,6 +367,7 @@ impl Plant {
                 speed: vec![0.0; robot.cables()],
             },
             true_speed: vec![0.0; robot.cables()],
+            inertia_factor: InertiaFactor::of(&Inertial::of(robot)),
         };
         p.cables
             .update(robot, &pose)
@@ -401,6 +426,7 @@ impl Plant {
     /// Replace the true inertial parameters (e.g. a payload picked up), keeping the state.
     pub fn set_inertial(&mut self, inertial: Inertial) {
         self.inertial = inertial;
+        self.inertia_factor = InertiaFactor::of(&inertial);
     }
 
     /// The true inertial parameters in use.
@@ -488,13 +514,34 @@ impl Plant {
         tension: &[f64],
         external: &Vector6<f64>,
     ) -> Result<Vector6<f64>, PlantError> {
+        let trig = Trig::of(pose);
+        self.rhs_at(
+            time,
+            pose,
+            (&trig, &trig.rotation()),
+            pose_dot,
+            tension,
+            external,
+        )
+    }
+
+    /// [`Plant::rhs`] with the sines and cosines of `pose`'s angles and its rotation
+    /// `at` = ([`Trig::of`] `pose`, its rotation) already computed.
+    fn rhs_at(
+        &self,
+        time: f64,
+        pose: &Vector6<f64>,
+        (trig, rot): (&Trig, &Matrix3<f64>),
+        pose_dot: &Vector6<f64>,
+        tension: &[f64],
+        external: &Vector6<f64>,
+    ) -> Result<Vector6<f64>, PlantError> {
         let err = |e: DynamicsError| PlantError::Dynamics { time, source: e };
         check_finite_pose(pose).map_err(|e| err(e.into()))?;
-        let trig = Trig::of(pose);
-        let rot = trig.rotation();
         let u =
-            cable_wrench(&self.robot, pose, &rot, tension).map_err(|e| err(e.into()))? + external;
-        pose_ddot_at(&self.inertial, &trig, &rot, pose_dot, &u).map_err(err)
+            cable_wrench(&self.robot, pose, rot, tension).map_err(|e| err(e.into()))? + external;
+        let chol = self.inertia_factor.0.as_ref();
+        pose_ddot_factored(&self.inertial, chol, trig, rot, pose_dot, &u).map_err(err)
     }
 
     /// Advance by `h` with RK4 substeps of at most `max_step`, tensions held, the external
@@ -616,10 +663,12 @@ impl Plant {
         let reach = platform_reach(&self.robot);
         for k in 0..n {
             let t = t0 + k as f64 * dt;
-            let a1 = self.rhs(t, &p, &v, tension, &external(t))?;
+            let trig = Trig::of(&p);
+            let rot = trig.rotation();
+            let a1 = self.rhs_at(t, &p, (&trig, &rot), &v, tension, &external(t))?;
             let (p2, v2) = (p + v * (0.5 * dt), v + a1 * (0.5 * dt));
             let zm = external(t + 0.5 * dt);
-            let shortest = shortest_cable(&self.robot, &p);
+            let shortest = shortest_cable(&self.robot, &p, &rot);
             let domain =
                 |b: &Vector6<f64>| stays_in_domain(&self.robot, t, &p, b, Some((shortest, reach)));
             domain(&p2)?;
@@ -733,10 +782,9 @@ fn platform_reach(robot: &Robot) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// The shortest cable length min_i |a_i − p − R b_i| [m] at `pose` (NaN if a length is NaN,
-/// which makes [`stays_in_domain`] check the cables one by one).
-fn shortest_cable(robot: &Robot, pose: &Vector6<f64>) -> f64 {
-    let r = crate::kinematics::rotation(pose[3], pose[4], pose[5]);
+/// The shortest cable length min_i |a_i − p − R b_i| [m] at `pose`, of rotation `r` (NaN if
+/// a length is NaN, which makes [`stays_in_domain`] check the cables one by one).
+fn shortest_cable(robot: &Robot, pose: &Vector6<f64>, r: &Matrix3<f64>) -> f64 {
     let p = pose.fixed_rows::<3>(0);
     let mut shortest = f64::INFINITY;
     for (a, b) in robot.world_anchors.iter().zip(&robot.platform_anchors) {
@@ -802,7 +850,8 @@ mod tests {
             for j in 0..6 {
                 b[j] += rng.random_range(-1.0..1.0) * scale;
             }
-            let shortest = shortest_cable(&robot, &a);
+            let ra = crate::kinematics::rotation(a[3], a[4], a[5]);
+            let shortest = shortest_cable(&robot, &a, &ra);
             let with = stays_in_domain(&robot, 0.0, &a, &b, Some((shortest, reach)));
             let without = stays_in_domain(&robot, 0.0, &a, &b, None);
             assert_eq!(with.is_ok(), without.is_ok(), "a = {a:?}, b = {b:?}");
