@@ -246,6 +246,26 @@ pub(crate) fn copy_matrix(to: &mut Matrix6xX<f64>, from: &Matrix6xX<f64>) {
 }
 
 impl CableState {
+    /// Hand every `f64` of the state to `f`, as slices, in serialization order (what the
+    /// FMI layer's finiteness check walks).
+    #[inline]
+    pub fn visit_numbers(&self, f: &mut impl FnMut(&[f64])) {
+        // every field named: a new one does not compile until it is sorted in here
+        let CableState {
+            rotation,
+            rb,
+            direction,
+            length,
+            structure,
+        } = self;
+        f(rotation.as_slice());
+        for v in rb.iter().chain(direction) {
+            f(v.as_slice());
+        }
+        f(length);
+        f(structure.as_slice());
+    }
+
     /// Scratch for `robot` (sized for its cable count).
     pub fn new(robot: &Robot) -> Self {
         let m = robot.cables();

@@ -130,6 +130,29 @@ pub struct TensionSolver {
 }
 
 impl TensionSolver {
+    /// Hand every `f64` of the solver to `f`, as slices, in serialization order (what the
+    /// FMI layer's finiteness check walks).
+    #[inline]
+    pub fn visit_numbers(&self, f: &mut impl FnMut(&[f64])) {
+        // every field named: a new one does not compile until it is sorted in here
+        let TensionSolver {
+            t_min,
+            t_max,
+            scratch,
+            side: _, // integers
+            x,
+            mu,
+            dir,
+            near: _,      // integers
+            tolerance: _, // not serialized
+        } = self;
+        f(&[*t_min, *t_max]);
+        f(scratch);
+        f(x);
+        f(mu);
+        f(dir);
+    }
+
     /// Make `self` equal to `other` (limits, warm start, scratch), reusing the buffers: no
     /// allocation when both are sized for the same number of cables.
     pub fn copy_from(&mut self, other: &TensionSolver) {

@@ -288,6 +288,24 @@ pub struct AstcState {
 }
 
 impl AstcState {
+    /// Hand every `f64` of the state to `f`, as slices, in serialization order (what the
+    /// FMI layer's finiteness check walks).
+    #[inline]
+    pub fn visit_numbers(&self, f: &mut impl FnMut(&[f64])) {
+        // every field named: a new one does not compile until it is sorted in here
+        let AstcState {
+            v,
+            alpha,
+            alpha_max,
+            sigma_last,
+            sign_changes: _, // integers
+        } = self;
+        f(v);
+        f(alpha);
+        f(alpha_max);
+        f(sigma_last);
+    }
+
     /// The initial state without an upper bound on α: v = 0, α = α(0) (times `scale`, the
     /// factor per axis from the gains' units to a wrench).
     pub fn initial(g: &AstcGains, scale: &[f64; 6]) -> Self {

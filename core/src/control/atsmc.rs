@@ -217,6 +217,14 @@ pub struct AtsmcOutput {
 }
 
 impl AtsmcState {
+    /// Hand every `f64` of the state to `f`, as slices, in serialization order (what the
+    /// FMI layer's finiteness check walks).
+    #[inline]
+    pub fn visit_numbers(&self, f: &mut impl FnMut(&[f64])) {
+        let AtsmcState { theta } = self;
+        f(theta.as_slice());
+    }
+
     /// θ̂(0) = the nominal parameters.
     pub fn initial(nominal: &Inertial) -> Self {
         Self {

@@ -483,6 +483,36 @@ const SATURATION_STEPS: u32 = 30;
 const SATURATION_BUDGET: usize = 1;
 
 impl Command {
+    /// Hand every `f64` of the command to `f`, as slices, in serialization order (what the
+    /// FMI layer's finiteness check walks).
+    #[inline]
+    pub fn visit_numbers(&self, f: &mut impl FnMut(&[f64])) {
+        // every field named: a new one does not compile until it is sorted in here
+        let Command {
+            error,
+            error_rate,
+            sigma,
+            alpha,
+            wrench,
+            wrench_demand,
+            saturation,
+            wrench_ff,
+            wrench_sm,
+            tension,
+            tension_status: _, // an enum without numbers
+            wrench_error,
+            guard: _, // flags and counts
+        } = self;
+        for v in [error, error_rate, sigma, alpha, wrench, wrench_demand] {
+            f(v.as_slice());
+        }
+        f(&[*saturation]);
+        f(wrench_ff.as_slice());
+        f(wrench_sm.as_slice());
+        f(tension);
+        f(&[*wrench_error]);
+    }
+
     /// Make `self` equal to `other`, reusing the tension buffer (no allocation when both
     /// have the same number of cables).
     pub fn copy_from(&mut self, other: &Command) {
@@ -530,6 +560,39 @@ pub struct SampleState<'a> {
     cables: &'a CableState,
     solver: &'a TensionSolver,
     scratch: &'a [f64],
+}
+
+impl SampleState<'_> {
+    /// Hand every `f64` of the sample state to `f`, as slices, in serialization order:
+    /// the numbers its serialization holds, without serde (the FMI layer's finiteness check
+    /// after a step).
+    #[inline]
+    pub fn visit_numbers(&self, f: &mut impl FnMut(&[f64])) {
+        // every field named: a new one does not compile until it is sorted in here
+        let SampleState {
+            state,
+            command,
+            applied,
+            cables,
+            solver,
+            scratch,
+        } = self;
+        match state {
+            LawState::Astc { now, next, .. } => {
+                now.visit_numbers(f);
+                next.visit_numbers(f);
+            }
+            LawState::Atsmc { now, next } => {
+                now.visit_numbers(f);
+                next.visit_numbers(f);
+            }
+        }
+        command.visit_numbers(f);
+        f(applied);
+        cables.visit_numbers(f);
+        solver.visit_numbers(f);
+        f(scratch);
+    }
 }
 
 impl Controller {

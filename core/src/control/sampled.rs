@@ -112,6 +112,54 @@ pub struct StepState<'a> {
     controller: SampleState<'a>,
 }
 
+impl StepState<'_> {
+    /// Hand every `f64` of the step state to `f`, as slices, in serialization order: the
+    /// numbers its serialization holds, without serde.
+    #[inline]
+    pub fn visit_numbers(&self, f: &mut impl FnMut(&[f64])) {
+        let StepState {
+            time,
+            computed,
+            controller,
+        } = self;
+        f(&[*time]);
+        if let Some(Inputs { meas, reference }) = computed {
+            let Measurement { pose, pose_dot } = meas;
+            f(pose.as_slice());
+            f(pose_dot.as_slice());
+            let RefPoint {
+                pose,
+                pose_dot,
+                accel,
+            } = reference;
+            f(pose.as_slice());
+            f(pose_dot.as_slice());
+            f(accel.as_slice());
+        }
+        controller.visit_numbers(f);
+    }
+
+    /// Whether every number of the step state is finite ([`StepState::visit_numbers`]).
+    pub fn is_finite(&self) -> bool {
+        // no early exit: a branch-free pass over the few hundred numbers; x · 0 is ±0 for a
+        // finite x and NaN for an infinity or a NaN, and a NaN stays in the sum
+        // (four lanes, so that the long slices go by vectors)
+        let mut lanes = [0.0f64; 4];
+        self.visit_numbers(&mut |s| {
+            let chunks = s.chunks_exact(4);
+            for (j, x) in chunks.remainder().iter().enumerate() {
+                lanes[j] += x * 0.0;
+            }
+            for c in chunks {
+                for j in 0..4 {
+                    lanes[j] += c[j] * 0.0;
+                }
+            }
+        });
+        lanes.iter().sum::<f64>() == 0.0
+    }
+}
+
 impl SampledController {
     /// The part a step ([`SampledController::step`], [`SampledController::outputs`])
     /// changes: what the FMI layer walks for non-finite numbers after fmi2DoStep.
@@ -400,6 +448,71 @@ mod tests {
         m.pose[0] += 1e-3 * (7.0 * t).sin();
         m.pose_dot[1] += 2e-3 * (3.0 * t).cos();
         (m, r)
+    }
+
+    /// The `f64`s of a step state's serialization, in order: the number tokens of its JSON
+    /// text (fields in declaration order) that are floats (serde_json writes an `f64` with
+    /// a `.` or an exponent, an integer without).
+    fn serialized_numbers(state: &StepState<'_>) -> Vec<f64> {
+        let text = serde_json::to_string(state).unwrap();
+        let (mut out, mut token, mut in_string) = (Vec::new(), String::new(), false);
+        for ch in text.chars().chain([' ']) {
+            if ch == '"' {
+                in_string = !in_string;
+            }
+            let starts = ch.is_ascii_digit() || ch == '-';
+            if !in_string && (starts || (!token.is_empty() && "+.eE".contains(ch))) {
+                token.push(ch);
+                continue;
+            }
+            if token.contains(['.', 'e', 'E']) {
+                out.push(token.parse::<f64>().unwrap());
+            }
+            token.clear();
+        }
+        out
+    }
+
+    /// [`StepState::visit_numbers`] hands out exactly the numbers of the step state's
+    /// serialization (what the FMI layer's serde walk checked), in the same order, bit for
+    /// bit, for every law, before the first sample, with a sample computed and not, and
+    /// after infeasible samples; [`StepState::is_finite`] finds a non-finite number.
+    #[test]
+    fn the_step_state_numbers_are_those_of_its_serialization() {
+        for law in Law::ALL {
+            let c = Controller::new(law, &Robot::paper(50.0, 50.0), &Gains::default(), TE).unwrap();
+            let mut s = SampledController::new(c, 0.0).unwrap();
+            let mut t = 0.0;
+            for k in 0..30 {
+                let (mut m, r) = inputs(t);
+                if (10..20).contains(&k) {
+                    m.pose[2] -= 0.8;
+                    m.pose_dot[0] += 3.0;
+                }
+                if k % 3 != 2 {
+                    s.outputs(&m, &r).unwrap();
+                }
+                let state = s.step_state();
+                let mut visited = Vec::new();
+                state.visit_numbers(&mut |x| visited.extend_from_slice(x));
+                let serialized = serialized_numbers(&state);
+                assert!(visited.len() > 100, "{law:?}: {} numbers", visited.len());
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&visited), bits(&serialized), "{law:?}, sample {k}");
+                assert!(state.is_finite());
+                s.step(t, TE, &m, &r).unwrap();
+                t = s.time();
+            }
+            // a non-finite number in the state is found
+            let (m, mut r) = inputs(t);
+            r.accel[4] = f64::NAN;
+            let mut c = s.clone();
+            c.computed = Some(Inputs {
+                meas: m,
+                reference: r,
+            });
+            assert!(!c.step_state().is_finite(), "{law:?}");
+        }
     }
 
     /// [`SampledController::copy_step_state_from`] copies all a step changes: a copy of the

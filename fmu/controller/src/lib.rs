@@ -880,6 +880,18 @@ impl Model for CdprController {
     }
 
     fn step_non_finite(&self) -> Option<fmi2_export::guard::NonFinite> {
+        // the common case, all finite, by a plain pass over the numbers; the serde walk
+        // below (the same numbers) only to name the one found, or with forward kinematics
+        let finite = |s: &[f64]| s.iter().fold(true, |ok, x| ok & x.is_finite());
+        if self.fk.is_none()
+            && finite(&self.held_torque)
+            && self
+                .controller
+                .as_ref()
+                .is_none_or(|c| c.step_state().is_finite())
+        {
+            return None;
+        }
         #[derive(Serialize)]
         struct Changed<'a> {
             controller: Option<cdpr_core::control::sampled::StepState<'a>>,
