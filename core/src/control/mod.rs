@@ -645,6 +645,36 @@ impl Controller {
         self.saturated_run = *saturated_run;
     }
 
+    /// Copy from `other` what [`Controller::advance`] changes (the law's state, the guard's
+    /// counts, the tensions applied), reusing the buffers: with `other` a copy of this
+    /// controller that then only advanced, `self` becomes equal to `other`.
+    pub fn copy_advance_state_from(&mut self, other: &Controller) {
+        // every field named: a new one does not compile until it is sorted in here
+        let Controller {
+            state,
+            robot: _,   // set at construction
+            nominal: _, // set at construction
+            te: _,      // set at construction
+            gains: _,   // set at construction
+            scale: _,   // set at construction
+            cables: _,  // a command's
+            solver: _,  // a command's
+            command: _, // a command's
+            infeasible_run,
+            report,
+            started,
+            applied,
+            scratch: _, // a command's
+            saturated_run,
+        } = other;
+        self.state.clone_from(state);
+        self.infeasible_run = *infeasible_run;
+        self.report = *report;
+        self.started = *started;
+        self.applied.clone_from(applied);
+        self.saturated_run = *saturated_run;
+    }
+
     /// A controller of `law` for the nominal model `robot` (geometry, inertial parameters,
     /// tension limits), sampled at `te` seconds.
     pub fn new(law: Law, robot: &Robot, gains: &Gains, te: f64) -> Result<Self, ControlError> {

@@ -189,6 +189,49 @@ impl SampledController {
         self.computed = *computed;
     }
 
+    /// Whether [`SampledController::step`] from `t` by `h` with these inputs would only
+    /// advance past the open sample, its command already computed from these very inputs
+    /// (one sample taken, nothing computed): then the step changes only what
+    /// [`SampledController::copy_advance_state_from`] copies.
+    pub fn step_only_advances(
+        &self,
+        t: f64,
+        h: f64,
+        meas: &Measurement,
+        reference: &RefPoint,
+    ) -> bool {
+        let inputs = Inputs {
+            meas: *meas,
+            reference: *reference,
+        };
+        h.is_finite()
+            && h > 0.0
+            && t.is_finite()
+            && self.on_grid()
+            && self.computed.is_some_and(|c| c.same(&inputs))
+            && self
+                .samples_before(t + h)
+                .is_ok_and(|stop| stop == self.next + 1)
+    }
+
+    /// Copy from `other` what a step that only advances
+    /// ([`SampledController::step_only_advances`]) changes: the time, the grid position, the
+    /// open sample's inputs and what [`Controller::copy_advance_state_from`] copies.
+    pub fn copy_advance_state_from(&mut self, other: &SampledController) {
+        // every field named: a new one does not compile until it is sorted in here
+        let SampledController {
+            controller,
+            t0: _, // set at construction
+            time,
+            next,
+            computed,
+        } = other;
+        self.controller.copy_advance_state_from(controller);
+        self.time = *time;
+        self.next = *next;
+        self.computed = *computed;
+    }
+
     /// `controller` sampled from `t0` on (the first sample is at t0, the current time).
     /// Refuses a non-finite `t0` and a sampling period below [`MIN_SAMPLE_PERIOD`].
     pub fn new(controller: Controller, t0: f64) -> Result<Self, SampledError> {
@@ -512,6 +555,64 @@ mod tests {
                 reference: r,
             });
             assert!(!c.step_state().is_finite(), "{law:?}");
+        }
+    }
+
+    /// A step that [`SampledController::step_only_advances`] says only advances changes only
+    /// what [`SampledController::copy_advance_state_from`] copies: a copy of the controller
+    /// before it becomes equal to the controller after it, and back, for every law, through
+    /// infeasible samples; a step over two samples, a step without the sample computed and
+    /// one with other inputs do not only advance.
+    #[test]
+    fn a_step_that_only_advances_changes_only_the_advance_state() {
+        for law in Law::ALL {
+            let c = Controller::new(law, &Robot::paper(50.0, 50.0), &Gains::default(), TE).unwrap();
+            let mut s = SampledController::new(c, 0.0).unwrap();
+            let mut t = 0.0;
+            let mut advanced = 0;
+            for k in 0..30 {
+                let (mut m, r) = inputs(t);
+                if (10..20).contains(&k) {
+                    m.pose[2] -= 0.8;
+                    m.pose_dot[0] += 3.0;
+                }
+                if k % 4 == 3 {
+                    // not computed: the step computes the command
+                    assert!(!s.step_only_advances(t, TE, &m, &r), "{law:?}, sample {k}");
+                    s.step(t, TE, &m, &r).unwrap();
+                    t = s.time();
+                    continue;
+                }
+                s.outputs(&m, &r).unwrap();
+                assert!(
+                    !s.step_only_advances(t, 2.0 * TE, &m, &r),
+                    "{law:?}: two samples"
+                );
+                let mut other = m;
+                other.pose[0] += 1e-9;
+                assert!(
+                    !s.step_only_advances(t, TE, &other, &r),
+                    "{law:?}: other inputs"
+                );
+                assert!(s.step_only_advances(t, TE, &m, &r), "{law:?}, sample {k}");
+                let before = s.clone();
+                s.step(t, TE, &m, &r).unwrap();
+                let mut copy = before.clone();
+                copy.copy_advance_state_from(&s);
+                assert_eq!(
+                    copy, s,
+                    "{law:?}, sample {k}: a field the step changed is not copied"
+                );
+                let mut back = s.clone();
+                back.copy_advance_state_from(&before);
+                assert_eq!(
+                    back, before,
+                    "{law:?}, sample {k}: the copy back is not the state before"
+                );
+                advanced += 1;
+                t = s.time();
+            }
+            assert!(advanced > 15, "{law:?}");
         }
     }
 

@@ -513,6 +513,10 @@ pub struct CdprController {
     /// Buffers of the torque mapping (reused: no allocation once sized).
     #[serde(skip)]
     scratch: TorqueScratch,
+    /// In the layer's step backup ([`Model::save_step_by`]): it holds the controller's
+    /// advance state only (the step only advanced past a sample already computed).
+    #[serde(skip)]
+    advance_backup: bool,
 }
 
 /// The buffers of [`CdprController::map_torques`], one value per cable.
@@ -823,6 +827,7 @@ impl Model for CdprController {
             held_torque: vec![0.0; st.winch_speed.len()],
             torque_out: vec![0.0; st.winch_speed.len()],
             winch_speed: st.winch_speed,
+            advance_backup: false,
         })
     }
 
@@ -850,7 +855,32 @@ impl Model for CdprController {
         self.controller().map(|_| ())
     }
 
+    fn save_step_by(&self, backup: &mut Self, t: f64, h: f64) -> bool {
+        // a step over a sample whose command a get computed from the inputs set (pose
+        // sensing: those inputs are the measurement) only advances the controller: its
+        // advance state is all it changes of it
+        let advance = self.sensing == Sensing::Pose
+            && self.fk.is_none()
+            && backup.controller.is_some()
+            && self
+                .controller
+                .as_ref()
+                .is_some_and(|c| c.step_only_advances(t, h, &self.meas, &self.reference));
+        if !advance {
+            return self.save_step(backup);
+        }
+        if let (Some(c), Some(b)) = (&self.controller, &mut backup.controller) {
+            b.copy_advance_state_from(c);
+        }
+        backup.advance_backup = true;
+        backup.long_step_warned = self.long_step_warned;
+        backup.fk.clone_from(&self.fk);
+        backup.held_torque.clone_from(&self.held_torque);
+        true
+    }
+
     fn save_step(&self, backup: &mut Self) -> bool {
+        backup.advance_backup = false;
         // a step changes the sampled controller's step state, the warning flag and the
         // forward kinematics (measurement = 2); it
         // builds the controller when there is none, which changes more: then the whole
@@ -872,7 +902,11 @@ impl Model for CdprController {
     fn restore_step(&mut self, backup: &Self) {
         self.fresh = false;
         if let (Some(c), Some(b)) = (&mut self.controller, &backup.controller) {
-            c.copy_step_state_from(b);
+            if backup.advance_backup {
+                c.copy_advance_state_from(b);
+            } else {
+                c.copy_step_state_from(b);
+            }
         }
         self.long_step_warned = backup.long_step_warned;
         self.fk.clone_from(&backup.fk);

@@ -1539,7 +1539,7 @@ pub unsafe fn do_step<M: Model>(
     // SAFETY: `c` is NULL or a live component of this model (contract of this function).
     unsafe {
         with::<M>(c, Function::DoStep, |inst| {
-            inst.call_guarded(Function::DoStep, Guard::Step, body)
+            inst.call_guarded(Function::DoStep, Guard::Step { t, h }, body)
         })
     }
 }

@@ -268,16 +268,22 @@ pub(crate) fn restored_state_ok<M: Model>(layer: &LayerState, model: &M, current
 const INSTANCE_MAGIC: u64 = 0x464d_4932_494e_5354; // "FMI2INST"
 
 /// How a call is guarded ([`crate::guard`], docs/fmu.md "What the guard checks").
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum Guard {
     /// No copy, no walk: the call changes nothing the guard checks (or only stores values
     /// that were checked).
     Off,
     /// A copy of the whole model to go back to, the walk of the whole model after.
     Whole,
-    /// fmi2DoStep of a model that declares what a step changes ([`Model::save_step`]): that
-    /// part copied into the instance's spare model, and walked after.
-    Step,
+    /// fmi2DoStep from `t` by `h` [s] of a model that declares what a step changes
+    /// ([`Model::save_step_by`]): that part copied into the instance's spare model, and
+    /// walked after.
+    Step {
+        /// The communication point of the call [s].
+        t: f64,
+        /// The communication step size of the call [s].
+        h: f64,
+    },
 }
 
 /// What a guarded call goes back to.
@@ -452,8 +458,10 @@ impl<M: Model> Instance<M> {
         // the finiteness invariant (crate::guard): a copy to go back to
         let backup = match guard {
             Guard::Off => Backup::None,
-            Guard::Step if self.save_step() => Backup::Step(self.layer),
-            Guard::Step | Guard::Whole => Backup::Whole(Box::new(self.model.clone()), self.layer),
+            Guard::Step { t, h } if self.save_step(t, h) => Backup::Step(self.layer),
+            Guard::Step { .. } | Guard::Whole => {
+                Backup::Whole(Box::new(self.model.clone()), self.layer)
+            }
         };
         match body(self) {
             Ok(status) => match backup {
@@ -477,11 +485,11 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Copy what a step changes into the spare model ([`Model::save_step`]); `false` when
-    /// the model does not declare it.
-    fn save_step(&mut self) -> bool {
+    /// Copy what a step from `t` by `h` changes into the spare model
+    /// ([`Model::save_step_by`]); `false` when the model does not declare it.
+    fn save_step(&mut self, t: f64, h: f64) -> bool {
         let spare = self.spare.get_or_insert_with(|| self.model.clone());
-        self.model.save_step(spare)
+        self.model.save_step_by(spare, t, h)
     }
 
     /// Put back what [`Self::save_step`] saved.

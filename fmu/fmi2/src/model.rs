@@ -369,6 +369,14 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
         false
     }
 
+    /// [`Model::save_step`] for the fmi2DoStep from `t` by `h` [s] about to run (what the
+    /// layer calls): a model that knows that such a step changes less (e.g. a sample
+    /// already computed from the inputs set) copies less. The default is
+    /// [`Model::save_step`].
+    fn save_step_by(&self, backup: &mut Self, _t: f64, _h: f64) -> bool {
+        self.save_step(backup)
+    }
+
     /// Put back what [`Model::save_step`] copied into `backup` (the step failed or left a
     /// non-finite number): the model is then as before the step. Called only after
     /// `save_step` returned `true`.
