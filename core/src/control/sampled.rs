@@ -175,18 +175,7 @@ impl SampledController {
     /// of the same robot, law, gains and grid (a copy of this one), `self` becomes equal to
     /// `other` without an allocation ([`Controller::copy_sample_state_from`]).
     pub fn copy_step_state_from(&mut self, other: &SampledController) {
-        // every field named: a new one does not compile until it is sorted in here
-        let SampledController {
-            controller,
-            t0: _, // set at construction
-            time,
-            next,
-            computed,
-        } = other;
-        self.controller.copy_sample_state_from(controller);
-        self.time = *time;
-        self.next = *next;
-        self.computed = *computed;
+        self.copy_with(other, Controller::copy_sample_state_from);
     }
 
     /// Whether [`SampledController::step`] from `t` by `h` with these inputs would only
@@ -218,6 +207,12 @@ impl SampledController {
     /// ([`SampledController::step_only_advances`]) changes: the time, the grid position, the
     /// open sample's inputs and what [`Controller::copy_advance_state_from`] copies.
     pub fn copy_advance_state_from(&mut self, other: &SampledController) {
+        self.copy_with(other, Controller::copy_advance_state_from);
+    }
+
+    /// Copy the time, the grid position and the open sample's inputs from `other`, and its
+    /// controller's state by `copy`.
+    fn copy_with(&mut self, other: &SampledController, copy: fn(&mut Controller, &Controller)) {
         // every field named: a new one does not compile until it is sorted in here
         let SampledController {
             controller,
@@ -226,7 +221,7 @@ impl SampledController {
             next,
             computed,
         } = other;
-        self.controller.copy_advance_state_from(controller);
+        copy(&mut self.controller, controller);
         self.time = *time;
         self.next = *next;
         self.computed = *computed;
@@ -493,6 +488,17 @@ mod tests {
         (m, r)
     }
 
+    /// [`inputs`] at time t of sample k, far off the reference at samples 10..20 (a demand
+    /// beyond the cables' limits).
+    fn inputs_of_sample(t: f64, k: usize) -> (Measurement, RefPoint) {
+        let (mut m, r) = inputs(t);
+        if (10..20).contains(&k) {
+            m.pose[2] -= 0.8;
+            m.pose_dot[0] += 3.0;
+        }
+        (m, r)
+    }
+
     /// The `f64`s of a step state's serialization, in order: the number tokens of its JSON
     /// text (fields in declaration order) that are floats (serde_json writes an `f64` with
     /// a `.` or an exponent, an integer without).
@@ -527,11 +533,7 @@ mod tests {
             let mut s = SampledController::new(c, 0.0).unwrap();
             let mut t = 0.0;
             for k in 0..30 {
-                let (mut m, r) = inputs(t);
-                if (10..20).contains(&k) {
-                    m.pose[2] -= 0.8;
-                    m.pose_dot[0] += 3.0;
-                }
+                let (m, r) = inputs_of_sample(t, k);
                 if k % 3 != 2 {
                     s.outputs(&m, &r).unwrap();
                 }
@@ -571,11 +573,7 @@ mod tests {
             let mut t = 0.0;
             let mut advanced = 0;
             for k in 0..30 {
-                let (mut m, r) = inputs(t);
-                if (10..20).contains(&k) {
-                    m.pose[2] -= 0.8;
-                    m.pose_dot[0] += 3.0;
-                }
+                let (m, r) = inputs_of_sample(t, k);
                 if k % 4 == 3 {
                     // not computed: the step computes the command
                     assert!(!s.step_only_advances(t, TE, &m, &r), "{law:?}, sample {k}");
