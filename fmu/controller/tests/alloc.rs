@@ -3,6 +3,8 @@
 
 use fmi2_export::testing as abi;
 
+mod common;
+
 fmi2_export::count_allocations!();
 
 use cdpr_core::plant::{Noise, Plant};
@@ -15,14 +17,7 @@ fn the_controller_steps_without_allocating() {
     let ctrl = abi::Instance::<CdprController>::new();
     let m = s.plant.cables();
     let tension_vr = abi::vrs::<CdprController>("tension", m);
-    let inputs = [
-        "pose_meas",
-        "pose_dot_meas",
-        "pose_ref",
-        "pose_dot_ref",
-        "pose_ddot_ref",
-    ];
-    let inputs_vr = abi::vrs_all::<CdprController>(&inputs, 6);
+    let inputs_vr = common::input_vrs();
     let r0 = s.reference.eval(0.0);
     let mut plant = Plant::new(
         &s.plant,

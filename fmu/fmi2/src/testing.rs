@@ -183,8 +183,13 @@ impl<M: Model> Instance<M> {
 
     /// fmi2DoStep, which must return fmi2OK.
     pub fn step(&self, t: f64, h: f64) {
+        ok(self.try_step(t, h), "fmi2DoStep");
+    }
+
+    /// fmi2DoStep and its status.
+    pub fn try_step(&self, t: f64, h: f64) -> fmi2Status {
         // SAFETY: a live instance
-        ok(unsafe { fmi2DoStep(self.c, t, h, 1) }, "fmi2DoStep");
+        unsafe { fmi2DoStep(self.c, t, h, 1) }
     }
 }
 
