@@ -39,6 +39,25 @@ pub struct Panel {
     pub legend: bool,
 }
 
+impl Panel {
+    /// A panel with a legend, its y range fitted to the data.
+    pub fn new(
+        title: impl Into<String>,
+        x_label: impl Into<String>,
+        y_label: impl Into<String>,
+        series: Vec<Series>,
+    ) -> Panel {
+        Panel {
+            title: title.into(),
+            x_label: x_label.into(),
+            y_label: y_label.into(),
+            series,
+            y_range: None,
+            legend: true,
+        }
+    }
+}
+
 /// Errors of figure drawing.
 #[derive(Debug, Clone, thiserror::Error)]
 pub enum PlotError {

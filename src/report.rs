@@ -279,61 +279,52 @@ pub fn metrics_table(metrics: &BTreeMap<Law, Metrics>) -> String {
         s.push_str("---:|");
     }
     s.push('\n');
-    type Get = fn(&Metrics) -> String;
-    let rows: [(&str, &str, Get); 16] = [
-        ("RMS \\|e_pos\\|", "mm", |m| {
-            format!("{:.3}", m.rms_e_pos * 1e3)
-        }),
-        ("max \\|e_pos\\|", "mm", |m| {
-            format!("{:.3}", m.max_e_pos * 1e3)
-        }),
-        ("RMS \\|e_rot\\|", "mrad", |m| {
-            format!("{:.3}", m.rms_e_rot * 1e3)
-        }),
-        ("max \\|e_rot\\|", "mrad", |m| {
-            format!("{:.3}", m.max_e_rot * 1e3)
-        }),
-        ("RMS \\|ė_pos\\|", "mm/s", |m| {
-            format!("{:.2}", m.rms_edot_pos * 1e3)
-        }),
-        ("RMS \\|ė_rot\\|", "mrad/s", |m| {
-            format!("{:.2}", m.rms_edot_rot * 1e3)
-        }),
-        ("tension chattering", "N/s", |m| {
-            format!("{:.0}", m.chattering)
-        }),
-        ("min tension", "N", |m| format!("{:.1}", m.tension_min)),
-        ("max tension", "N", |m| format!("{:.1}", m.tension_max)),
-        ("solver fallbacks", "steps", |m| {
-            m.solver_fallbacks.to_string()
-        }),
-        ("infeasible steps", "steps", |m| {
-            m.infeasible_steps.to_string()
-        }),
-        ("longest infeasible run", "steps", |m| {
-            m.longest_infeasible_run.to_string()
-        }),
-        ("guard: saturated wrench", "steps", |m| {
-            m.saturated_steps.to_string()
-        }),
-        ("longest saturated run", "steps", |m| {
-            m.longest_saturated_run.to_string()
-        }),
-        ("guard: α at its bound", "steps", |m| {
-            m.alpha_at_bound_steps.to_string()
-        }),
-        ("guard: sample-rate oscillation", "steps", |m| {
-            m.oscillation_steps.to_string()
-        }),
+    // the measured values: name, unit, decimals, value in that unit
+    let values: [(&str, &str, usize, fn(&Metrics) -> f64); 9] = [
+        ("RMS \\|e_pos\\|", "mm", 3, |m| m.rms_e_pos * 1e3),
+        ("max \\|e_pos\\|", "mm", 3, |m| m.max_e_pos * 1e3),
+        ("RMS \\|e_rot\\|", "mrad", 3, |m| m.rms_e_rot * 1e3),
+        ("max \\|e_rot\\|", "mrad", 3, |m| m.max_e_rot * 1e3),
+        ("RMS \\|ė_pos\\|", "mm/s", 2, |m| m.rms_edot_pos * 1e3),
+        ("RMS \\|ė_rot\\|", "mrad/s", 2, |m| m.rms_edot_rot * 1e3),
+        ("tension chattering", "N/s", 0, |m| m.chattering),
+        ("min tension", "N", 1, |m| m.tension_min),
+        ("max tension", "N", 1, |m| m.tension_max),
     ];
-    for (name, unit, get) in rows {
-        let _ = write!(s, "| {name} | {unit} |");
-        for m in metrics.values() {
-            let _ = write!(s, " {} |", get(m));
-        }
-        s.push('\n');
+    // the counters, in samples
+    let counts: [(&str, fn(&Metrics) -> usize); 7] = [
+        ("solver fallbacks", |m| m.solver_fallbacks),
+        ("infeasible steps", |m| m.infeasible_steps),
+        ("longest infeasible run", |m| m.longest_infeasible_run),
+        ("guard: saturated wrench", |m| m.saturated_steps),
+        ("longest saturated run", |m| m.longest_saturated_run),
+        ("guard: α at its bound", |m| m.alpha_at_bound_steps),
+        ("guard: sample-rate oscillation", |m| m.oscillation_steps),
+    ];
+    for (name, unit, decimals, get) in values {
+        row(&mut s, name, unit, metrics, |m| {
+            format!("{:.*}", decimals, get(m))
+        });
+    }
+    for (name, get) in counts {
+        row(&mut s, name, "steps", metrics, |m| get(m).to_string());
     }
     s
+}
+
+/// One row of [`metrics_table`]: the metric's name, its unit, its value per law.
+fn row(
+    s: &mut String,
+    name: &str,
+    unit: &str,
+    metrics: &BTreeMap<Law, Metrics>,
+    get: impl Fn(&Metrics) -> String,
+) {
+    let _ = write!(s, "| {name} | {unit} |");
+    for m in metrics.values() {
+        let _ = write!(s, " {} |", get(m));
+    }
+    s.push('\n');
 }
 
 /// The guard's section of `summary.md`: for each law that reached a limit of the
@@ -485,14 +476,12 @@ fn fig2_reference(scenario: &Scenario, any: &Trace, dir: &Path) -> Result<PathBu
     figure(
         &f,
         &format!("Fig. 2 — desired trajectory z1,d ({})", scenario.name),
-        &[Panel {
-            title: "z1,d".into(),
-            x_label: TIME.into(),
-            y_label: "[m, rad]".into(),
-            series: series6(any, &|k| any.reference[k].pose, &NAMES),
-            legend: true,
-            ..Default::default()
-        }],
+        &[Panel::new(
+            "z1,d",
+            TIME,
+            "[m, rad]",
+            series6(any, &|k| any.reference[k].pose, &NAMES),
+        )],
         1,
         1000,
         500,
@@ -506,14 +495,12 @@ fn fig3_disturbance(any: &Trace, dir: &Path) -> Result<PathBuf, ReportError> {
     figure(
         &f,
         "Fig. 3 — external disturbance ζ",
-        &[Panel {
-            title: "ζ (force world frame, torque about O_E)".into(),
-            x_label: TIME.into(),
-            y_label: "[N, N m]".into(),
-            series: series6(any, &|k| any.disturbance[k], &NAMES),
-            legend: true,
-            ..Default::default()
-        }],
+        &[Panel::new(
+            "ζ (force world frame, torque about O_E)",
+            TIME,
+            "[N, N m]",
+            series6(any, &|k| any.disturbance[k], &NAMES),
+        )],
         1,
         1000,
         500,
@@ -532,22 +519,18 @@ fn fig4_sigma(traces: &BTreeMap<Law, Trace>, dir: &Path) -> Result<Option<PathBu
         &f,
         "Fig. 4 — sliding variable with ASTC+FF",
         &[
-            Panel {
-                title: "(a) σ".into(),
-                x_label: TIME.into(),
-                y_label: "σ [m/s, rad/s]".into(),
-                series: series6(tr, &|k| tr.sigma[k], &NAMES),
-                legend: true,
-                ..Default::default()
-            },
-            Panel {
-                title: "(b) σ̇ (differences over Te)".into(),
-                x_label: TIME.into(),
-                y_label: "σ̇ [m/s², rad/s²]".into(),
-                series: series6(tr, &|k| sd[k], &NAMES),
-                legend: true,
-                ..Default::default()
-            },
+            Panel::new(
+                "(a) σ",
+                TIME,
+                "σ [m/s, rad/s]",
+                series6(tr, &|k| tr.sigma[k], &NAMES),
+            ),
+            Panel::new(
+                "(b) σ̇ (differences over Te)",
+                TIME,
+                "σ̇ [m/s², rad/s²]",
+                series6(tr, &|k| sd[k], &NAMES),
+            ),
         ],
         1,
         1000,
@@ -675,13 +658,13 @@ fn fig6_alpha(traces: &BTreeMap<Law, Trace>, dir: &Path) -> Result<Option<PathBu
     let panels: Vec<Panel> = [Law::AstcFf, Law::Astc]
         .iter()
         .filter_map(|l| traces.get(l).map(|tr| (l, tr)))
-        .map(|(law, tr)| Panel {
-            title: format!("α — {}", law.label()),
-            x_label: TIME.into(),
-            y_label: "α".into(),
-            series: series6(tr, &|k| tr.alpha[k], &NAMES),
-            legend: true,
-            ..Default::default()
+        .map(|(law, tr)| {
+            Panel::new(
+                format!("α — {}", law.label()),
+                TIME,
+                "α",
+                series6(tr, &|k| tr.alpha[k], &NAMES),
+            )
         })
         .collect();
     if panels.is_empty() {
@@ -703,41 +686,47 @@ fn fig6_alpha(traces: &BTreeMap<Law, Trace>, dir: &Path) -> Result<Option<PathBu
 /// The divergence table of a study: per law and group, how many seeds diverged (which), the
 /// median and largest RMS |e_pos|, the peak α against the stability limit.
 pub fn divergence_markdown(d: &[crate::study::DivergenceCount]) -> String {
-    if d.is_empty() {
+    markdown_table(d, "## Divergences\n\nA run diverges when it fails, commands an infeasible wrench on some sample, saturates its demanded wrench to the cables' limits on 10 or more consecutive samples, or its RMS |e_pos| exceeds 3x the median over the seeds. α_crit = 2 I √μ / Te is the discrete-time stability limit with the plant's true inertia I per axis (docs/divergence.md).\n\n| law | group | seeds | divergent | divergent seeds | runs with infeasible wrenches | runs with sample-rate oscillation | runs with saturated wrenches (most samples, longest run) | median RMS \\|e_pos\\| [mm] | max RMS \\|e_pos\\| [mm] | peak α / α_crit, worst axis |\n|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|\n", |s, c| {
+            let (j, ratio) = (0..6)
+                .map(|j| (j, c.alpha_peak[j] / c.alpha_crit[j]))
+                .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+            let seeds: Vec<String> = c.divergent.iter().map(|x| x.to_string()).collect();
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {} | {} | {} | {} | {} ({}, {}) | {:.3} | {:.3} | {:.2} ({}: {:.0} / {:.0}) |",
+                c.law,
+                if c.group.is_empty() { "-" } else { &c.group },
+                c.seeds,
+                c.divergent.len(),
+                if seeds.is_empty() {
+                    "-".into()
+                } else {
+                    seeds.join(", ")
+                },
+                c.infeasible_runs,
+                c.oscillating_runs,
+                c.saturated_runs,
+                c.max_saturated_steps,
+                c.longest_saturated_run,
+                c.median_rms_e_pos * 1e3,
+                c.max_rms_e_pos * 1e3,
+                ratio,
+                NAMES[j],
+                c.alpha_peak[j],
+                c.alpha_crit[j]
+            );
+    })
+}
+
+/// A markdown section: `head` (its title and the table's header) and one line per row
+/// written by `line`, then a blank line; nothing when there are no rows.
+fn markdown_table<T>(rows: &[T], head: &str, line: impl Fn(&mut String, &T)) -> String {
+    if rows.is_empty() {
         return String::new();
     }
-    let mut s = String::from(
-        "## Divergences\n\nA run diverges when it fails, commands an infeasible wrench on some sample, saturates its demanded wrench to the cables' limits on 10 or more consecutive samples, or its RMS |e_pos| exceeds 3x the median over the seeds. α_crit = 2 I √μ / Te is the discrete-time stability limit with the plant's true inertia I per axis (docs/divergence.md).\n\n| law | group | seeds | divergent | divergent seeds | runs with infeasible wrenches | runs with sample-rate oscillation | runs with saturated wrenches (most samples, longest run) | median RMS \\|e_pos\\| [mm] | max RMS \\|e_pos\\| [mm] | peak α / α_crit, worst axis |\n|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|\n",
-    );
-    for c in d {
-        let (j, ratio) = (0..6)
-            .map(|j| (j, c.alpha_peak[j] / c.alpha_crit[j]))
-            .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
-        let seeds: Vec<String> = c.divergent.iter().map(|x| x.to_string()).collect();
-        let _ = writeln!(
-            s,
-            "| {} | {} | {} | {} | {} | {} | {} | {} ({}, {}) | {:.3} | {:.3} | {:.2} ({}: {:.0} / {:.0}) |",
-            c.law,
-            if c.group.is_empty() { "-" } else { &c.group },
-            c.seeds,
-            c.divergent.len(),
-            if seeds.is_empty() {
-                "-".into()
-            } else {
-                seeds.join(", ")
-            },
-            c.infeasible_runs,
-            c.oscillating_runs,
-            c.saturated_runs,
-            c.max_saturated_steps,
-            c.longest_saturated_run,
-            c.median_rms_e_pos * 1e3,
-            c.max_rms_e_pos * 1e3,
-            ratio,
-            NAMES[j],
-            c.alpha_peak[j],
-            c.alpha_crit[j]
-        );
+    let mut s = String::from(head);
+    for r in rows {
+        line(&mut s, r);
     }
     s.push('\n');
     s
@@ -783,14 +772,12 @@ fn divergence_figure(
                 y: vec![crit[j]; 2],
             });
         }
-        panels.push(Panel {
-            title: format!("α, {} ({}), seed {seed}", c.law.label(), c.group),
-            x_label: t.into(),
-            y_label: "α".into(),
+        panels.push(Panel::new(
+            format!("α, {} ({}), seed {seed}", c.law.label(), c.group),
+            t,
+            "α",
             series,
-            legend: true,
-            ..Default::default()
-        });
+        ));
     }
     // the first sample-rate oscillation of the paper's law
     let paper = runs
@@ -807,33 +794,29 @@ fn divergence_figure(
         if let Some((k, j)) = first {
             let (k0, k1) = (k.saturating_sub(40), (k + 60).min(tr.len() - 1));
             let x: Vec<f64> = (k0..=k1).map(|i| tr.time[i]).collect();
-            panels.push(Panel {
-                title: format!(
+            panels.push(Panel::new(
+                format!(
                     "σ_{} sample by sample at the first sample-rate oscillation (paper law)",
                     NAMES[j]
                 ),
-                x_label: t.into(),
-                y_label: "σ".into(),
-                series: vec![Series {
+                t,
+                "σ",
+                vec![Series {
                     label: format!("σ_{}", NAMES[j]),
                     x: x.clone(),
                     y: (k0..=k1).map(|i| tr.sigma[i][j]).collect(),
                 }],
-                legend: true,
-                ..Default::default()
-            });
-            panels.push(Panel {
-                title: format!("u_SM,{} (paper law)", NAMES[j]),
-                x_label: t.into(),
-                y_label: "u_SM [N, N m]".into(),
-                series: vec![Series {
+            ));
+            panels.push(Panel::new(
+                format!("u_SM,{} (paper law)", NAMES[j]),
+                t,
+                "u_SM [N, N m]",
+                vec![Series {
                     label: format!("u_SM,{}", NAMES[j]),
                     x,
                     y: (k0..=k1).map(|i| tr.wrench_sm[i][j]).collect(),
                 }],
-                legend: true,
-                ..Default::default()
-            });
+            ));
         }
     }
     figure(
@@ -860,14 +843,12 @@ pub fn study_markdown(study: &crate::study::Study, result: &crate::study::StudyR
         study.scenario.sample_period
     );
     let value_name = match &study.kind {
-        StudyKind::MonteCarlo { .. }
-        | StudyKind::Divergence { .. }
-        | StudyKind::Sensing { .. }
-        | StudyKind::Scale { .. } => "seed",
         StudyKind::Mismatch { .. } => "true mass [kg]",
         StudyKind::Payload { .. } => "payload",
         StudyKind::Sampling { .. } => "Te [s]",
         StudyKind::Drives { .. } => "EA [N] or J [kg m²]",
+        // the Monte Carlo, divergence, sensing and scale studies: one run per seed
+        _ => "seed",
     };
     if !result.spread.is_empty() {
         s.push_str("## Mean ± standard deviation over the seeds [min, max]\n\n| metric |");
@@ -939,84 +920,68 @@ pub fn study_markdown(study: &crate::study::Study, result: &crate::study::StudyR
 /// The table of a sensing study: per law, pose against cable-length sensing, the tracking
 /// error and what the controller measured (forward-kinematics error, velocity noise).
 fn sensing_markdown(rows: &[crate::study::SensingSummary]) -> String {
-    if rows.is_empty() {
-        return String::new();
-    }
-    let mut s = String::from(
-        "## Pose sensing against cable-length sensing (means over the seeds)\n\n| law | measurement | runs (failed) | RMS \\|e_pos\\| [mm] | worst seed [mm] | ratio to pose | RMS \\|e_rot\\| [mrad] | RMS \\|ė_pos\\| [mm/s] | chattering [N/s] | measured pose error [mm] | [mrad] | measured rate error [mm/s] | [mrad/s] |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
-    );
-    for r in rows {
-        let pose = rows
-            .iter()
-            .find(|p| p.law == r.law && p.group == crate::study::POSE)
-            .map_or(f64::NAN, |p| p.rms_e_pos);
-        let m = &r.measurement;
-        let _ = writeln!(
-            s,
-            "| {} | {} | {} ({}) | {:.3} | {:.3} | {:.2} | {:.3} | {:.2} | {:.0} | {:.4} | {:.4} | {:.3} | {:.3} |",
-            r.law,
-            r.group,
-            r.runs,
-            r.failed,
-            r.rms_e_pos * 1e3,
-            r.rms_e_pos_max * 1e3,
-            r.rms_e_pos / pose,
-            r.rms_e_rot * 1e3,
-            r.rms_edot_pos * 1e3,
-            r.chattering,
-            m.pos * 1e3,
-            m.rot * 1e3,
-            m.rate_pos * 1e3,
-            m.rate_rot * 1e3
-        );
-    }
-    s.push('\n');
-    s
+    markdown_table(rows, "## Pose sensing against cable-length sensing (means over the seeds)\n\n| law | measurement | runs (failed) | RMS \\|e_pos\\| [mm] | worst seed [mm] | ratio to pose | RMS \\|e_rot\\| [mrad] | RMS \\|ė_pos\\| [mm/s] | chattering [N/s] | measured pose error [mm] | [mrad] | measured rate error [mm/s] | [mrad/s] |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n", |s, r| {
+            let pose = rows
+                .iter()
+                .find(|p| p.law == r.law && p.group == crate::study::POSE)
+                .map_or(f64::NAN, |p| p.rms_e_pos);
+            let m = &r.measurement;
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} ({}) | {:.3} | {:.3} | {:.2} | {:.3} | {:.2} | {:.0} | {:.4} | {:.4} | {:.3} | {:.3} |",
+                r.law,
+                r.group,
+                r.runs,
+                r.failed,
+                r.rms_e_pos * 1e3,
+                r.rms_e_pos_max * 1e3,
+                r.rms_e_pos / pose,
+                r.rms_e_rot * 1e3,
+                r.rms_edot_pos * 1e3,
+                r.chattering,
+                m.pos * 1e3,
+                m.rot * 1e3,
+                m.rate_pos * 1e3,
+                m.rate_rot * 1e3
+            );
+    })
 }
 
 /// The table of a scale study: per robot and law, over the seeds, the RMS |e_pos| (mean and
 /// largest), the largest relative error (over the fitted amplitude), infeasible and
 /// saturated samples; a robot `cdpr scenario` could not fit, with why.
 fn scale_markdown(rows: &[crate::study::ScaleSummary]) -> String {
-    if rows.is_empty() {
-        return String::new();
-    }
-    let mut s = String::from(
-        "## Across scale\n\nThe relative error is RMS |e_pos| over the fitted motion's largest translation amplitude (the paper robot: 1.74e-4; 10 times: 1.74e-3).\n\n| size | mass | platform [kg] | law | runs (failed) | amplitude [m] | RMS \\|e_pos\\| mean / max [mm] | relative, max | infeasible, max | saturated, max | longest saturated run |\n|---:|---:|---:|---|---|---:|---|---:|---:|---:|---:|\n",
-    );
-    for r in rows {
-        if let Some(why) = &r.refused {
+    markdown_table(rows, "## Across scale\n\nThe relative error is RMS |e_pos| over the fitted motion's largest translation amplitude (the paper robot: 1.74e-4; 10 times: 1.74e-3).\n\n| size | mass | platform [kg] | law | runs (failed) | amplitude [m] | RMS \\|e_pos\\| mean / max [mm] | relative, max | infeasible, max | saturated, max | longest saturated run |\n|---:|---:|---:|---|---|---:|---|---:|---:|---:|---:|\n", |s, r| {
+            if let Some(why) = &r.refused {
+                let _ = writeln!(
+                    s,
+                    "| {} | {} | {} | {} | no scenario: {} | | | | | | |",
+                    r.size,
+                    r.mass,
+                    r.platform_mass,
+                    r.law,
+                    why.replace('|', "\\|")
+                );
+                return;
+            }
             let _ = writeln!(
                 s,
-                "| {} | {} | {} | {} | no scenario: {} | | | | | | |",
+                "| {} | {} | {} | {} | {} ({}) | {:.4} | {:.4} / {:.4} | {:.3e} | {} | {} | {} |",
                 r.size,
                 r.mass,
                 r.platform_mass,
                 r.law,
-                why.replace('|', "\\|")
+                r.runs,
+                r.failed,
+                r.amplitude,
+                r.rms_e_pos_mean * 1e3,
+                r.rms_e_pos_max * 1e3,
+                r.rms_e_pos_max / r.amplitude,
+                r.infeasible_max,
+                r.saturated_max,
+                r.longest_saturated_run
             );
-            continue;
-        }
-        let _ = writeln!(
-            s,
-            "| {} | {} | {} | {} | {} ({}) | {:.4} | {:.4} / {:.4} | {:.3e} | {} | {} | {} |",
-            r.size,
-            r.mass,
-            r.platform_mass,
-            r.law,
-            r.runs,
-            r.failed,
-            r.amplitude,
-            r.rms_e_pos_mean * 1e3,
-            r.rms_e_pos_max * 1e3,
-            r.rms_e_pos_max / r.amplitude,
-            r.infeasible_max,
-            r.saturated_max,
-            r.longest_saturated_run
-        );
-    }
-    s.push('\n');
-    s
+    })
 }
 
 /// Figures of a study: metrics against the varied value (one line per law and group), or
@@ -1093,17 +1058,15 @@ fn payload_panels(
                 y: (0..tr.len()).map(|k| f(tr, k)).collect(),
             })
             .collect();
-        panels.push(Panel {
-            title: format!(
+        panels.push(Panel::new(
+            format!(
                 "{what}, payload {} kg at t = {} s",
                 payload.mass, payload.time
             ),
-            x_label: "time [s]".into(),
-            y_label: what.into(),
+            "time [s]",
+            what,
             series,
-            legend: true,
-            ..Default::default()
-        });
+        ));
     }
     panels
 }
@@ -1136,32 +1099,31 @@ fn metric_panels(study: &crate::study::Study, result: &crate::study::StudyResult
     ];
     metrics
         .iter()
-        .map(|(name, get)| Panel {
-            title: name.to_string(),
-            x_label: x_label.into(),
-            y_label: name.to_string(),
-            series: keys
-                .iter()
-                .map(|(law, group)| {
-                    let pts: Vec<(f64, f64)> = result
-                        .rows
-                        .iter()
-                        .filter(|r| &r.law == law && &r.group == group)
-                        .filter_map(|r| {
-                            r.metrics
-                                .as_ref()
-                                .map(|m| (if log_x { r.value.log10() } else { r.value }, get(m)))
-                        })
-                        .collect();
-                    Series {
-                        label: format!("{law} {group}").trim().to_string(),
-                        x: pts.iter().map(|p| p.0).collect(),
-                        y: pts.iter().map(|p| p.1).collect(),
-                    }
-                })
-                .collect(),
-            legend: true,
-            ..Default::default()
+        .map(|(name, get)| {
+            Panel::new(
+                name.to_string(),
+                x_label,
+                name.to_string(),
+                keys.iter()
+                    .map(|(law, group)| {
+                        let pts: Vec<(f64, f64)> = result
+                            .rows
+                            .iter()
+                            .filter(|r| &r.law == law && &r.group == group)
+                            .filter_map(|r| {
+                                r.metrics.as_ref().map(|m| {
+                                    (if log_x { r.value.log10() } else { r.value }, get(m))
+                                })
+                            })
+                            .collect();
+                        Series {
+                            label: format!("{law} {group}").trim().to_string(),
+                            x: pts.iter().map(|p| p.0).collect(),
+                            y: pts.iter().map(|p| p.1).collect(),
+                        }
+                    })
+                    .collect(),
+            )
         })
         .collect()
 }
