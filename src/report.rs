@@ -280,7 +280,8 @@ pub fn metrics_table(metrics: &BTreeMap<Law, Metrics>) -> String {
     }
     s.push('\n');
     // the measured values: name, unit, decimals, value in that unit
-    let values: [(&str, &str, usize, fn(&Metrics) -> f64); 9] = [
+    type Value = fn(&Metrics) -> f64;
+    let values: [(&str, &str, usize, Value); 9] = [
         ("RMS \\|e_pos\\|", "mm", 3, |m| m.rms_e_pos * 1e3),
         ("max \\|e_pos\\|", "mm", 3, |m| m.max_e_pos * 1e3),
         ("RMS \\|e_rot\\|", "mrad", 3, |m| m.rms_e_rot * 1e3),
@@ -292,7 +293,8 @@ pub fn metrics_table(metrics: &BTreeMap<Law, Metrics>) -> String {
         ("max tension", "N", 1, |m| m.tension_max),
     ];
     // the counters, in samples
-    let counts: [(&str, fn(&Metrics) -> usize); 7] = [
+    type Count = fn(&Metrics) -> usize;
+    let counts: [(&str, Count); 7] = [
         ("solver fallbacks", |m| m.solver_fallbacks),
         ("infeasible steps", |m| m.infeasible_steps),
         ("longest infeasible run", |m| m.longest_infeasible_run),
