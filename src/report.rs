@@ -267,6 +267,9 @@ pub struct Summary {
     pub claims: Vec<Claim>,
 }
 
+/// A metric of a run, read from its [`Metrics`].
+type Getter<T> = fn(&Metrics) -> T;
+
 /// The metrics table in markdown.
 pub fn metrics_table(metrics: &BTreeMap<Law, Metrics>) -> String {
     let mut s = String::new();
@@ -280,8 +283,7 @@ pub fn metrics_table(metrics: &BTreeMap<Law, Metrics>) -> String {
     }
     s.push('\n');
     // the measured values: name, unit, decimals, value in that unit
-    type Value = fn(&Metrics) -> f64;
-    let values: [(&str, &str, usize, Value); 9] = [
+    let values: [(&str, &str, usize, Getter<f64>); 9] = [
         ("RMS \\|e_pos\\|", "mm", 3, |m| m.rms_e_pos * 1e3),
         ("max \\|e_pos\\|", "mm", 3, |m| m.max_e_pos * 1e3),
         ("RMS \\|e_rot\\|", "mrad", 3, |m| m.rms_e_rot * 1e3),
@@ -293,8 +295,7 @@ pub fn metrics_table(metrics: &BTreeMap<Law, Metrics>) -> String {
         ("max tension", "N", 1, |m| m.tension_max),
     ];
     // the counters, in samples
-    type Count = fn(&Metrics) -> usize;
-    let counts: [(&str, Count); 7] = [
+    let counts: [(&str, Getter<usize>); 7] = [
         ("solver fallbacks", |m| m.solver_fallbacks),
         ("infeasible steps", |m| m.infeasible_steps),
         ("longest infeasible run", |m| m.longest_infeasible_run),
@@ -1092,8 +1093,7 @@ fn metric_panels(study: &crate::study::Study, result: &crate::study::StudyResult
         .map(|r| (r.law.clone(), r.group.clone()))
         .collect();
     keys.dedup();
-    type Get = fn(&Metrics) -> f64;
-    let metrics: [(&str, Get); 4] = [
+    let metrics: [(&str, Getter<f64>); 4] = [
         ("RMS |e_pos| [m]", |m| m.rms_e_pos),
         ("RMS |e_rot| [rad]", |m| m.rms_e_rot),
         ("RMS |ė_pos| [m/s]", |m| m.rms_edot_pos),

@@ -26,127 +26,53 @@ fn robot(name: &str) -> Robot {
     Robot::load(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
 
-/// A robot's numbers as its source gives them.
+/// A robot's numbers as its source gives them (tests/data/caspr.toml: the units there).
+#[derive(serde::Deserialize)]
 struct Source {
-    path: &'static str,
+    name: String,
+    source: String,
+    /// (world anchor, platform anchor) per cable.
+    cables: Vec<[[f64; 3]; 2]>,
     mass: f64,
     com: [f64; 3],
     /// Ixx, Iyy, Izz, Ixy, Ixz, Iyz.
     inertia: [f64; 6],
-    tension_min: f64,
-    tension_max: f64,
-    /// (world anchor, platform anchor) per cable.
-    cables: &'static [([f64; 3], [f64; 3])],
+    /// min, max.
+    tension: [f64; 2],
 }
 
-/// The_Cable_Robot_Simulator/The_Cable_Robot_Simulator_cables.xml and _bodies.xml.
-const MPI: Source = Source {
-    path: "The_Cable_Robot_Simulator/The_Cable_Robot_Simulator_{cables,bodies}.xml",
-    mass: 100.0,
-    com: [0.0, 0.0, 0.0],
-    inertia: [10.0, 10.0, 10.0, 0.0, 0.0, 0.0],
-    tension_min: 1000.0,
-    tension_max: 14000.0,
-    cables: &[
-        ([0.8, 14.9, 7.9], [-1.4, 0.5, -0.7]),
-        ([0.8, 14.9, 0.6], [-0.8, 1.2, 0.7]),
-        ([11.3, 14.6, 7.9], [1.5, 0.4, -0.7]),
-        ([11.3, 14.6, 1.2], [1.0, 1.1, 0.7]),
-        ([11.2, 0.6, 7.9], [0.8, -1.3, -0.7]),
-        ([11.2, 0.5, 1.2], [1.4, -0.6, 0.7]),
-        ([0.42, 0.5, 8.0], [-0.9, -1.2, -0.7]),
-        ([0.42, 0.5, 0.7], [-1.4, -0.4, 0.7]),
-    ],
-};
+/// The CASPR numbers of the robot `name` (tests/data/caspr.toml).
+fn caspr(name: &str) -> Source {
+    #[derive(serde::Deserialize)]
+    struct File {
+        robot: Vec<Source>,
+    }
+    let path = root().join("tests/data/caspr.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let file: File = toml::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    file.robot
+        .into_iter()
+        .find(|s| s.name == name)
+        .unwrap_or_else(|| panic!("{}: no robot {name}", path.display()))
+}
 
-/// CoGiRo/CoGiRo_cables.xml and CoGiRo_bodies.xml.
-const COGIRO: Source = Source {
-    path: "CoGiRo/CoGiRo_{cables,bodies}.xml",
-    mass: 91.058,
-    com: [-0.034, -0.013, 0.264],
-    inertia: [36.598, 35.982, 25.439, -0.453, 3.012, -1.539],
-    tension_min: 100.0,
-    tension_max: 5000.0,
-    cables: &[
-        ([-7.1775, -5.4361, 5.3911], [0.5032, -0.4928, 0.0]),
-        ([-7.4594, -5.1504, 5.3999], [-0.5097, 0.3508, 0.9976]),
-        ([-7.3911, 5.1940, 5.3976], [-0.5032, -0.2700, 0.0]),
-        ([-7.1026, 5.4753, 5.4094], [0.4960, 0.3561, 0.9996]),
-        ([7.2398, 5.3759, 5.4093], [-0.5032, 0.4928, 0.0]),
-        ([7.5208, 5.0851, 5.4200], [0.4998, -0.3404, 0.9991]),
-        ([7.4461, -5.2539, 5.3874], [0.5021, 0.2750, -0.0007]),
-        ([7.1608, -5.5342, 5.3973], [-0.5045, -0.3463, 0.9976]),
-    ],
-};
-
-/// NIST_ROBOCRANE/NIST_RoboCrane_cables.xml and NIST_RoboCrane_bodies.xml. CASPR gives
-/// force_max 1000 N (cables 1, 3) and 5000 N (cables 2, 4, 5, 6); the file has one range
-/// and takes the tighter, 1000 N.
-const NIST: Source = Source {
-    path: "NIST_ROBOCRANE/NIST_RoboCrane_{cables,bodies}.xml",
-    mass: 1.0,
-    com: [0.0, 0.0, 0.0],
-    inertia: [1.0, 1.0, 1.0, 0.0, 0.0, 0.0],
-    tension_min: 0.0,
-    tension_max: 1000.0,
-    cables: &[
-        ([-3.0, -1.7321, 3.0], [0.0, -0.8660, 0.0]),
-        ([-3.0, -1.7321, 3.0], [-0.75, 0.4330, 0.0]),
-        ([3.0, -1.7321, 3.0], [0.0, -0.8660, 0.0]),
-        ([3.0, -1.7321, 3.0], [0.75, 0.4330, 0.0]),
-        ([0.0, 3.4642, 3.0], [-0.75, 0.4330, 0.0]),
-        ([0.0, 3.4642, 3.0], [0.75, 0.4330, 0.0]),
-    ],
-};
-
-/// SEGESTA/SEGESTA_cables.xml and SEGESTA_bodies.xml.
-const SEGESTA: Source = Source {
-    path: "SEGESTA/SEGESTA_{cables,bodies}.xml",
-    mass: 0.125,
-    com: [0.0, 0.0, 0.0],
-    inertia: [0.0003, 0.0003, 0.0003, 0.0, 0.0, 0.0],
-    tension_min: 0.0,
-    tension_max: 5000.0,
-    cables: &[
-        ([0.7400, -0.6790, 0.0000], [0.0400, 0.0000, 0.0350]),
-        ([-0.7340, -0.6425, 0.0975], [-0.0400, 0.0000, 0.0350]),
-        ([0.7400, -0.6790, 1.0070], [0.0375, -0.0375, -0.0350]),
-        ([-0.7400, -0.6790, 1.0070], [-0.0375, -0.0375, -0.0350]),
-        ([0.7340, 0.6425, 0.0975], [0.0400, -0.0000, 0.0350]),
-        ([-0.7400, 0.6790, 0.0000], [-0.0400, -0.0000, 0.0350]),
-        ([0.7400, 0.6790, 1.0070], [0.0375, 0.0375, -0.0350]),
-        ([-0.7400, 0.6790, 1.0070], [-0.0375, 0.0375, -0.0350]),
-        ([-0.0090, -0.6320, 0.8110], [0.0000, -0.0450, 0.0385]),
-        ([0.0090, 0.6320, 0.8110], [0.0000, 0.0450, 0.0385]),
-    ],
-};
-
-/// FAST/FAST_cables.xml and FAST_bodies.xml.
-const FAST: Source = Source {
-    path: "FAST/FAST_{cables,bodies}.xml",
-    mass: 30091.8,
-    com: [0.0, 0.0, 0.0],
-    inertia: [10000.0, 10000.0, 10000.0, 0.0, 0.0, 0.0],
-    tension_min: 120000.0,
-    tension_max: 1200000.0,
-    cables: &[
-        ([259.8076, 150.0, 270.0], [3.25, 5.6292, 0.0]),
-        ([0.0, 300.0, 270.0], [3.25, 5.6292, 0.0]),
-        ([-259.8076, 150.0, 270.0], [-6.5, 0.0, 0.0]),
-        ([-259.8076, -150.0, 270.0], [-6.5, 0.0, 0.0]),
-        ([0.0, -300.0, 270.0], [3.25, -5.6292, 0.0]),
-        ([259.8076, -150.0, 270.0], [3.25, -5.6292, 0.0]),
-    ],
-};
+/// robots/<name>.toml holds the numbers of its CASPR source, its -nominal file those with
+/// mass and inertia x 1.25.
+fn holds_its_source(name: &str) {
+    let s = caspr(name);
+    check_against(name, &s, 1.0);
+    check_against(&format!("{name}-nominal"), &s, 1.25);
+}
 
 #[test]
 fn segesta_holds_the_numbers_of_caspr() {
-    check_against("segesta", &SEGESTA, 1.0);
+    let segesta = caspr("segesta");
+    check_against("segesta", &segesta, 1.0);
     // the controller's tension range: the paper's 10 to 10 000 N times the weight ratio
     // (robots/segesta-nominal.toml's header)
     check_limits_against(
         "segesta-nominal",
-        &SEGESTA,
+        &segesta,
         1.25,
         (10.0 * 0.125 / 40.0, 10_000.0 * 0.125 / 40.0),
     );
@@ -154,18 +80,17 @@ fn segesta_holds_the_numbers_of_caspr() {
 
 #[test]
 fn fast_holds_the_numbers_of_caspr() {
-    check_against("fast", &FAST, 1.0);
-    check_against("fast-nominal", &FAST, 1.25);
+    holds_its_source("fast");
 }
 
 fn check_against(file: &str, s: &Source, scale: f64) {
-    check_limits_against(file, s, scale, (s.tension_min, s.tension_max));
+    check_limits_against(file, s, scale, (s.tension[0], s.tension[1]));
 }
 
 /// [`check_against`] with tension limits of the file's own (`tension`, [N]).
 fn check_limits_against(file: &str, s: &Source, scale: f64, tension: (f64, f64)) {
     let r = robot(file);
-    let what = format!("robots/{file}.toml against CASPR {}", s.path);
+    let what = format!("robots/{file}.toml against CASPR {}", s.source);
     assert_eq!(r.cables(), s.cables.len(), "{what}: cable count");
     assert_eq!(r.mass, s.mass * scale, "{what}: mass");
     assert_eq!(<[f64; 3]>::from(r.com), s.com, "{what}: com");
@@ -178,7 +103,7 @@ fn check_limits_against(file: &str, s: &Source, scale: f64, tension: (f64, f64))
     }
     assert_eq!(r.tension_min, tension.0, "{what}: tension min");
     assert_eq!(r.tension_max, tension.1, "{what}: tension max");
-    for (k, (a, b)) in s.cables.iter().enumerate() {
+    for (k, [a, b]) in s.cables.iter().enumerate() {
         assert_eq!(
             <[f64; 3]>::from(r.world_anchors[k]),
             *a,
@@ -196,20 +121,17 @@ fn check_limits_against(file: &str, s: &Source, scale: f64, tension: (f64, f64))
 
 #[test]
 fn mpi_cable_robot_simulator_holds_the_numbers_of_caspr() {
-    check_against("mpi-crs", &MPI, 1.0);
-    check_against("mpi-crs-nominal", &MPI, 1.25);
+    holds_its_source("mpi-crs");
 }
 
 #[test]
 fn cogiro_holds_the_numbers_of_caspr() {
-    check_against("cogiro", &COGIRO, 1.0);
-    check_against("cogiro-nominal", &COGIRO, 1.25);
+    holds_its_source("cogiro");
 }
 
 #[test]
 fn nist_robocrane_holds_the_numbers_of_caspr() {
-    check_against("nist-robocrane", &NIST, 1.0);
-    check_against("nist-robocrane-nominal", &NIST, 1.25);
+    holds_its_source("nist-robocrane");
 }
 
 #[test]
