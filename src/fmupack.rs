@@ -241,6 +241,11 @@ pub fn write(r: &Resources, dir: &Path) -> Result<(), ResourcesError> {
 mod tests {
     use super::*;
 
+    /// A file of the repository.
+    fn repo(path: &str) -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
+    }
+
     #[test]
     fn names_are_checked() {
         assert!(valid_name("cogiro") && valid_name("hall-12_b"));
@@ -261,9 +266,7 @@ mod tests {
         .unwrap();
         assert_eq!(r.name, "p");
         assert_eq!(r.scenario.plant.cables(), 8);
-        let on_disk = |p: &str| {
-            std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(p)).unwrap()
-        };
+        let on_disk = |p: &str| std::fs::read_to_string(repo(p)).unwrap();
         assert_eq!(r.files[1].1, on_disk("robots/paper.toml"));
         assert_eq!(r.files[3].1, on_disk("scenarios/paper.toml"));
         assert!(r.files[0].1.contains("name = \"p\""));
@@ -271,9 +274,8 @@ mod tests {
 
     #[test]
     fn a_robot_the_paper_reference_does_not_fit_is_refused_with_a_hint() {
-        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
         let e = resources(&Request {
-            robot: Some(root.join("robots/nist-robocrane.toml")),
+            robot: Some(repo("robots/nist-robocrane.toml")),
             ..Request::default()
         })
         .unwrap_err()
@@ -283,7 +285,7 @@ mod tests {
             "{e}"
         );
         let e = resources(&Request {
-            scenario: Some(root.join("scenarios/cogiro.toml")),
+            scenario: Some(repo("scenarios/cogiro.toml")),
             name: Some("bad name".into()),
             ..Request::default()
         })
@@ -294,9 +296,8 @@ mod tests {
 
     #[test]
     fn the_scenario_names_the_robots_unless_robot_or_nominal_say_otherwise() {
-        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
         let r = resources(&Request {
-            scenario: Some(root.join("scenarios/hall12.toml")),
+            scenario: Some(repo("scenarios/hall12.toml")),
             ..Request::default()
         })
         .unwrap();
@@ -308,8 +309,8 @@ mod tests {
         );
         // --robot without --nominal: the controller gets the exact model
         let r = resources(&Request {
-            scenario: Some(root.join("scenarios/hall12.toml")),
-            robot: Some(root.join("robots/hall12.toml")),
+            scenario: Some(repo("scenarios/hall12.toml")),
+            robot: Some(repo("robots/hall12.toml")),
             ..Request::default()
         })
         .unwrap();

@@ -35,13 +35,13 @@ pub(crate) struct PaperArgs {
 
 /// `cdpr paper`: every law of the scenario, the claims, the summary and the figures.
 pub(crate) fn run(args: PaperArgs) -> anyhow::Result<()> {
+    let s = Scenario::load(&args.scenario)?;
     let PaperArgs {
-        scenario,
         out,
         no_figures,
         no_timeseries,
+        ..
     } = args;
-    let s = Scenario::load(&scenario)?;
     mkdir(&out)?;
     let mut metrics = BTreeMap::new();
     let mut traces = BTreeMap::new();

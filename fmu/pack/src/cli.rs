@@ -134,14 +134,6 @@ pub struct PlatformDir {
     pub dir: PathBuf,
 }
 
-impl FromStr for PlatformDir {
-    type Err = PairError;
-    fn from_str(s: &str) -> std::result::Result<Self, PairError> {
-        let (platform, dir) = key_and_path(s, "PLATFORM=DIR")?;
-        Ok(Self { platform, dir })
-    }
-}
-
 /// `--fmu NAME=FMU`: an already packed FMU and its component name in the SSP.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct NamedFmu {
@@ -151,13 +143,20 @@ pub struct NamedFmu {
     pub fmu: PathBuf,
 }
 
-impl FromStr for NamedFmu {
-    type Err = PairError;
-    fn from_str(s: &str) -> std::result::Result<Self, PairError> {
-        let (name, fmu) = key_and_path(s, "NAME=FMU")?;
-        Ok(Self { name, fmu })
-    }
+/// `FromStr` for a struct of a `KEY=PATH` value: its two fields and the form wanted.
+macro_rules! from_key_and_path {
+    ($t:ident { $key:ident, $path:ident }, $wants:literal) => {
+        impl FromStr for $t {
+            type Err = PairError;
+            fn from_str(s: &str) -> std::result::Result<Self, PairError> {
+                key_and_path(s, $wants).map(|($key, $path)| Self { $key, $path })
+            }
+        }
+    };
 }
+
+from_key_and_path!(PlatformDir { platform, dir }, "PLATFORM=DIR");
+from_key_and_path!(NamedFmu { name, fmu }, "NAME=FMU");
 
 impl PackOptions {
     /// The `--resources` folder with its name for messages.
