@@ -86,51 +86,43 @@ fn the_template_is_valid_and_is_the_paper_robot() {
     assert_eq!(r, want);
 }
 
+#[rustfmt::skip]
+/// One bad value each: what it is, the line of the template it replaces, the line put
+/// there, the key of the one problem reported, a part of its message.
+const BAD_VALUES: &[(&str, &str, &str, &str, &str)] = &[
+    ("mass as a string", "mass = 40.0", "mass = \"fifty\"", "platform.mass", "invalid type: string \"fifty\""),
+    ("a string in cable 3's world anchor", "world_anchor = [5.0, -5.0, 10.0]", "world_anchor = [5.0, \"x\", 10.0]", "cable[3].world_anchor[2]", "expected f64"),
+    ("com with 2 numbers", "com = [0.0, 0.0, 0.0]", "com = [0.0, 0.0]", "platform.com", "3 numbers"),
+    ("cable 3 world anchor with 4 numbers", "world_anchor = [5.0, -5.0, 10.0]", "world_anchor = [5.0, -5.0, 10.0, 1.0]", "cable[3].world_anchor", "got 4"),
+    ("inertia with 3 numbers", "inertia = [40.0, 40.0, 40.0, 0.0, 0.0, 0.0]", "inertia = [40.0, 40.0, 40.0]", "platform.inertia", "6 numbers"),
+    ("zero mass", "mass = 40.0", "mass = 0.0", "platform.mass", "> 0"),
+    ("negative mass", "mass = 40.0", "mass = -40.0", "platform.mass", "> 0"),
+    // symmetric, eigenvalues 40 ± 50 and 40: one negative
+    ("negative eigenvalue", "inertia = [40.0, 40.0, 40.0, 0.0, 0.0, 0.0]", "inertia = [40.0, 40.0, 40.0, 50.0, 0.0, 0.0]", "platform.inertia", "positive definite"),
+    ("negative Ixx", "inertia = [40.0, 40.0, 40.0, 0.0, 0.0, 0.0]", "inertia = [-1.0, 40.0, 40.0, 0.0, 0.0, 0.0]", "platform.inertia", "positive definite"),
+    ("tension_min < 0", "min = 10.0", "min = -1.0", "tension.min", ">= 0"),
+    ("tension_min = tension_max", "min = 10.0\nmax = 10000.0", "min = 100.0\nmax = 100.0", "tension.max", "tension.min"),
+    ("tension_min > tension_max", "min = 10.0\nmax = 10000.0", "min = 500.0\nmax = 100.0", "tension.max", "tension.min"),
+    ("NaN mass", "mass = 40.0", "mass = nan", "platform.mass", "NaN"),
+    ("NaN com", "com = [0.0, 0.0, 0.0]", "com = [0.0, nan, 0.0]", "platform.com", "finite"),
+    ("NaN anchor", "platform_anchor = [0.0, -0.5, -0.4]", "platform_anchor = [0.0, nan, -0.4]", "cable[4].platform_anchor", "finite"),
+    ("infinite t_max", "max = 10000.0", "max = inf", "tension.max", "finite"),
+];
+
+/// Each bad value of [`BAD_VALUES`] in the template gives one problem, at its dotted key.
 #[test]
-fn type_errors_name_the_dotted_key() {
-    let e = expect_err(
-        &robot_toml("\"fifty\"", COM, INERTIA, "10.0", "10000.0", &CABLES),
-        "mass as a string",
-    );
-    assert_key(&e, "platform.mass", "invalid type: string \"fifty\"");
-    let mut cables = CABLES;
-    cables[2].0 = "[5.0, \"x\", 10.0]";
-    let e = expect_err(
-        &robot_toml("40.0", COM, INERTIA, "10.0", "10000.0", &cables),
-        "a string in cable 3's world anchor",
-    );
-    assert_key(&e, "cable[3].world_anchor[2]", "expected f64");
-}
-
-#[test]
-fn wrong_array_lengths_name_the_key() {
-    let e = expect_err(
-        &robot_toml("40.0", "[0.0, 0.0]", INERTIA, "10.0", "10000.0", &CABLES),
-        "com with 2 numbers",
-    );
-    assert_key(&e, "platform.com", "3 numbers");
-    assert_eq!(e.problems.len(), 1, "{e}");
-
-    let mut cables = CABLES;
-    cables[2].0 = "[5.0, -5.0, 10.0, 1.0]";
-    let e = expect_err(
-        &robot_toml("40.0", COM, INERTIA, "10.0", "10000.0", &cables),
-        "cable 3 world anchor with 4 numbers",
-    );
-    assert_key(&e, "cable[3].world_anchor", "got 4");
-
-    let e = expect_err(
-        &robot_toml(
-            "40.0",
-            COM,
-            "[40.0, 40.0, 40.0]",
-            "10.0",
-            "10000.0",
-            &CABLES,
-        ),
-        "inertia with 3 numbers",
-    );
-    assert_key(&e, "platform.inertia", "6 numbers");
+fn each_bad_value_is_one_problem_at_its_key() {
+    let good = good();
+    for &(what, line, bad, key, needle) in BAD_VALUES {
+        assert_eq!(
+            good.matches(line).count(),
+            1,
+            "{what}: {line:?} once in the template"
+        );
+        let e = expect_err(&good.replacen(line, bad, 1), what);
+        assert_key(&e, key, needle);
+        assert_eq!(e.problems.len(), 1, "{what}: {e}");
+    }
 }
 
 #[test]
@@ -146,63 +138,6 @@ fn too_few_cables() {
         "six.toml",
     )
     .expect("6 cables are allowed");
-}
-
-#[test]
-fn non_positive_mass() {
-    for m in ["0.0", "-40.0"] {
-        let e = expect_err(
-            &robot_toml(m, COM, INERTIA, "10.0", "10000.0", &CABLES),
-            "mass <= 0",
-        );
-        assert_key(&e, "platform.mass", "> 0");
-    }
-}
-
-#[test]
-fn inertia_not_positive_definite() {
-    // Symmetric, eigenvalues 40 ± 50 and 40: one negative.
-    let e = expect_err(
-        &robot_toml(
-            "40.0",
-            COM,
-            "[40.0, 40.0, 40.0, 50.0, 0.0, 0.0]",
-            "10.0",
-            "10000.0",
-            &CABLES,
-        ),
-        "negative eigenvalue",
-    );
-    assert_key(&e, "platform.inertia", "positive definite");
-    // A negative diagonal entry.
-    let e = expect_err(
-        &robot_toml(
-            "40.0",
-            COM,
-            "[-1.0, 40.0, 40.0, 0.0, 0.0, 0.0]",
-            "10.0",
-            "10000.0",
-            &CABLES,
-        ),
-        "negative Ixx",
-    );
-    assert_key(&e, "platform.inertia", "positive definite");
-}
-
-#[test]
-fn tension_limits() {
-    let e = expect_err(
-        &robot_toml("40.0", COM, INERTIA, "-1.0", "10000.0", &CABLES),
-        "tension_min < 0",
-    );
-    assert_key(&e, "tension.min", ">= 0");
-    for (lo, hi) in [("100.0", "100.0"), ("500.0", "100.0")] {
-        let e = expect_err(
-            &robot_toml("40.0", COM, INERTIA, lo, hi, &CABLES),
-            "tension_min >= tension_max",
-        );
-        assert_key(&e, "tension.max", "tension.min");
-    }
 }
 
 /// Two cables with both anchors in common are the same cable twice: refused. Cables that
@@ -261,39 +196,6 @@ fn unknown_key_is_reported_together_with_other_problems() {
     assert!(shown.contains("masss"), "{shown}");
     assert_key(&e, "platform.mass", "> 0");
     assert_eq!(e.problems.len(), 2, "{shown}");
-}
-
-#[test]
-fn nan_values() {
-    let e = expect_err(
-        &robot_toml("nan", COM, INERTIA, "10.0", "10000.0", &CABLES),
-        "NaN mass",
-    );
-    assert_key(&e, "platform.mass", "NaN");
-    let e = expect_err(
-        &robot_toml(
-            "40.0",
-            "[0.0, nan, 0.0]",
-            INERTIA,
-            "10.0",
-            "10000.0",
-            &CABLES,
-        ),
-        "NaN com",
-    );
-    assert_key(&e, "platform.com", "finite");
-    let mut cables = CABLES;
-    cables[3].1 = "[0.0, nan, -0.4]";
-    let e = expect_err(
-        &robot_toml("40.0", COM, INERTIA, "10.0", "10000.0", &cables),
-        "NaN anchor",
-    );
-    assert_key(&e, "cable[4].platform_anchor", "finite");
-    let e = expect_err(
-        &robot_toml("40.0", COM, INERTIA, "10.0", "inf", &CABLES),
-        "infinite t_max",
-    );
-    assert_key(&e, "tension.max", "finite");
 }
 
 #[test]
@@ -398,33 +300,18 @@ fn bad_scenarios_name_the_key() {
         assert_key(&e, "sample_period", "> 0");
     }
 
-    let e = scenario_err(
-        &scenario_toml("laws = [\"astc_ff\", \"pid\"]", "paper.toml", REF),
-        "unknown law",
-    );
-    assert_key(&e, "laws[2]", "pid");
-
-    let e = scenario_err(
-        &scenario_toml("laws = [\"astc\", \"atsmc\", \"astc\"]", "paper.toml", REF),
-        "a law twice",
-    );
-    assert_key(&e, "laws[3]", "listed twice");
-
-    let e = scenario_err(
-        &scenario_toml("", "missing-robot.toml", REF),
-        "missing robot file",
-    );
-    assert_key(&e, "robot.plant", "missing-robot.toml");
-
-    let e = scenario_err(
-        &scenario_toml(
-            "",
-            "paper.toml",
-            "roll = { terms = [{ amplitude = 0.1, period = 0.0 }] }",
-        ),
-        "reference period 0",
-    );
-    assert_key(&e, "reference.roll.terms[1].period", "> 0");
+    // (what, extra top-level line, plant file, reference, key, a part of the message)
+    #[rustfmt::skip]
+    let cases = [
+        ("unknown law", "laws = [\"astc_ff\", \"pid\"]", "paper.toml", REF, "laws[2]", "pid"),
+        ("a law twice", "laws = [\"astc\", \"atsmc\", \"astc\"]", "paper.toml", REF, "laws[3]", "listed twice"),
+        ("missing robot file", "", "missing-robot.toml", REF, "robot.plant", "missing-robot.toml"),
+        ("reference period 0", "", "paper.toml", "roll = { terms = [{ amplitude = 0.1, period = 0.0 }] }", "reference.roll.terms[1].period", "> 0"),
+    ];
+    for (what, top, plant, reference, key, needle) in cases {
+        let e = scenario_err(&scenario_toml(top, plant, reference), what);
+        assert_key(&e, key, needle);
+    }
 }
 
 #[test]
