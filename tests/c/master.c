@@ -217,35 +217,50 @@ static void logger3(void *env, fmi3Status status, const char *category, const ch
 }
 
 /* ---- one FMU --------------------------------------------------------------------------- */
+/* The calls the loop makes, X2(type, field of Fmu, symbol) of FMI 2.0 and X3(...) of FMI
+ * 3.0, in the order they are looked up: FIELD declares them in Fmu, LOAD looks one version's
+ * up in the loaded library (symbol()), SKIP passes over the other's. */
+#define FMI_CALLS(X2, X3)                                                                   \
+    X2(fmi2InstantiateTYPE, instantiate, fmi2Instantiate)                                       \
+    X2(fmi2FreeInstanceTYPE, freeInstance, fmi2FreeInstance)                                    \
+    X2(fmi2SetupExperimentTYPE, setupExperiment, fmi2SetupExperiment)                           \
+    X2(fmi2ComponentTYPE, enterInitializationMode, fmi2EnterInitializationMode)                 \
+    X2(fmi2ComponentTYPE, exitInitializationMode, fmi2ExitInitializationMode)                   \
+    X2(fmi2ComponentTYPE, terminate, fmi2Terminate)                                             \
+    X2(fmi2GetRealTYPE, getReal, fmi2GetReal)                                                   \
+    X2(fmi2SetRealTYPE, setReal, fmi2SetReal)                                                   \
+    X2(fmi2SetIntegerTYPE, setInteger, fmi2SetInteger)                                          \
+    X2(fmi2GetIntegerTYPE, getInteger, fmi2GetInteger)                                          \
+    X2(fmi2ComponentTYPE, reset, fmi2Reset)                                                     \
+    X2(fmi2DoStepTYPE, doStep, fmi2DoStep)                                                      \
+    X3(fmi3InstantiateCoSimulationTYPE, instantiate3, fmi3InstantiateCoSimulation)              \
+    X3(fmi3FreeInstanceTYPE, freeInstance3, fmi3FreeInstance)                                   \
+    X3(fmi3EnterInitializationModeTYPE, enterInitializationMode3, fmi3EnterInitializationMode)  \
+    X3(fmi3InstanceTYPE, exitInitializationMode3, fmi3ExitInitializationMode)                   \
+    X3(fmi3InstanceTYPE, terminate3, fmi3Terminate)                                             \
+    X3(fmi3InstanceTYPE, enterEventMode3, fmi3EnterEventMode)                                   \
+    X3(fmi3InstanceTYPE, enterStepMode3, fmi3EnterStepMode)                                     \
+    X3(fmi3GetFloat64TYPE, getFloat64, fmi3GetFloat64)                                          \
+    X3(fmi3SetFloat64TYPE, setFloat64, fmi3SetFloat64)                                          \
+    X3(fmi3GetInt32TYPE, getInt32, fmi3GetInt32)                                                \
+    X3(fmi3SetInt32TYPE, setInt32, fmi3SetInt32)                                                \
+    X3(fmi3DoStepTYPE, doStep3, fmi3DoStep)                                                     \
+    X3(fmi3UpdateDiscreteStatesTYPE, updateDiscreteStates3, fmi3UpdateDiscreteStates)
+#define FIELD(type, field, name) type field;
+#define LOAD(type, field, name) f->field = (type)symbol(f, #name);
+#define SKIP(type, field, name)
 typedef struct {
     const char *name; /* instance name */
     char *xml;        /* modelDescription.xml */
     lib_t lib;
     fmi2Component c;
-    fmi2InstantiateTYPE instantiate;
-    fmi2FreeInstanceTYPE freeInstance;
-    fmi2SetupExperimentTYPE setupExperiment;
-    fmi2ComponentTYPE enterInitializationMode, exitInitializationMode, terminate, reset;
-    fmi2GetRealTYPE getReal;
-    fmi2SetRealTYPE setReal;
-    fmi2SetIntegerTYPE setInteger;
-    fmi2GetIntegerTYPE getInteger;
-    fmi2DoStepTYPE doStep;
+    FMI_CALLS(FIELD, SKIP)
     char guid[256], uri[4200]; /* for further instances (--timing) */
     /* FMI 3.0 (a modelDescription.xml of fmiVersion="3.0"): the loop's calls; with
      * event_mode (--event-mode, an FMU of hasEventMode="true") the instance is in Event Mode
      * while in_event, and pending says that the last fmi3DoStep ended on an event */
     int v3, event_mode, in_event, pending;
-    fmi3InstantiateCoSimulationTYPE instantiate3;
-    fmi3FreeInstanceTYPE freeInstance3;
-    fmi3EnterInitializationModeTYPE enterInitializationMode3;
-    fmi3InstanceTYPE exitInitializationMode3, terminate3, enterEventMode3, enterStepMode3;
-    fmi3GetFloat64TYPE getFloat64;
-    fmi3SetFloat64TYPE setFloat64;
-    fmi3GetInt32TYPE getInt32;
-    fmi3SetInt32TYPE setInt32;
-    fmi3DoStepTYPE doStep3;
-    fmi3UpdateDiscreteStatesTYPE updateDiscreteStates3;
+    FMI_CALLS(SKIP, FIELD)
 } Fmu;
 
 static char *read_file(const char *path) {
@@ -332,6 +347,17 @@ static int event_mode_wanted = 0; /* --event-mode */
 
 static int load3(Fmu *f, const char *dir, const char *cs, const char *root);
 
+/* Open DIR/binaries/<platform>/<id><suffix> into f->lib. */
+static int open_binary(Fmu *f, const char *dir, const char *platform, const char *id) {
+    char path[4096];
+    snprintf(path, sizeof path, "%s/binaries/%s/%s" LIB_SUFFIX, dir, platform, id);
+    if (!(f->lib = lib_open(path))) {
+        fail("cannot load %s: %s", path, lib_error());
+        return 0;
+    }
+    return 1;
+}
+
 /* Load DIR/binaries/<platform>/<modelIdentifier><suffix> and instantiate it (Co-Simulation);
  * an FMI 3.0 description (fmiVersion="3.0") is loaded by load3. */
 static int load(Fmu *f, const char *name, const char *dir) {
@@ -355,23 +381,8 @@ static int load(Fmu *f, const char *name, const char *dir) {
         fail("%s: no CoSimulation modelIdentifier or guid", path);
         return 0;
     }
-    snprintf(path, sizeof path, "%s/binaries/" PLATFORM "/%s" LIB_SUFFIX, dir, id);
-    if (!(f->lib = lib_open(path))) {
-        fail("cannot load %s: %s", path, lib_error());
-        return 0;
-    }
-    f->instantiate = (fmi2InstantiateTYPE)symbol(f, "fmi2Instantiate");
-    f->freeInstance = (fmi2FreeInstanceTYPE)symbol(f, "fmi2FreeInstance");
-    f->setupExperiment = (fmi2SetupExperimentTYPE)symbol(f, "fmi2SetupExperiment");
-    f->enterInitializationMode = (fmi2ComponentTYPE)symbol(f, "fmi2EnterInitializationMode");
-    f->exitInitializationMode = (fmi2ComponentTYPE)symbol(f, "fmi2ExitInitializationMode");
-    f->terminate = (fmi2ComponentTYPE)symbol(f, "fmi2Terminate");
-    f->getReal = (fmi2GetRealTYPE)symbol(f, "fmi2GetReal");
-    f->setReal = (fmi2SetRealTYPE)symbol(f, "fmi2SetReal");
-    f->setInteger = (fmi2SetIntegerTYPE)symbol(f, "fmi2SetInteger");
-    f->getInteger = (fmi2GetIntegerTYPE)symbol(f, "fmi2GetInteger");
-    f->reset = (fmi2ComponentTYPE)symbol(f, "fmi2Reset");
-    f->doStep = (fmi2DoStepTYPE)symbol(f, "fmi2DoStep");
+    if (!open_binary(f, dir, PLATFORM, id)) return 0;
+    FMI_CALLS(LOAD, SKIP)
     if (failures) return 0;
     /* fmuResourceLocation: file URI of DIR/resources (file:///C:/... on Windows) */
     snprintf(path, sizeof path, "%s/resources", dir);
@@ -395,7 +406,7 @@ static void check(fmi2Status s, const Fmu *f, const char *call) {
  * fmi3InstantiateCoSimulation with the resources folder's path (with its trailing separator)
  * and, with --event-mode on an FMU that has one, eventModeUsed (earlyReturnAllowed false). */
 static int load3(Fmu *f, const char *dir, const char *cs, const char *root) {
-    char path[4096], id[256], abs[4096], has_event_mode[8] = "";
+    char id[256], abs[4096], has_event_mode[8] = "";
     f->v3 = 1;
     if (!cs || !attribute(cs, "modelIdentifier", id, sizeof id) ||
         !attribute(root, "instantiationToken", f->guid, sizeof f->guid)) {
@@ -404,25 +415,8 @@ static int load3(Fmu *f, const char *dir, const char *cs, const char *root) {
     }
     attribute(cs, "hasEventMode", has_event_mode, sizeof has_event_mode);
     f->event_mode = event_mode_wanted && strcmp(has_event_mode, "true") == 0;
-    snprintf(path, sizeof path, "%s/binaries/" PLATFORM3 "/%s" LIB_SUFFIX, dir, id);
-    if (!(f->lib = lib_open(path))) {
-        fail("cannot load %s: %s", path, lib_error());
-        return 0;
-    }
-    f->instantiate3 = (fmi3InstantiateCoSimulationTYPE)symbol(f, "fmi3InstantiateCoSimulation");
-    f->freeInstance3 = (fmi3FreeInstanceTYPE)symbol(f, "fmi3FreeInstance");
-    f->enterInitializationMode3 =
-        (fmi3EnterInitializationModeTYPE)symbol(f, "fmi3EnterInitializationMode");
-    f->exitInitializationMode3 = (fmi3InstanceTYPE)symbol(f, "fmi3ExitInitializationMode");
-    f->terminate3 = (fmi3InstanceTYPE)symbol(f, "fmi3Terminate");
-    f->enterEventMode3 = (fmi3InstanceTYPE)symbol(f, "fmi3EnterEventMode");
-    f->enterStepMode3 = (fmi3InstanceTYPE)symbol(f, "fmi3EnterStepMode");
-    f->getFloat64 = (fmi3GetFloat64TYPE)symbol(f, "fmi3GetFloat64");
-    f->setFloat64 = (fmi3SetFloat64TYPE)symbol(f, "fmi3SetFloat64");
-    f->getInt32 = (fmi3GetInt32TYPE)symbol(f, "fmi3GetInt32");
-    f->setInt32 = (fmi3SetInt32TYPE)symbol(f, "fmi3SetInt32");
-    f->doStep3 = (fmi3DoStepTYPE)symbol(f, "fmi3DoStep");
-    f->updateDiscreteStates3 = (fmi3UpdateDiscreteStatesTYPE)symbol(f, "fmi3UpdateDiscreteStates");
+    if (!open_binary(f, dir, PLATFORM3, id)) return 0;
+    FMI_CALLS(SKIP, LOAD)
     if (failures) return 0;
     if (!absolute_path(dir, abs, sizeof abs)) strcpy(abs, dir);
 #ifdef _WIN32
