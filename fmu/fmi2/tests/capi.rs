@@ -191,12 +191,7 @@ fn resource_location_is_decoded_or_warned() {
     assert!(messages(log).is_empty(), "{:?}", messages(log));
     let (inst, log) = try_instantiate("r", CS, GUID, Some("http://example.org/r"), true);
     assert!(inst.is_some());
-    let warn = log
-        .lock()
-        .unwrap()
-        .iter()
-        .find(|m| m.message.contains("ignored"))
-        .cloned();
+    let warn = first(&log, |m| m.contains("ignored"));
     assert_eq!(warn.expect("warning").status, fmi2Status::Warning);
 }
 
@@ -473,14 +468,7 @@ fn model_error_enters_error_state_and_reset_restores_start_values() {
     assert_eq!(i.setup(0.0), fmi2Status::Ok);
     assert_eq!(i.enter_init(), fmi2Status::Ok);
     assert_eq!(i.exit_init(), fmi2Status::Error);
-    let m = i
-        .log
-        .lock()
-        .unwrap()
-        .iter()
-        .find(|m| m.message.contains("mass m must be > 0"))
-        .cloned();
-    let m = m.expect("model error logged");
+    let m = first(i.log, |m| m.contains("mass m must be > 0")).expect("model error logged");
     assert_eq!(
         (m.status, m.category.as_str()),
         (fmi2Status::Error, "logStatusError")
@@ -655,14 +643,7 @@ fn a_panic_in_the_model_becomes_fatal_not_a_crash() {
         "tunable: settable after init"
     );
     assert_eq!(i.do_step(0.0, 0.1), fmi2Status::Fatal);
-    let m = i
-        .log
-        .lock()
-        .unwrap()
-        .iter()
-        .find(|m| m.message.starts_with("panic in fmi2DoStep"))
-        .cloned();
-    let m = m.expect("panic logged");
+    let m = first(i.log, |m| m.starts_with("panic in fmi2DoStep")).expect("panic logged");
     assert!(
         m.message.contains("deliberate test panic in do_step"),
         "{}",

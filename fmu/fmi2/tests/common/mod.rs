@@ -294,6 +294,15 @@ pub fn has(log: &Log, needle: &str) -> bool {
         .any(|m| m.message.contains(needle))
 }
 
+/// The first message logged whose text satisfies `pred`.
+pub fn first(log: &Log, pred: impl Fn(&str) -> bool) -> Option<Msg> {
+    log.lock()
+        .unwrap()
+        .iter()
+        .find(|m| pred(&m.message))
+        .cloned()
+}
+
 pub fn clear(log: &Log) {
     log.lock().unwrap().clear();
 }
