@@ -298,6 +298,16 @@ def long_step_warnings(controller_fmu, name, steps):
     return seen
 
 
+def the_one_long_step_warning(controller_fmu, name, steps):
+    """long_step_warnings over `steps`: none after the second step, exactly one after the
+    last; that warning's text."""
+    seen = long_step_warnings(controller_fmu, name, steps)
+    assert seen[1] == [], seen
+    print(seen[-1])
+    assert len(seen[-1]) == 1, seen
+    return seen[-1][0]
+
+
 def run_in_child(function, tmp_path, **kwargs):
     """Run `masters.<function>(**kwargs)` in a child Python (same interpreter) and return
     (its result dict of arrays or None when it failed, the child's stdout + stderr)."""

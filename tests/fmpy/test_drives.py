@@ -503,14 +503,10 @@ def test_libcosim_and_ecos_run_the_drive_ssp_at_its_default_step(robot_dir, tmp_
 
 def test_the_controller_over_drives_warns_above_the_jacobi_limit(robot_dir):
     """With actuation = 2 the long-step warning comes above 0.5 ms (not 2 ms), once."""
-    from masters import long_step_warnings
+    from masters import the_one_long_step_warning
 
-    seen = long_step_warnings(_fmus(robot_dir)["controller"], "drives_long_step",
-                              [DRIVE_JACOBI_LIMIT] * 2 + [2 * DRIVE_JACOBI_LIMIT] * 2)
-    assert seen[1] == [], seen
-    warned = seen[-1]
-    print(warned)
-    assert len(warned) == 1, seen
+    warned = the_one_long_step_warning(_fmus(robot_dir)["controller"], "drives_long_step",
+                                       [DRIVE_JACOBI_LIMIT] * 2 + [2 * DRIVE_JACOBI_LIMIT] * 2)
     assert (f"communication step {2 * DRIVE_JACOBI_LIMIT} s is longer than {DRIVE_JACOBI_LIMIT} s, "
-            f"the longest at which the loop over the drives tracks") in warned[0]
-    assert f"({DRIVE_EXACT_LIMIT} s in the exact order" in warned[0]
+            f"the longest at which the loop over the drives tracks") in warned
+    assert f"({DRIVE_EXACT_LIMIT} s in the exact order" in warned

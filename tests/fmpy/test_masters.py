@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from cdpr_loop import Unit, closed_loop
-from masters import jacobi_loop, libcosim_loop, long_step_warnings, metrics, run_in_child
+from masters import jacobi_loop, libcosim_loop, the_one_long_step_warning, metrics, run_in_child
 
 DURATION = 10.0
 TE = 1e-3
@@ -258,12 +258,9 @@ def test_largest_tracking_step(closed_loop_ssp, fmus, tmp_path):
 
 
 def test_controller_warns_once_when_the_step_is_too_long_to_track(controller_fmu):
-    seen = long_step_warnings(controller_fmu, "controller",
-                              [JACOBI_LIMIT_MS * 1e-3] * 2 + [(JACOBI_LIMIT_MS + 1) * 1e-3] * 3)
-    assert seen[1] == [], seen
-    long_step = seen[-1]
-    print(long_step)
-    assert len(long_step) == 1, seen
+    long_step = the_one_long_step_warning(
+        controller_fmu, "controller",
+        [JACOBI_LIMIT_MS * 1e-3] * 2 + [(JACOBI_LIMIT_MS + 1) * 1e-3] * 3)
     assert (f"communication step {(JACOBI_LIMIT_MS + 1) * 1e-3} s is longer than "
-            f"{JACOBI_LIMIT_MS * 1e-3} s") in long_step[0]
-    assert f"({EXACT_LIMIT_MS * 1e-3} s in the exact order" in long_step[0]
+            f"{JACOBI_LIMIT_MS * 1e-3} s") in long_step
+    assert f"({EXACT_LIMIT_MS * 1e-3} s in the exact order" in long_step
