@@ -76,11 +76,7 @@ class Unit:
 
     def init(self, start=None, t0=0.0):
         self.fmu.setupExperiment(startTime=t0)
-        for name, value in (start or {}).items():
-            if isinstance(value, int) and not isinstance(value, bool):
-                self.fmu.setInteger([self.vr[name]], [value])
-            else:
-                self.fmu.setReal([self.vr[name]], [float(value)])
+        _set_starts(start, self.vr, self.fmu.setInteger, self.fmu.setReal)
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
 
@@ -102,6 +98,16 @@ class Unit:
         except FMICallException:
             pass
         self.fmu.freeInstance()
+
+
+def _set_starts(start, vr, set_int, set_float):
+    """Each value of the dict `start` (variable name: value) through set_int when it is an
+    int (not a bool), through set_float otherwise."""
+    for name, value in (start or {}).items():
+        if isinstance(value, int) and not isinstance(value, bool):
+            set_int([vr[name]], [value])
+        else:
+            set_float([vr[name]], [float(value)])
 
 
 class Unit3:
@@ -143,11 +149,7 @@ class Unit3:
 
     def init(self, start=None, t0=0.0):
         self.fmu.enterInitializationMode(startTime=t0)
-        for name, value in (start or {}).items():
-            if isinstance(value, int) and not isinstance(value, bool):
-                self.fmu.setInt32([self.vr[name]], [value])
-            else:
-                self.fmu.setFloat64([self.vr[name]], [float(value)])
+        _set_starts(start, self.vr, self.fmu.setInt32, self.fmu.setFloat64)
         self.fmu.exitInitializationMode()
         self.in_event_mode = self.event_mode
 
