@@ -110,7 +110,8 @@ pub fn initial_unknowns(info: &ModelInfo) -> BTreeSet<usize> {
     set
 }
 
-fn b(v: bool) -> &'static str {
+/// An XML boolean.
+pub fn b(v: bool) -> &'static str {
     if v {
         "true"
     } else {
@@ -118,22 +119,37 @@ fn b(v: bool) -> &'static str {
     }
 }
 
-fn write_all(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()> {
+/// The XML declaration, then the `<fmiModelDescription>` start of `info` for FMI `version`
+/// ("2.0", "3.0"): its name, its token under `token` (`guid`, `instantiationToken`), the
+/// description and version when there are any, `tool` as the generation tool and the
+/// structured naming convention; the caller adds its own attributes and the content.
+pub fn write_root<'a>(
+    w: &'a mut Writer<Vec<u8>>,
+    info: &'a ModelInfo,
+    version: &'a str,
+    token: &'a str,
+    tool: &'a str,
+) -> io::Result<quick_xml::writer::ElementWriter<'a, Vec<u8>>> {
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let n_ei = info.event_indicators.to_string();
     let mut root = w
         .create_element("fmiModelDescription")
-        .with_attribute(("fmiVersion", "2.0"))
+        .with_attribute(("fmiVersion", version))
         .with_attribute(("modelName", info.model_name.as_str()))
-        .with_attribute(("guid", info.guid.as_str()));
+        .with_attribute((token, info.guid.as_str()));
     if !info.description.is_empty() {
         root = root.with_attribute(("description", info.description.as_str()));
     }
     if !info.version.is_empty() {
         root = root.with_attribute(("version", info.version.as_str()));
     }
-    root.with_attribute(("generationTool", "fmi2-export"))
-        .with_attribute(("variableNamingConvention", "structured"))
+    Ok(root
+        .with_attribute(("generationTool", tool))
+        .with_attribute(("variableNamingConvention", "structured")))
+}
+
+fn write_all(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()> {
+    let n_ei = info.event_indicators.to_string();
+    write_root(w, info, "2.0", "guid", "fmi2-export")?
         .with_attribute(("numberOfEventIndicators", n_ei.as_str()))
         .write_inner_content(|w| write_body(w, info))?;
     Ok(())

@@ -11,8 +11,8 @@ use std::collections::BTreeSet;
 use std::io;
 
 use fmi2_export::check::{is_continuous_known, is_initial_known, resolve_dependency};
+use fmi2_export::xml::b;
 use fmi2_export::{Causality, ModelInfo, Start, TypeClass, VarType, Variable};
-use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
 use crate::arrays::{layout, merge_descriptions, Dim, Fmi3Var, Kind, Layout};
@@ -53,29 +53,8 @@ pub fn model_description(info: &ModelInfo, options: &Options) -> Result<String, 
     Ok(s)
 }
 
-fn b(v: bool) -> &'static str {
-    if v {
-        "true"
-    } else {
-        "false"
-    }
-}
-
 fn write_all(w: &mut W, info: &ModelInfo, options: &Options, l: &Layout) -> io::Result<()> {
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let mut root = w
-        .create_element("fmiModelDescription")
-        .with_attribute(("fmiVersion", "3.0"))
-        .with_attribute(("modelName", info.model_name.as_str()))
-        .with_attribute(("instantiationToken", info.guid.as_str()));
-    if !info.description.is_empty() {
-        root = root.with_attribute(("description", info.description.as_str()));
-    }
-    if !info.version.is_empty() {
-        root = root.with_attribute(("version", info.version.as_str()));
-    }
-    root.with_attribute(("generationTool", "fmi3-export"))
-        .with_attribute(("variableNamingConvention", "structured"))
+    fmi2_export::xml::write_root(w, info, "3.0", "instantiationToken", "fmi3-export")?
         .write_inner_content(|w| {
             write_interfaces(w, info, options)?;
             fmi2_export::xml::write_units(w, info)?;
