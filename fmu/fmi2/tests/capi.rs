@@ -191,7 +191,7 @@ fn resource_location_is_decoded_or_warned() {
     assert!(messages(log).is_empty(), "{:?}", messages(log));
     let (inst, log) = try_instantiate("r", CS, GUID, Some("http://example.org/r"), true);
     assert!(inst.is_some());
-    let warn = first(&log, |m| m.contains("ignored"));
+    let warn = first(log, |m| m.contains("ignored"));
     assert_eq!(warn.expect("warning").status, fmi2Status::Warning);
 }
 
