@@ -27,9 +27,15 @@ pub fn verify<M: Model>(committed: &str, package: &str) {
     assert!(problems.is_empty(), "{problems:#?}");
     let starts = start_mismatches::<M>();
     assert!(starts.is_empty(), "{starts:#?}");
-    let generated = crate::xml::model_description(&info);
+    verify_file(committed, &crate::xml::model_description(&info), package);
+}
+
+/// Panics unless the file at `committed` holds `generated`; with `UPDATE_MODEL_DESCRIPTION`
+/// set, `generated` is written there first. `package` names the crate in the message (how
+/// to regenerate).
+pub fn verify_file(committed: &str, generated: &str, package: &str) {
     if std::env::var_os(UPDATE).is_some() {
-        std::fs::write(committed, &generated).expect("write modelDescription");
+        std::fs::write(committed, generated).expect("write modelDescription");
     }
     let on_disk = std::fs::read_to_string(committed).unwrap_or_default();
     assert!(

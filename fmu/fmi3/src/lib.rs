@@ -89,14 +89,7 @@ pub fn verify(info: &fmi2_export::ModelInfo, options: &Options, committed: &str,
         Ok(xml) => xml,
         Err(e) => panic!("the FMI 3.0 description of {}: {e}", info.model_name),
     };
-    if std::env::var_os(UPDATE).is_some() {
-        std::fs::write(committed, &generated).expect("write the FMI 3.0 modelDescription");
-    }
-    let on_disk = std::fs::read_to_string(committed).unwrap_or_default();
-    assert!(
-        on_disk == generated,
-        "{committed} differs from what the code generates: the declaration changed. Review the change, then regenerate it with {UPDATE}=1 cargo test -p {package} --test model_description"
-    );
+    fmi2_export::contract::verify_file(committed, &generated, package);
 }
 
 /// Re-exports used by the code that [`export_fmu3!`] expands to (not a stable API).
