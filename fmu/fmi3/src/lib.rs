@@ -155,11 +155,7 @@ pub fn read_library(
 macro_rules! export_fmu3 {
     ($model:ty) => {
         const _: () = {
-            use $crate::__export as x;
-            use $crate::__export::capi;
-            use $crate::__export::c2;
-            use $crate::__export::Fmi3Status as S;
-            use $crate::__export::Function as F;
+            use $crate::__export::{self as x, c2, capi, Fmi3Status as S, Function as F};
             use ::std::ffi::{c_char, c_void};
             type M = $model;
             type Inst = *mut c_void;
