@@ -239,61 +239,40 @@ macro_rules! export_fmu3 {
                 fmi3Terminate(c: Inst) -> S = capi::plain::<M>(c, "fmi3Terminate", c2::terminate::<M>);
                 /// fmi3Reset.
                 fmi3Reset(c: Inst) -> S = capi::plain::<M>(c, "fmi3Reset", c2::reset::<M>);
-
-                /// fmi3GetFloat32 (no Float32 variable).
-                fmi3GetFloat32(c: Inst, vr: Vr, nvr: usize, v: *mut f32, n: usize) -> S = capi::get::<M, f32>(c, vr, nvr, v, n);
-                /// fmi3GetFloat64.
-                fmi3GetFloat64(c: Inst, vr: Vr, nvr: usize, v: *mut f64, n: usize) -> S = capi::get::<M, f64>(c, vr, nvr, v, n);
-                /// fmi3GetInt8 (no Int8 variable).
-                fmi3GetInt8(c: Inst, vr: Vr, nvr: usize, v: *mut i8, n: usize) -> S = capi::get::<M, i8>(c, vr, nvr, v, n);
-                /// fmi3GetUInt8 (no UInt8 variable).
-                fmi3GetUInt8(c: Inst, vr: Vr, nvr: usize, v: *mut u8, n: usize) -> S = capi::get::<M, u8>(c, vr, nvr, v, n);
-                /// fmi3GetInt16 (no Int16 variable).
-                fmi3GetInt16(c: Inst, vr: Vr, nvr: usize, v: *mut i16, n: usize) -> S = capi::get::<M, i16>(c, vr, nvr, v, n);
-                /// fmi3GetUInt16 (no UInt16 variable).
-                fmi3GetUInt16(c: Inst, vr: Vr, nvr: usize, v: *mut u16, n: usize) -> S = capi::get::<M, u16>(c, vr, nvr, v, n);
-                /// fmi3GetInt32.
-                fmi3GetInt32(c: Inst, vr: Vr, nvr: usize, v: *mut i32, n: usize) -> S = capi::get::<M, i32>(c, vr, nvr, v, n);
-                /// fmi3GetUInt32 (no UInt32 variable).
-                fmi3GetUInt32(c: Inst, vr: Vr, nvr: usize, v: *mut u32, n: usize) -> S = capi::get::<M, u32>(c, vr, nvr, v, n);
-                /// fmi3GetInt64 (the Enumerations).
-                fmi3GetInt64(c: Inst, vr: Vr, nvr: usize, v: *mut i64, n: usize) -> S = capi::get::<M, i64>(c, vr, nvr, v, n);
-                /// fmi3GetUInt64 (the structural parameter cables).
-                fmi3GetUInt64(c: Inst, vr: Vr, nvr: usize, v: *mut u64, n: usize) -> S = capi::get::<M, u64>(c, vr, nvr, v, n);
-                /// fmi3GetBoolean.
-                fmi3GetBoolean(c: Inst, vr: Vr, nvr: usize, v: *mut bool, n: usize) -> S = capi::get::<M, bool>(c, vr, nvr, v, n);
-                /// fmi3GetString.
-                fmi3GetString(c: Inst, vr: Vr, nvr: usize, v: *mut *const c_char, n: usize) -> S = capi::get::<M, *const c_char>(c, vr, nvr, v, n);
+            );
+            $crate::export_fmu3!(@get_set
+                /// fmi3GetFloat32, fmi3SetFloat32 (no Float32 variable).
+                fmi3GetFloat32 / fmi3SetFloat32: f32;
+                /// fmi3GetFloat64, fmi3SetFloat64.
+                fmi3GetFloat64 / fmi3SetFloat64: f64;
+                /// fmi3GetInt8, fmi3SetInt8 (no Int8 variable).
+                fmi3GetInt8 / fmi3SetInt8: i8;
+                /// fmi3GetUInt8, fmi3SetUInt8 (no UInt8 variable).
+                fmi3GetUInt8 / fmi3SetUInt8: u8;
+                /// fmi3GetInt16, fmi3SetInt16 (no Int16 variable).
+                fmi3GetInt16 / fmi3SetInt16: i16;
+                /// fmi3GetUInt16, fmi3SetUInt16 (no UInt16 variable).
+                fmi3GetUInt16 / fmi3SetUInt16: u16;
+                /// fmi3GetInt32, fmi3SetInt32.
+                fmi3GetInt32 / fmi3SetInt32: i32;
+                /// fmi3GetUInt32, fmi3SetUInt32 (no UInt32 variable).
+                fmi3GetUInt32 / fmi3SetUInt32: u32;
+                /// fmi3GetInt64, fmi3SetInt64 (the Enumerations).
+                fmi3GetInt64 / fmi3SetInt64: i64;
+                /// fmi3GetUInt64, fmi3SetUInt64 (the structural parameter cables, not settable).
+                fmi3GetUInt64 / fmi3SetUInt64: u64;
+                /// fmi3GetBoolean, fmi3SetBoolean.
+                fmi3GetBoolean / fmi3SetBoolean: bool;
+                /// fmi3GetString, fmi3SetString.
+                fmi3GetString / fmi3SetString: *const c_char;
+            );
+            $crate::export_fmu3!(@symbols
                 /// fmi3GetBinary (no Binary variable).
                 fmi3GetBinary(c: Inst, vr: Vr, nvr: usize, _sizes: *mut usize, _v: *mut *const u8, _n: usize) -> S
                     = capi::no_such_type::<M>(c, "fmi3GetBinary", "Binary", vr, nvr);
                 /// fmi3GetClock (no Clock variable).
                 fmi3GetClock(c: Inst, vr: Vr, nvr: usize, _v: *mut bool) -> S
                     = capi::no_such_type::<M>(c, "fmi3GetClock", "Clock", vr, nvr);
-                /// fmi3SetFloat32 (no Float32 variable).
-                fmi3SetFloat32(c: Inst, vr: Vr, nvr: usize, v: *const f32, n: usize) -> S = capi::set::<M, f32>(c, vr, nvr, v, n);
-                /// fmi3SetFloat64.
-                fmi3SetFloat64(c: Inst, vr: Vr, nvr: usize, v: *const f64, n: usize) -> S = capi::set::<M, f64>(c, vr, nvr, v, n);
-                /// fmi3SetInt8 (no Int8 variable).
-                fmi3SetInt8(c: Inst, vr: Vr, nvr: usize, v: *const i8, n: usize) -> S = capi::set::<M, i8>(c, vr, nvr, v, n);
-                /// fmi3SetUInt8 (no UInt8 variable).
-                fmi3SetUInt8(c: Inst, vr: Vr, nvr: usize, v: *const u8, n: usize) -> S = capi::set::<M, u8>(c, vr, nvr, v, n);
-                /// fmi3SetInt16 (no Int16 variable).
-                fmi3SetInt16(c: Inst, vr: Vr, nvr: usize, v: *const i16, n: usize) -> S = capi::set::<M, i16>(c, vr, nvr, v, n);
-                /// fmi3SetUInt16 (no UInt16 variable).
-                fmi3SetUInt16(c: Inst, vr: Vr, nvr: usize, v: *const u16, n: usize) -> S = capi::set::<M, u16>(c, vr, nvr, v, n);
-                /// fmi3SetInt32.
-                fmi3SetInt32(c: Inst, vr: Vr, nvr: usize, v: *const i32, n: usize) -> S = capi::set::<M, i32>(c, vr, nvr, v, n);
-                /// fmi3SetUInt32 (no UInt32 variable).
-                fmi3SetUInt32(c: Inst, vr: Vr, nvr: usize, v: *const u32, n: usize) -> S = capi::set::<M, u32>(c, vr, nvr, v, n);
-                /// fmi3SetInt64 (the Enumerations).
-                fmi3SetInt64(c: Inst, vr: Vr, nvr: usize, v: *const i64, n: usize) -> S = capi::set::<M, i64>(c, vr, nvr, v, n);
-                /// fmi3SetUInt64 (cables is not settable).
-                fmi3SetUInt64(c: Inst, vr: Vr, nvr: usize, v: *const u64, n: usize) -> S = capi::set::<M, u64>(c, vr, nvr, v, n);
-                /// fmi3SetBoolean.
-                fmi3SetBoolean(c: Inst, vr: Vr, nvr: usize, v: *const bool, n: usize) -> S = capi::set::<M, bool>(c, vr, nvr, v, n);
-                /// fmi3SetString.
-                fmi3SetString(c: Inst, vr: Vr, nvr: usize, v: *const *const c_char, n: usize) -> S = capi::set::<M, *const c_char>(c, vr, nvr, v, n);
                 /// fmi3SetBinary (no Binary variable).
                 fmi3SetBinary(c: Inst, vr: Vr, nvr: usize, _sizes: *const usize, _v: *const *const u8, _n: usize) -> S
                     = capi::no_such_type::<M>(c, "fmi3SetBinary", "Binary", vr, nvr);
@@ -422,6 +401,16 @@ macro_rules! export_fmu3 {
     };
 
     // One `#[no_mangle] unsafe extern "C"` symbol per entry: `doc name(args) -> ret = call;`.
+    (@get_set $($(#[$doc:meta])* $get:ident / $set:ident: $t:ty;)*) => {
+        $crate::export_fmu3!(@symbols $(
+            $(#[$doc])*
+            $get(c: Inst, vr: Vr, nvr: usize, v: *mut $t, n: usize) -> S
+                = capi::get::<M, $t>(c, vr, nvr, v, n);
+            $(#[$doc])*
+            $set(c: Inst, vr: Vr, nvr: usize, v: *const $t, n: usize) -> S
+                = capi::set::<M, $t>(c, vr, nvr, v, n);
+        )*);
+    };
     (@symbols $($(#[$doc:meta])* $sym:ident($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)?
         = $call:expr;)*) => {
         $(
