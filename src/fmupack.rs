@@ -29,10 +29,10 @@ pub enum ResourcesError {
         #[source]
         source: std::io::Error,
     },
-    /// The scenario's `[robot]` section does not name a robot file (the message of
-    /// [`cdpr_fmu_common::scenario_robot`]).
-    #[error("{0}")]
-    ScenarioRobot(String),
+    /// The scenario's `[robot]` section does not name a robot file
+    /// ([`cdpr_fmu_common::scenario_robot`]).
+    #[error(transparent)]
+    ScenarioRobot(cdpr_fmu_common::ResourceError),
     /// The scenario or a robot breaks the loader's rules.
     #[error(transparent)]
     Description(#[from] DescriptionError),

@@ -276,5 +276,9 @@ fn on_cogiro_the_workspace_check_alone_would_pass_a_scenario_the_astc_loses() {
     s.disturbance.scale = template.disturbance.scale * f.weight_ratio;
     check_workspace(&s).unwrap();
     let why = holds(&s).unwrap_err();
-    assert!(why.contains("consecutive samples"), "{why}");
+    assert!(
+        matches!(why, cdpr::fit::HoldError::Saturated { .. }),
+        "{why}"
+    );
+    assert!(why.to_string().contains("consecutive samples"), "{why}");
 }

@@ -168,8 +168,62 @@ pub enum FitError {
     NoReference(Box<WorkspaceViolation>),
     /// Every candidate that passed the workspace check lost the closed loop or tracked
     /// worse than [`TRACKING_LIMIT`].
-    #[error("no reference and pulses about the home both pass the workspace check and keep the closed loop from diverging with ASTC+FF tracking within {TRACKING_LIMIT} of the amplitude in position and {ROTATION_TRACKING_LIMIT} of the template's rotation amplitude in orientation; the last one that passed the check: {0}")]
-    DoesNotHold(String),
+    #[error("no reference and pulses about the home both pass the workspace check and keep the closed loop from diverging with ASTC+FF tracking within {TRACKING_LIMIT} of the amplitude in position and {ROTATION_TRACKING_LIMIT} of the template's rotation amplitude in orientation; the last one that passed the check: amplitudes x {amplitude_scale}, pulses x {disturbance_factor} of the weight-scaled: {why}")]
+    DoesNotHold {
+        /// The factor on the template's amplitudes of that candidate.
+        amplitude_scale: f64,
+        /// The factor on its weight-scaled pulses.
+        disturbance_factor: f64,
+        /// Why the closed loop did not hold or track on it.
+        why: HoldError,
+    },
+}
+
+/// Why the closed loop does not hold ([`holds`]) or track ([`tracks`]) on a scenario.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum HoldError {
+    /// The run of `law` failed.
+    #[error("{law}: {message}")]
+    Failed {
+        /// The law.
+        law: Law,
+        /// The run's error.
+        message: String,
+    },
+    /// `law` commanded infeasible wrenches.
+    #[error("{law} commanded {count} infeasible wrenches")]
+    Infeasible {
+        /// The law.
+        law: Law,
+        /// How many samples.
+        count: usize,
+    },
+    /// `law` had its demanded wrench saturated on too many consecutive samples.
+    #[error("{law} saturated its demanded wrench on {run} consecutive samples (RMS |e_pos| {:.3} mm)", .rms_e_pos * 1e3)]
+    Saturated {
+        /// The law.
+        law: Law,
+        /// The longest run of saturated samples.
+        run: usize,
+        /// Its RMS |e_pos| [m].
+        rms_e_pos: f64,
+    },
+    /// ASTC+FF's RMS error `error` is NaN or above `limit` times the amplitude.
+    #[error("ASTC+FF tracks at {:.3} m{unit} RMS |{error}|, {:.2e} of the {about} {amplitude:.3} {unit} (at most {limit:e})", .rms * 1e3, .rms / .amplitude)]
+    Tracking {
+        /// The RMS error [`unit`].
+        rms: f64,
+        /// The limit, relative to the amplitude.
+        limit: f64,
+        /// The amplitude [`unit`].
+        amplitude: f64,
+        /// The error's name (`e_pos`, `e_rot`).
+        error: &'static str,
+        /// Its unit (`m`, `rad`).
+        unit: &'static str,
+        /// What the amplitude is.
+        about: &'static str,
+    },
 }
 
 /// Does the closed loop hold on `s`? ASTC+FF and ASTC (whatever `s.laws` lists) run the
@@ -178,25 +232,29 @@ pub enum FitError {
 /// [`INFEASIBLE_RUN_WARNING`] or more consecutive samples (docs/divergence.md §4). The
 /// error says which law and what happened. Returns ASTC+FF's RMS |e_pos| [m] and RMS
 /// |e_rot| [rad].
-pub fn holds(s: &Scenario) -> Result<(f64, f64), String> {
+pub fn holds(s: &Scenario) -> Result<(f64, f64), HoldError> {
     let mut rms = (f64::NAN, f64::NAN);
     for law in [Law::AstcFf, Law::Astc] {
         let mut acc = MetricsAccumulator::new(s.plant.cables());
-        simulate_into(s, law, RunOptions::default(), &mut acc, &mut |_, _| {})
-            .map_err(|e| format!("{law}: {e}"))?;
+        simulate_into(s, law, RunOptions::default(), &mut acc, &mut |_, _| {}).map_err(|e| {
+            HoldError::Failed {
+                law,
+                message: e.to_string(),
+            }
+        })?;
         let m = acc.finish();
         if m.infeasible_steps > 0 {
-            return Err(format!(
-                "{law} commanded {} infeasible wrenches",
-                m.infeasible_steps
-            ));
+            return Err(HoldError::Infeasible {
+                law,
+                count: m.infeasible_steps,
+            });
         }
         if m.longest_saturated_run >= INFEASIBLE_RUN_WARNING as usize {
-            return Err(format!(
-                "{law} saturated its demanded wrench on {} consecutive samples (RMS |e_pos| {:.3} mm)",
-                m.longest_saturated_run,
-                m.rms_e_pos * 1e3
-            ));
+            return Err(HoldError::Saturated {
+                law,
+                run: m.longest_saturated_run,
+                rms_e_pos: m.rms_e_pos,
+            });
         }
         if law == Law::AstcFf {
             rms = (m.rms_e_pos, m.rms_e_rot);
@@ -208,7 +266,7 @@ pub fn holds(s: &Scenario) -> Result<(f64, f64), String> {
 /// Does ASTC+FF track on `s`, holding ([`holds`]) with an RMS |e_pos| of at most
 /// [`TRACKING_LIMIT`] times `amplitude` [m] and an RMS |e_rot| of at most
 /// [`ROTATION_TRACKING_LIMIT`] times `rotation` [rad]? Returns those RMS errors [m, rad].
-pub fn tracks(s: &Scenario, amplitude: f64, rotation: f64) -> Result<(f64, f64), String> {
+pub fn tracks(s: &Scenario, amplitude: f64, rotation: f64) -> Result<(f64, f64), HoldError> {
     let (pos, rot) = holds(s)?;
     tracked(pos, TRACKING_LIMIT, amplitude, "e_pos", "m", "amplitude")?;
     tracked(
@@ -222,24 +280,25 @@ pub fn tracks(s: &Scenario, amplitude: f64, rotation: f64) -> Result<(f64, f64),
     Ok((pos, rot))
 }
 
-/// `Err` when the RMS error `rms` [`unit`] of ASTC+FF is NaN or above `limit` times the
-/// amplitude `amplitude` [`unit`]; the message names the error |`error`|, in milli-`unit`, and
-/// the amplitude as `about`.
+/// [`HoldError::Tracking`] when the RMS error `rms` [`unit`] of ASTC+FF is NaN or above
+/// `limit` times the amplitude `amplitude` [`unit`].
 fn tracked(
     rms: f64,
     limit: f64,
     amplitude: f64,
-    error: &str,
-    unit: &str,
-    about: &str,
-) -> Result<(), String> {
+    error: &'static str,
+    unit: &'static str,
+    about: &'static str,
+) -> Result<(), HoldError> {
     if rms.is_nan() || rms > limit * amplitude {
-        return Err(format!(
-            "ASTC+FF tracks at {:.3} m{unit} RMS |{error}|, {:.2e} of the {about} {:.3} {unit} (at most {limit:e})",
-            rms * 1e3,
-            rms / amplitude,
-            amplitude
-        ));
+        return Err(HoldError::Tracking {
+            rms,
+            limit,
+            amplitude,
+            error,
+            unit,
+            about,
+        });
     }
     Ok(())
 }
@@ -453,9 +512,11 @@ pub fn fit(
         let (rms_e_pos, rms_e_rot) = match tracks(&s, amplitude, rotation) {
             Ok(r) => r,
             Err(why) => {
-                lost = Some(format!(
-                    "amplitudes x {a}, pulses x {d} of the weight-scaled: {why}"
-                ));
+                lost = Some(FitError::DoesNotHold {
+                    amplitude_scale: a,
+                    disturbance_factor: d,
+                    why,
+                });
                 continue;
             }
         };
@@ -479,7 +540,7 @@ pub fn fit(
         });
     }
     Err(match lost {
-        Some(why) => FitError::DoesNotHold(why),
+        Some(e) => e,
         None => FitError::NoReference(violation.expect("a candidate was checked")),
     })
 }

@@ -176,7 +176,7 @@ pub fn configuration(dir: &Path) -> ModelResult<Option<String>> {
 }
 
 /// Why the resources of an FMU packed for a scenario cannot be found or written
-/// ([`write_resources`]; [`scenario_robot`] gives its text).
+/// ([`write_resources`], [`scenario_robot`]).
 #[derive(Debug, thiserror::Error)]
 pub enum ResourceError {
     /// A file or folder that cannot be read, created or written.
@@ -205,21 +205,9 @@ pub enum ResourceError {
     },
 }
 
-impl From<ResourceError> for String {
-    fn from(e: ResourceError) -> String {
-        e.to_string()
-    }
-}
-
 /// The robot file a scenario's `[robot]` section names for `key` (`plant`, `nominal`),
-/// relative to the scenario file `scenario` whose text is `text`; the error is the text of
-/// a [`ResourceError`] (what `cdpr pack` reports as it is).
-pub fn scenario_robot(text: &str, scenario: &Path, key: &str) -> Result<PathBuf, String> {
-    robot_file(text, scenario, key).map_err(String::from)
-}
-
-/// [`scenario_robot`] with the typed error.
-fn robot_file(text: &str, scenario: &Path, key: &str) -> Result<PathBuf, ResourceError> {
+/// relative to the scenario file `scenario` whose text is `text`.
+pub fn scenario_robot(text: &str, scenario: &Path, key: &str) -> Result<PathBuf, ResourceError> {
     let table: toml::Table = toml::from_str(text).map_err(|source| ResourceError::Toml {
         path: scenario.to_path_buf(),
         source,
@@ -247,7 +235,7 @@ pub fn write_resources(scenario: &Path, name: &str, dir: &Path) -> Result<(), Re
     };
     let text = std::fs::read_to_string(scenario).map_err(io(scenario))?;
     let robot = |key: &str| -> Result<String, ResourceError> {
-        let p = robot_file(&text, scenario, key)?;
+        let p = scenario_robot(&text, scenario, key)?;
         std::fs::read_to_string(&p).map_err(io(&p))
     };
     let files = [
@@ -343,7 +331,7 @@ pub fn check_every_robot<M: fmi2_export::Model>(
             .into_owned();
         let dir = scratch.join(&name);
         let r = write_resources(&file, &name, &dir)
-            .map_err(String::from)
+            .map_err(|e| e.to_string())
             .and_then(|()| {
                 let problems = fmi2_export::contract::configured_start_mismatches::<M>(Some(&dir))?;
                 let text = M::configuration(&dir)?.ok_or("no configuration")?;
