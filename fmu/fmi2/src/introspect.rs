@@ -7,7 +7,73 @@
 //! adapter crates (which would clash on the `fmi2…` symbols).
 
 use std::ffi::{c_char, CStr};
-use std::path::Path;
+use std::path::{Path, PathBuf};
+
+/// Why a shared library's description could not be read ([`read_library`],
+/// [`read_library_configured`], and `fmi3_export::read_library`).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum IntrospectError {
+    /// The library could not be loaded.
+    #[error("cannot load {}: {message}", path.display())]
+    Load {
+        /// The library.
+        path: PathBuf,
+        /// The loader's message.
+        message: String,
+    },
+    /// The library lacks a symbol of the export layer.
+    #[error("{} has no symbol {symbol} ({hint}): {message}", path.display())]
+    NoSymbol {
+        /// The library.
+        path: PathBuf,
+        /// The symbol.
+        symbol: String,
+        /// What its absence suggests.
+        hint: &'static str,
+        /// The loader's message.
+        message: String,
+    },
+    /// A description function returned NULL (it panicked).
+    #[error("{symbol} of {} failed (panicked)", path.display())]
+    Panicked {
+        /// The library.
+        path: PathBuf,
+        /// The function.
+        symbol: String,
+    },
+    /// The resources folder's path holds a NUL byte.
+    #[error("{}: a path with a NUL byte", dir.display())]
+    NulInPath {
+        /// The folder.
+        dir: PathBuf,
+    },
+    /// The model refused the configuration in the folder.
+    #[error("{}: the configuration in {}: {why}", path.display(), dir.display())]
+    Refused {
+        /// The library.
+        path: PathBuf,
+        /// The resources folder.
+        dir: PathBuf,
+        /// The model's reason.
+        why: String,
+    },
+    /// The model found no configuration in the folder.
+    #[error("{}: the model finds no configuration in {}", path.display(), dir.display())]
+    NoConfiguration {
+        /// The library.
+        path: PathBuf,
+        /// The resources folder.
+        dir: PathBuf,
+    },
+    /// The library's description function reported an error (FMI 3.0).
+    #[error("{}: {message}", path.display())]
+    Described {
+        /// The library.
+        path: PathBuf,
+        /// The library's message.
+        message: String,
+    },
+}
 
 /// What a shared library built with [`crate::export_fmu!`] says about its model.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -25,7 +91,7 @@ pub struct LibraryDescription {
 /// Load `path` and read its [`LibraryDescription`].
 ///
 /// Loading a library runs its initializers; only load libraries you built.
-pub fn read_library(path: &Path) -> Result<LibraryDescription, String> {
+pub fn read_library(path: &Path) -> Result<LibraryDescription, IntrospectError> {
     read(path, None)
 }
 
@@ -36,37 +102,45 @@ pub fn read_library(path: &Path) -> Result<LibraryDescription, String> {
 pub fn read_library_configured(
     path: &Path,
     resource_dir: &Path,
-) -> Result<LibraryDescription, String> {
+) -> Result<LibraryDescription, IntrospectError> {
     read(path, Some(resource_dir))
 }
 
-fn read(path: &Path, resource_dir: Option<&Path>) -> Result<LibraryDescription, String> {
+fn read(path: &Path, resource_dir: Option<&Path>) -> Result<LibraryDescription, IntrospectError> {
     // SAFETY: loading a shared library runs its initialization code; the caller only passes
     // libraries built from this workspace (Rust cdylibs without custom initializers).
-    let lib = unsafe { libloading::Library::new(path) }
-        .map_err(|e| format!("cannot load {}: {e}", path.display()))?;
-    let get = |symbol: &str| -> Result<String, String> {
+    let lib = unsafe { libloading::Library::new(path) }.map_err(|e| IntrospectError::Load {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    })?;
+    let get = |symbol: &str| -> Result<String, IntrospectError> {
         // SAFETY: the symbol, when present, was emitted by export_fmu! with exactly this
         // signature: `extern "C" fn() -> *const c_char`.
         let f = unsafe { lib.get::<unsafe extern "C" fn() -> *const c_char>(symbol.as_bytes()) }
-            .map_err(|e| {
-                format!(
-                    "{} has no symbol {symbol} (not built with export_fmu!?): {e}",
-                    path.display()
-                )
+            .map_err(|e| IntrospectError::NoSymbol {
+                path: path.to_path_buf(),
+                symbol: symbol.to_string(),
+                hint: "not built with export_fmu!?",
+                message: e.to_string(),
             })?;
         // SAFETY: the function takes no argument and returns a pointer to a static string.
         let p = unsafe { f() };
         if p.is_null() {
-            return Err(format!("{symbol} of {} failed (panicked)", path.display()));
+            return Err(IntrospectError::Panicked {
+                path: path.to_path_buf(),
+                symbol: symbol.to_string(),
+            });
         }
         // SAFETY: non-NULL pointer to a NUL-terminated string owned by a `static` of the
         // library, which stays loaded while `lib` lives; it is copied before `lib` is dropped.
         Ok(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
     };
     if let Some(dir) = resource_dir {
-        let c_dir = std::ffi::CString::new(dir.to_string_lossy().as_bytes())
-            .map_err(|_| format!("{}: a path with a NUL byte", dir.display()))?;
+        let c_dir = std::ffi::CString::new(dir.to_string_lossy().as_bytes()).map_err(|_| {
+            IntrospectError::NulInPath {
+                dir: dir.to_path_buf(),
+            }
+        })?;
         // SAFETY: the symbol, when present, was emitted by export_fmu! with exactly this
         // signature: `unsafe extern "C" fn(*const c_char, i32) -> *const c_char`.
         let describe = unsafe {
@@ -74,11 +148,11 @@ fn read(path: &Path, resource_dir: Option<&Path>) -> Result<LibraryDescription, 
                 b"fmi2_export_describe",
             )
         }
-        .map_err(|e| {
-            format!(
-                "{} has no symbol fmi2_export_describe (built with an older fmi2-export?): {e}",
-                path.display()
-            )
+        .map_err(|e| IntrospectError::NoSymbol {
+            path: path.to_path_buf(),
+            symbol: "fmi2_export_describe".into(),
+            hint: "built with an older fmi2-export?",
+            message: e.to_string(),
         })?;
         let text = |what: i32| -> Option<String> {
             // SAFETY: `c_dir` is NUL-terminated and outlives the call.
@@ -88,18 +162,15 @@ fn read(path: &Path, resource_dir: Option<&Path>) -> Result<LibraryDescription, 
             (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
         };
         if let Some(e) = text(4) {
-            return Err(format!(
-                "{}: the configuration in {}: {e}",
-                path.display(),
-                dir.display()
-            ));
+            return Err(IntrospectError::Refused {
+                path: path.to_path_buf(),
+                dir: dir.to_path_buf(),
+                why: e,
+            });
         }
-        let xml = text(0).ok_or_else(|| {
-            format!(
-                "{}: the model finds no configuration in {}",
-                path.display(),
-                dir.display()
-            )
+        let xml = text(0).ok_or_else(|| IntrospectError::NoConfiguration {
+            path: path.to_path_buf(),
+            dir: dir.to_path_buf(),
         })?;
         let problems = text(3).unwrap_or_default();
         return Ok(LibraryDescription {

@@ -109,24 +109,32 @@ pub mod __export {
 pub fn read_library(
     path: &std::path::Path,
     resource_dir: Option<&std::path::Path>,
-) -> Result<String, String> {
+) -> Result<String, fmi2_export::introspect::IntrospectError> {
+    use fmi2_export::introspect::IntrospectError;
     type Describe =
         unsafe extern "C" fn(*const std::ffi::c_char, *mut u8, usize, *mut i32) -> usize;
     // SAFETY: loading a library runs its initialization code; the caller passes libraries
     // built from this workspace.
-    let lib = unsafe { libloading::Library::new(path) }
-        .map_err(|e| format!("cannot load {}: {e}", path.display()))?;
+    let lib = unsafe { libloading::Library::new(path) }.map_err(|e| IntrospectError::Load {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    })?;
     // SAFETY: the symbol, when present, was emitted by export_fmu3! with this signature.
     let describe = unsafe { lib.get::<Describe>(b"fmi3_export_describe") }.map_err(|e| {
-        format!(
-            "{} has no symbol fmi3_export_describe (not built with export_fmu3!): {e}",
-            path.display()
-        )
+        IntrospectError::NoSymbol {
+            path: path.to_path_buf(),
+            symbol: "fmi3_export_describe".into(),
+            hint: "not built with export_fmu3!",
+            message: e.to_string(),
+        }
     })?;
     let dir = match resource_dir {
         Some(d) => Some(
-            std::ffi::CString::new(d.to_string_lossy().as_bytes())
-                .map_err(|_| format!("{}: a path with a NUL byte", d.display()))?,
+            std::ffi::CString::new(d.to_string_lossy().as_bytes()).map_err(|_| {
+                IntrospectError::NulInPath {
+                    dir: d.to_path_buf(),
+                }
+            })?,
         ),
         None => None,
     };
@@ -140,7 +148,10 @@ pub fn read_library(
     buf.truncate(written.min(len));
     let text = String::from_utf8_lossy(&buf).into_owned();
     if is_error != 0 {
-        Err(format!("{}: {text}", path.display()))
+        Err(IntrospectError::Described {
+            path: path.to_path_buf(),
+            message: text,
+        })
     } else {
         Ok(text)
     }

@@ -37,10 +37,9 @@ pub enum PackError {
         #[source]
         source: ModelDescriptionError,
     },
-    /// A shared library could not be loaded or described (the message of
-    /// [`fmi2_export::introspect`]).
-    #[error("{0}")]
-    Library(String),
+    /// A shared library could not be loaded or described.
+    #[error(transparent)]
+    Library(#[from] fmi2_export::introspect::IntrospectError),
     /// A library refused the configuration of the FMUs' `resources/`.
     #[error("{}: the configuration in {resources}: {detail}", library.display())]
     Configuration {

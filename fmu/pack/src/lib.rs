@@ -25,7 +25,7 @@ use std::fs::File;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
-use fmi2_export::introspect::{read_library, LibraryDescription};
+use fmi2_export::introspect::{read_library, IntrospectError, LibraryDescription};
 use fmi2_export::ModelInfo;
 use fmi_rs::model_description::fmi2::{Causality, ModelDescription, VariableType};
 use quick_xml::events::{BytesDecl, Event};
@@ -312,23 +312,16 @@ impl Resources {
     }
 
     /// The description `lib` declares for this configuration. A refusal of the library
-    /// (fmi2-export words it "`lib`: the configuration in `dir`: why") becomes a
-    /// [`PackError::Configuration`] naming the folder by [`Resources::name`].
+    /// ([`IntrospectError::Refused`]) becomes a [`PackError::Configuration`] naming the
+    /// folder by [`Resources::name`].
     fn describe(&self, lib: &Path) -> Result<LibraryDescription> {
-        fmi2_export::introspect::read_library_configured(lib, &self.dir).map_err(|message| {
-            let prefix = format!(
-                "{}: the configuration in {}: ",
-                lib.display(),
-                self.dir.display()
-            );
-            match message.strip_prefix(&prefix) {
-                Some(detail) => PackError::Configuration {
-                    library: lib.to_path_buf(),
-                    resources: self.name(),
-                    detail: detail.to_string(),
-                },
-                None => PackError::Library(message),
-            }
+        fmi2_export::introspect::read_library_configured(lib, &self.dir).map_err(|e| match e {
+            IntrospectError::Refused { why, .. } => PackError::Configuration {
+                library: lib.to_path_buf(),
+                resources: self.name(),
+                detail: why,
+            },
+            e => PackError::Library(e),
         })
     }
 }

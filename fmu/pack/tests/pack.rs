@@ -330,3 +330,48 @@ fn an_fmi3_fmu_holds_the_committed_fmi3_description_and_the_fmi3_platform_folder
     assert_eq!(read_model_description(&out).unwrap(), committed);
     assert_eq!(d.model_description, committed);
 }
+
+/// A resources folder the model refuses is a `PackError::Configuration` naming the folder as
+/// the caller names it; a folder without a configuration says so (`IntrospectError`).
+#[test]
+fn a_refused_or_missing_configuration_is_a_typed_error() {
+    use cdpr_pack::{pack_fmu_version, FmiVersion, PackError, Resources};
+    use fmi2_export::introspect::IntrospectError;
+    let dir = cargo::cargo_build(&["-p", "cdpr-fmu-reference"]);
+    let lib = cargo::library_in(&dir, "cdpr_fmu_reference");
+    let out = tmp("Refused.fmu");
+    let empty = tmp("no-configuration");
+    std::fs::create_dir_all(&empty).unwrap();
+    let e = pack_fmu_version(
+        FmiVersion::Two,
+        &lib,
+        &[],
+        Some(&Resources::in_folder(&empty)),
+        &out,
+    )
+    .unwrap_err();
+    assert!(
+        matches!(
+            e,
+            PackError::Library(IntrospectError::NoConfiguration { .. })
+        ),
+        "{e:?}"
+    );
+    // fmu.toml without the robot files it goes with
+    let broken = tmp("broken-configuration");
+    std::fs::create_dir_all(&broken).unwrap();
+    std::fs::write(broken.join("fmu.toml"), "name = \"x\"\n").unwrap();
+    let mut resources = Resources::in_folder(&broken);
+    resources.name = Some("the broken folder".into());
+    let e = pack_fmu_version(FmiVersion::Two, &lib, &[], Some(&resources), &out).unwrap_err();
+    match &e {
+        PackError::Configuration {
+            library, resources, ..
+        } => {
+            assert_eq!(library, &lib);
+            assert_eq!(resources, "the broken folder");
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(e.to_string().contains("the broken folder"), "{e}");
+}
