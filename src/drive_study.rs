@@ -38,7 +38,7 @@ pub const TORQUE_ONLY: &str = "torque only";
 pub const TORQUE_ONLY_UNDAMPED: &str = "torque only, undamped";
 
 /// The factor on the ideal-plant RMS position error ASTC+FF must stay within on the
-/// drive plant (issue 20).
+/// drive plant.
 pub const TARGET_FACTOR: f64 = 3.0;
 
 /// `base` with `edit` applied to the drive of its plant and of its nominal model.

@@ -62,8 +62,8 @@ fn undamped(d: &mut cdpr::drive::Drive) {
 
 /// The three laws on the drive plant of robots/paper-drives.toml (published winch and
 /// Dyneema data, the drive's tension loop, the damped torque mapping) against the ideal
-/// plant: each law within 3× its ideal-plant RMS position error (ASTC+FF's is the target of
-/// issue 20; docs/model.md §6 quotes the printed numbers).
+/// plant: each law within 3× its ideal-plant RMS position error (ASTC+FF's is the target,
+/// [`cdpr::drive_study::TARGET_FACTOR`]; docs/model.md §6 quotes the printed numbers).
 #[test]
 fn the_laws_on_the_drive_plant_against_the_ideal_plant() {
     let (ideal, drives) = (scenario("paper"), scenario("paper-drives"));

@@ -1,4 +1,4 @@
-//! The library's rules for restored states and bounded work (issues 8 and 11): a controller,
+//! The library's rules for restored states and bounded work: a controller,
 //! sampled controller or plant edited after construction (as a hand-made serialized state
 //! would be) is refused by `validate()`; integration steps, noise and step lengths are bounded.
 // Test code: a failing unwrap is a failing test (the workspace denies it elsewhere).
