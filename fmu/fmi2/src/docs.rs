@@ -196,22 +196,19 @@ fn enumerations(h: &mut String, info: &ModelInfo) {
 
 /// The table of units.
 fn units(h: &mut String, info: &ModelInfo) {
-    let e = escape;
-    if !info.units.is_empty() {
-        h.push_str("<h2>Units</h2>\n<table>\n<tr><th>unit</th><th>kg</th><th>m</th><th>s</th><th>rad</th></tr>\n");
-        for u in &info.units {
-            let _ = writeln!(
-                h,
-                "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
-                e(&u.name),
-                u.kg,
-                u.m,
-                u.s,
-                u.rad
-            );
-        }
-        h.push_str("</table>\n");
+    if info.units.is_empty() {
+        return;
     }
+    h.push_str("<h2>Units</h2>\n<table>\n<tr><th>unit</th><th>kg</th><th>m</th><th>s</th><th>rad</th></tr>\n");
+    for u in &info.units {
+        let name = escape(&u.name);
+        let _ = writeln!(
+            h,
+            "<tr><td><code>{name}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            u.kg, u.m, u.s, u.rad
+        );
+    }
+    h.push_str("</table>\n");
 }
 
 /// The table of log categories, the standard ones first.
