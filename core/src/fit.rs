@@ -208,22 +208,53 @@ pub enum HoldError {
         /// Its RMS |e_pos| [m].
         rms_e_pos: f64,
     },
-    /// ASTC+FF's RMS error `error` is NaN or above `limit` times the amplitude.
-    #[error("ASTC+FF tracks at {:.3} m{unit} RMS |{error}|, {:.2e} of the {about} {amplitude:.3} {unit} (at most {limit:e})", .rms * 1e3, .rms / .amplitude)]
+    /// ASTC+FF's RMS error in `what` is NaN or above `limit` times the amplitude.
+    #[error("ASTC+FF tracks at {:.3} m{unit} RMS |{error}|, {:.2e} of the {about} {amplitude:.3} {unit} (at most {limit:e})", .rms * 1e3, .rms / .amplitude, unit = .what.unit(), error = .what.error(), about = .what.about())]
     Tracking {
-        /// The RMS error [`unit`].
+        /// Position or orientation.
+        what: Tracked,
+        /// The RMS error [m or rad].
         rms: f64,
         /// The limit, relative to the amplitude.
         limit: f64,
-        /// The amplitude [`unit`].
+        /// The amplitude [m or rad].
         amplitude: f64,
-        /// The error's name (`e_pos`, `e_rot`).
-        error: &'static str,
-        /// Its unit (`m`, `rad`).
-        unit: &'static str,
-        /// What the amplitude is.
-        about: &'static str,
     },
+}
+
+/// What [`tracks`] judges: the position or the orientation error.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Tracked {
+    /// |e_pos| [m] against the largest translation amplitude.
+    Position,
+    /// |e_rot| [rad] against the template's rotation amplitude.
+    Rotation,
+}
+
+impl Tracked {
+    /// The error's name.
+    pub fn error(self) -> &'static str {
+        match self {
+            Tracked::Position => "e_pos",
+            Tracked::Rotation => "e_rot",
+        }
+    }
+
+    /// Its unit.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Tracked::Position => "m",
+            Tracked::Rotation => "rad",
+        }
+    }
+
+    /// The amplitude it is judged against.
+    pub fn about(self) -> &'static str {
+        match self {
+            Tracked::Position => "amplitude",
+            Tracked::Rotation => "template's rotation amplitude",
+        }
+    }
 }
 
 /// Does the closed loop hold on `s`? ASTC+FF and ASTC (whatever `s.laws` lists) run the
@@ -268,36 +299,20 @@ pub fn holds(s: &Scenario) -> Result<(f64, f64), HoldError> {
 /// [`ROTATION_TRACKING_LIMIT`] times `rotation` [rad]? Returns those RMS errors [m, rad].
 pub fn tracks(s: &Scenario, amplitude: f64, rotation: f64) -> Result<(f64, f64), HoldError> {
     let (pos, rot) = holds(s)?;
-    tracked(pos, TRACKING_LIMIT, amplitude, "e_pos", "m", "amplitude")?;
-    tracked(
-        rot,
-        ROTATION_TRACKING_LIMIT,
-        rotation,
-        "e_rot",
-        "rad",
-        "template's rotation amplitude",
-    )?;
+    tracked(Tracked::Position, pos, TRACKING_LIMIT, amplitude)?;
+    tracked(Tracked::Rotation, rot, ROTATION_TRACKING_LIMIT, rotation)?;
     Ok((pos, rot))
 }
 
-/// [`HoldError::Tracking`] when the RMS error `rms` [`unit`] of ASTC+FF is NaN or above
-/// `limit` times the amplitude `amplitude` [`unit`].
-fn tracked(
-    rms: f64,
-    limit: f64,
-    amplitude: f64,
-    error: &'static str,
-    unit: &'static str,
-    about: &'static str,
-) -> Result<(), HoldError> {
+/// [`HoldError::Tracking`] when the RMS error `rms` of `what` is NaN or above `limit` times
+/// the amplitude `amplitude` (the same unit).
+fn tracked(what: Tracked, rms: f64, limit: f64, amplitude: f64) -> Result<(), HoldError> {
     if rms.is_nan() || rms > limit * amplitude {
         return Err(HoldError::Tracking {
+            what,
             rms,
             limit,
             amplitude,
-            error,
-            unit,
-            about,
         });
     }
     Ok(())
@@ -549,6 +564,22 @@ pub fn fit(
 mod tests {
     use super::*;
     use std::path::Path;
+
+    #[test]
+    fn a_loop_that_tracks_too_coarsely_says_by_how_much() {
+        assert_eq!(tracked(Tracked::Position, 1e-3, 1.5e-3, 1.0), Ok(()));
+        let e = tracked(Tracked::Position, 2e-3, 1.5e-3, 1.0).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "ASTC+FF tracks at 2.000 mm RMS |e_pos|, 2.00e-3 of the amplitude 1.000 m (at most 1.5e-3)"
+        );
+        let e = tracked(Tracked::Rotation, f64::NAN, 1e-2, 0.1).unwrap_err();
+        assert!(
+            e.to_string()
+                .starts_with("ASTC+FF tracks at NaN mrad RMS |e_rot|, NaN of the template's rotation amplitude 0.100 rad"),
+            "{e}"
+        );
+    }
 
     fn paper() -> Scenario {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
