@@ -472,40 +472,33 @@ pub fn units() -> Vec<UnitDef> {
     ]
 }
 
+/// `translation` for the components 0, 1, 2 of a pose-like vector, `rotation` for 3, 4, 5.
+fn by_axis(j: usize, translation: &'static str, rotation: &'static str) -> &'static str {
+    if j < 3 {
+        translation
+    } else {
+        rotation
+    }
+}
+
 /// Unit of pose component j (0-based): m for x, y, z; rad for φ, θ, ψ.
 pub fn pose_unit(j: usize) -> &'static str {
-    if j < 3 {
-        "m"
-    } else {
-        "rad"
-    }
+    by_axis(j, "m", "rad")
 }
 
 /// Unit of rate component j: m/s or rad/s.
 pub fn rate_unit(j: usize) -> &'static str {
-    if j < 3 {
-        "m/s"
-    } else {
-        "rad/s"
-    }
+    by_axis(j, "m/s", "rad/s")
 }
 
 /// Unit of acceleration component j: m/s2 or rad/s2.
 pub fn accel_unit(j: usize) -> &'static str {
-    if j < 3 {
-        "m/s2"
-    } else {
-        "rad/s2"
-    }
+    by_axis(j, "m/s2", "rad/s2")
 }
 
 /// Unit of wrench component j: N or N.m.
 pub fn wrench_unit(j: usize) -> &'static str {
-    if j < 3 {
-        "N"
-    } else {
-        "N.m"
-    }
+    by_axis(j, "N", "N.m")
 }
 
 /// Names of the pose components, for descriptions.
@@ -873,29 +866,30 @@ mod tests {
 
     #[test]
     fn messages_name_the_fmu_variables() {
-        let mut p = Robot::paper(50.0, 50.0).to_params();
-        p.tension_max = p.tension_min;
-        let e = build_robot(&p).unwrap_err().into_message();
-        assert!(e.contains("tension_max: must be > tension_min"), "{e}");
-        assert!(!e.contains("tension."), "{e}");
-        let file = Robot::from_params(&p, "robot.toml")
-            .unwrap_err()
-            .to_string();
-        assert!(
-            file.contains("tension.max: must be > tension.min"),
-            "{file}"
-        );
-        // a cable's anchor is named by its FMU variable, the file keeps its own keys
-        let mut p = Robot::paper(50.0, 50.0).to_params();
-        p.world_anchors[2].pop();
-        let e = build_robot(&p).unwrap_err().into_message();
-        assert!(e.contains("world_anchor[3,1..3]: needs 3 numbers"), "{e}");
-        let file = Robot::from_params(&p, "robot.toml")
-            .unwrap_err()
-            .to_string();
-        assert!(
-            file.contains("cable[3].world_anchor: needs 3 numbers"),
-            "{file}"
-        );
+        // (an edit of the paper robot, the FMU's message, the robot file's message)
+        type Edit = fn(&mut RobotParams);
+        let cases: [(Edit, &str, &str); 2] = [
+            (
+                |p| p.tension_max = p.tension_min,
+                "tension_max: must be > tension_min",
+                "tension.max: must be > tension.min",
+            ),
+            (
+                |p| p.world_anchors[2].truncate(2),
+                "world_anchor[3,1..3]: needs 3 numbers",
+                "cable[3].world_anchor: needs 3 numbers",
+            ),
+        ];
+        for (edit, fmu, file) in cases {
+            let mut p = Robot::paper(50.0, 50.0).to_params();
+            edit(&mut p);
+            let e = build_robot(&p).unwrap_err().into_message();
+            assert!(e.contains(fmu), "{e}");
+            assert!(!e.contains("tension.") && !e.contains("cable["), "{e}");
+            let shown = Robot::from_params(&p, "robot.toml")
+                .unwrap_err()
+                .to_string();
+            assert!(shown.contains(file), "{shown}");
+        }
     }
 }
