@@ -168,8 +168,93 @@ pub enum FitError {
     NoReference(Box<WorkspaceViolation>),
     /// Every candidate that passed the workspace check lost the closed loop or tracked
     /// worse than [`TRACKING_LIMIT`].
-    #[error("no reference and pulses about the home both pass the workspace check and keep the closed loop from diverging with ASTC+FF tracking within {TRACKING_LIMIT} of the amplitude in position and {ROTATION_TRACKING_LIMIT} of the template's rotation amplitude in orientation; the last one that passed the check: {0}")]
-    DoesNotHold(String),
+    #[error("no reference and pulses about the home both pass the workspace check and keep the closed loop from diverging with ASTC+FF tracking within {TRACKING_LIMIT} of the amplitude in position and {ROTATION_TRACKING_LIMIT} of the template's rotation amplitude in orientation; the last one that passed the check: amplitudes x {amplitude_scale}, pulses x {disturbance_factor} of the weight-scaled: {why}")]
+    DoesNotHold {
+        /// The factor on the template's amplitudes of that candidate.
+        amplitude_scale: f64,
+        /// The factor on its weight-scaled pulses.
+        disturbance_factor: f64,
+        /// Why the closed loop did not hold or track on it.
+        why: HoldError,
+    },
+}
+
+/// Why the closed loop does not hold ([`holds`]) or track ([`tracks`]) on a scenario.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum HoldError {
+    /// The run of `law` failed.
+    #[error("{law}: {message}")]
+    Failed {
+        /// The law.
+        law: Law,
+        /// The run's error.
+        message: String,
+    },
+    /// `law` commanded infeasible wrenches.
+    #[error("{law} commanded {count} infeasible wrenches")]
+    Infeasible {
+        /// The law.
+        law: Law,
+        /// How many samples.
+        count: usize,
+    },
+    /// `law` had its demanded wrench saturated on too many consecutive samples.
+    #[error("{law} saturated its demanded wrench on {run} consecutive samples (RMS |e_pos| {:.3} mm)", .rms_e_pos * 1e3)]
+    Saturated {
+        /// The law.
+        law: Law,
+        /// The longest run of saturated samples.
+        run: usize,
+        /// Its RMS |e_pos| [m].
+        rms_e_pos: f64,
+    },
+    /// ASTC+FF's RMS error in `what` is NaN or above `limit` times the amplitude.
+    #[error("ASTC+FF tracks at {:.3} m{unit} RMS |{error}|, {:.2e} of the {about} {amplitude:.3} {unit} (at most {limit:e})", .rms * 1e3, .rms / .amplitude, unit = .what.unit(), error = .what.error(), about = .what.about())]
+    Tracking {
+        /// Position or orientation.
+        what: Tracked,
+        /// The RMS error [m or rad].
+        rms: f64,
+        /// The limit, relative to the amplitude.
+        limit: f64,
+        /// The amplitude [m or rad].
+        amplitude: f64,
+    },
+}
+
+/// What [`tracks`] judges: the position or the orientation error.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Tracked {
+    /// |e_pos| [m] against the largest translation amplitude.
+    Position,
+    /// |e_rot| [rad] against the template's rotation amplitude.
+    Rotation,
+}
+
+impl Tracked {
+    /// The error's name.
+    pub fn error(self) -> &'static str {
+        match self {
+            Tracked::Position => "e_pos",
+            Tracked::Rotation => "e_rot",
+        }
+    }
+
+    /// Its unit.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Tracked::Position => "m",
+            Tracked::Rotation => "rad",
+        }
+    }
+
+    /// The amplitude it is judged against.
+    pub fn about(self) -> &'static str {
+        match self {
+            Tracked::Position => "amplitude",
+            Tracked::Rotation => "template's rotation amplitude",
+        }
+    }
 }
 
 /// Does the closed loop hold on `s`? ASTC+FF and ASTC (whatever `s.laws` lists) run the
@@ -178,25 +263,29 @@ pub enum FitError {
 /// [`INFEASIBLE_RUN_WARNING`] or more consecutive samples (docs/divergence.md §4). The
 /// error says which law and what happened. Returns ASTC+FF's RMS |e_pos| [m] and RMS
 /// |e_rot| [rad].
-pub fn holds(s: &Scenario) -> Result<(f64, f64), String> {
+pub fn holds(s: &Scenario) -> Result<(f64, f64), HoldError> {
     let mut rms = (f64::NAN, f64::NAN);
     for law in [Law::AstcFf, Law::Astc] {
         let mut acc = MetricsAccumulator::new(s.plant.cables());
-        simulate_into(s, law, RunOptions::default(), &mut acc, &mut |_, _| {})
-            .map_err(|e| format!("{law}: {e}"))?;
+        simulate_into(s, law, RunOptions::default(), &mut acc, &mut |_, _| {}).map_err(|e| {
+            HoldError::Failed {
+                law,
+                message: e.to_string(),
+            }
+        })?;
         let m = acc.finish();
         if m.infeasible_steps > 0 {
-            return Err(format!(
-                "{law} commanded {} infeasible wrenches",
-                m.infeasible_steps
-            ));
+            return Err(HoldError::Infeasible {
+                law,
+                count: m.infeasible_steps,
+            });
         }
         if m.longest_saturated_run >= INFEASIBLE_RUN_WARNING as usize {
-            return Err(format!(
-                "{law} saturated its demanded wrench on {} consecutive samples (RMS |e_pos| {:.3} mm)",
-                m.longest_saturated_run,
-                m.rms_e_pos * 1e3
-            ));
+            return Err(HoldError::Saturated {
+                law,
+                run: m.longest_saturated_run,
+                rms_e_pos: m.rms_e_pos,
+            });
         }
         if law == Law::AstcFf {
             rms = (m.rms_e_pos, m.rms_e_rot);
@@ -208,38 +297,23 @@ pub fn holds(s: &Scenario) -> Result<(f64, f64), String> {
 /// Does ASTC+FF track on `s`, holding ([`holds`]) with an RMS |e_pos| of at most
 /// [`TRACKING_LIMIT`] times `amplitude` [m] and an RMS |e_rot| of at most
 /// [`ROTATION_TRACKING_LIMIT`] times `rotation` [rad]? Returns those RMS errors [m, rad].
-pub fn tracks(s: &Scenario, amplitude: f64, rotation: f64) -> Result<(f64, f64), String> {
+pub fn tracks(s: &Scenario, amplitude: f64, rotation: f64) -> Result<(f64, f64), HoldError> {
     let (pos, rot) = holds(s)?;
-    tracked(pos, TRACKING_LIMIT, amplitude, "e_pos", "m", "amplitude")?;
-    tracked(
-        rot,
-        ROTATION_TRACKING_LIMIT,
-        rotation,
-        "e_rot",
-        "rad",
-        "template's rotation amplitude",
-    )?;
+    tracked(Tracked::Position, pos, TRACKING_LIMIT, amplitude)?;
+    tracked(Tracked::Rotation, rot, ROTATION_TRACKING_LIMIT, rotation)?;
     Ok((pos, rot))
 }
 
-/// `Err` when the RMS error `rms` [`unit`] of ASTC+FF is NaN or above `limit` times the
-/// amplitude `amplitude` [`unit`]; the message names the error |`error`|, in milli-`unit`, and
-/// the amplitude as `about`.
-fn tracked(
-    rms: f64,
-    limit: f64,
-    amplitude: f64,
-    error: &str,
-    unit: &str,
-    about: &str,
-) -> Result<(), String> {
+/// [`HoldError::Tracking`] when the RMS error `rms` of `what` is NaN or above `limit` times
+/// the amplitude `amplitude` (the same unit).
+fn tracked(what: Tracked, rms: f64, limit: f64, amplitude: f64) -> Result<(), HoldError> {
     if rms.is_nan() || rms > limit * amplitude {
-        return Err(format!(
-            "ASTC+FF tracks at {:.3} m{unit} RMS |{error}|, {:.2e} of the {about} {:.3} {unit} (at most {limit:e})",
-            rms * 1e3,
-            rms / amplitude,
-            amplitude
-        ));
+        return Err(HoldError::Tracking {
+            what,
+            rms,
+            limit,
+            amplitude,
+        });
     }
     Ok(())
 }
@@ -453,9 +527,11 @@ pub fn fit(
         let (rms_e_pos, rms_e_rot) = match tracks(&s, amplitude, rotation) {
             Ok(r) => r,
             Err(why) => {
-                lost = Some(format!(
-                    "amplitudes x {a}, pulses x {d} of the weight-scaled: {why}"
-                ));
+                lost = Some(FitError::DoesNotHold {
+                    amplitude_scale: a,
+                    disturbance_factor: d,
+                    why,
+                });
                 continue;
             }
         };
@@ -479,7 +555,7 @@ pub fn fit(
         });
     }
     Err(match lost {
-        Some(why) => FitError::DoesNotHold(why),
+        Some(e) => e,
         None => FitError::NoReference(violation.expect("a candidate was checked")),
     })
 }
@@ -488,6 +564,22 @@ pub fn fit(
 mod tests {
     use super::*;
     use std::path::Path;
+
+    #[test]
+    fn a_loop_that_tracks_too_coarsely_says_by_how_much() {
+        assert_eq!(tracked(Tracked::Position, 1e-3, 1.5e-3, 1.0), Ok(()));
+        let e = tracked(Tracked::Position, 2e-3, 1.5e-3, 1.0).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "ASTC+FF tracks at 2.000 mm RMS |e_pos|, 2.00e-3 of the amplitude 1.000 m (at most 1.5e-3)"
+        );
+        let e = tracked(Tracked::Rotation, f64::NAN, 1e-2, 0.1).unwrap_err();
+        assert!(
+            e.to_string()
+                .starts_with("ASTC+FF tracks at NaN mrad RMS |e_rot|, NaN of the template's rotation amplitude 0.100 rad"),
+            "{e}"
+        );
+    }
 
     fn paper() -> Scenario {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
