@@ -40,6 +40,15 @@ pub enum PackError {
     /// A shared library could not be loaded or described.
     #[error(transparent)]
     Library(#[from] fmi2_export::introspect::IntrospectError),
+    /// The FMI 3.0 documentation page of a library's description could not be written.
+    #[error("{}: the FMI 3.0 documentation", library.display())]
+    Documentation {
+        /// The shared library.
+        library: PathBuf,
+        /// The cause.
+        #[source]
+        source: fmi3_export::docs::DocsError,
+    },
     /// A library refused the configuration of the FMUs' `resources/`.
     #[error("{}: the configuration in {resources}: {detail}", library.display())]
     Configuration {

@@ -366,8 +366,12 @@ pub fn pack_fmu_version(
         d.model_description =
             fmi3_export::read_library(shared_lib, resources.map(|r| r.dir.as_path()))
                 .map_err(PackError::Library)?;
-        d.documentation = fmi3_export::docs::html(&d.model_description)
-            .map_err(|e| PackError::Library(format!("{}: {e}", shared_lib.display())))?;
+        d.documentation = fmi3_export::docs::html(&d.model_description).map_err(|source| {
+            PackError::Documentation {
+                library: shared_lib.to_path_buf(),
+                source,
+            }
+        })?;
     }
     let files = match resources {
         None => Vec::new(),
