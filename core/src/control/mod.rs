@@ -516,35 +516,11 @@ impl Command {
     /// Make `self` equal to `other`, reusing the tension buffer (no allocation when both
     /// have the same number of cables).
     pub fn copy_from(&mut self, other: &Command) {
-        // every field named: a new one does not compile until it is copied here
-        let Command {
-            error,
-            error_rate,
-            sigma,
-            alpha,
-            wrench,
-            wrench_demand,
-            saturation,
-            wrench_ff,
-            wrench_sm,
-            tension,
-            tension_status,
-            wrench_error,
-            guard,
-        } = other;
-        self.error = *error;
-        self.error_rate = *error_rate;
-        self.sigma = *sigma;
-        self.alpha = *alpha;
-        self.wrench = *wrench;
-        self.wrench_demand = *wrench_demand;
-        self.saturation = *saturation;
-        self.wrench_ff = *wrench_ff;
-        self.wrench_sm = *wrench_sm;
-        self.tension.clone_from(tension);
-        self.tension_status = *tension_status;
-        self.wrench_error = *wrench_error;
-        self.guard = *guard;
+        let mut tension = std::mem::take(&mut self.tension);
+        tension.clone_from(&other.tension);
+        // every other field is `Copy`: a new one that is not does not compile until it is
+        // copied here
+        *self = Command { tension, ..*other };
     }
 }
 
@@ -615,41 +591,20 @@ impl Controller {
     /// gains (a copy of this one), `self` becomes equal to `other`, without an allocation
     /// when they have the same number of cables. The FMU's rollback copy (docs/fmu.md).
     pub fn copy_sample_state_from(&mut self, other: &Controller) {
-        // every field named: a new one does not compile until it is sorted in here
-        let Controller {
-            state,
-            robot: _,   // set at construction
-            nominal: _, // set at construction
-            te: _,      // set at construction
-            gains: _,   // set at construction
-            scale: _,   // set at construction
-            cables,
-            solver,
-            command,
-            infeasible_run,
-            report,
-            started,
-            applied,
-            scratch,
-            saturated_run,
-        } = other;
-        self.state.clone_from(state);
-        self.cables.copy_from(cables);
-        self.solver.copy_from(solver);
-        self.command.copy_from(command);
-        self.infeasible_run = *infeasible_run;
-        self.report = *report;
-        self.started = *started;
-        self.applied.clone_from(applied);
-        self.scratch.clone_from(scratch);
-        self.saturated_run = *saturated_run;
+        self.copy_advance_state_from(other);
+        // the fields that copy_advance_state_from marks "a command's"
+        self.cables.copy_from(&other.cables);
+        self.solver.copy_from(&other.solver);
+        self.command.copy_from(&other.command);
+        self.scratch.clone_from(&other.scratch);
     }
 
     /// Copy from `other` what [`Controller::advance`] changes (the law's state, the guard's
     /// counts, the tensions applied), reusing the buffers: with `other` a copy of this
     /// controller that then only advanced, `self` becomes equal to `other`.
     pub fn copy_advance_state_from(&mut self, other: &Controller) {
-        // every field named: a new one does not compile until it is sorted in here
+        // every field named: a new one does not compile until it is sorted in here (a
+        // command's fields: copied by copy_sample_state_from)
         let Controller {
             state,
             robot: _,   // set at construction

@@ -476,6 +476,13 @@ mod tests {
         .unwrap()
     }
 
+    /// `law` on the paper robot (50 kg) with the default gains, sampled every [`TE`] from
+    /// 0 s.
+    fn sampled_of(law: Law) -> SampledController {
+        let c = Controller::new(law, &Robot::paper(50.0, 50.0), &Gains::default(), TE).unwrap();
+        SampledController::new(c, 0.0).unwrap()
+    }
+
     /// The inputs at time t: the paper reference and a measurement off it by a smooth error.
     fn inputs(t: f64) -> (Measurement, RefPoint) {
         let r = Trajectory::paper().eval(t);
@@ -529,8 +536,7 @@ mod tests {
     #[test]
     fn the_step_state_numbers_are_those_of_its_serialization() {
         for law in Law::ALL {
-            let c = Controller::new(law, &Robot::paper(50.0, 50.0), &Gains::default(), TE).unwrap();
-            let mut s = SampledController::new(c, 0.0).unwrap();
+            let mut s = sampled_of(law);
             let mut t = 0.0;
             for k in 0..30 {
                 let (m, r) = inputs_of_sample(t, k);
@@ -568,8 +574,7 @@ mod tests {
     #[test]
     fn a_step_that_only_advances_changes_only_the_advance_state() {
         for law in Law::ALL {
-            let c = Controller::new(law, &Robot::paper(50.0, 50.0), &Gains::default(), TE).unwrap();
-            let mut s = SampledController::new(c, 0.0).unwrap();
+            let mut s = sampled_of(law);
             let mut t = 0.0;
             let mut advanced = 0;
             for k in 0..30 {
@@ -621,8 +626,7 @@ mod tests {
     #[test]
     fn the_step_state_copy_is_all_a_step_changes() {
         for law in Law::ALL {
-            let c = Controller::new(law, &Robot::paper(50.0, 50.0), &Gains::default(), TE).unwrap();
-            let mut s = SampledController::new(c, 0.0).unwrap();
+            let mut s = sampled_of(law);
             let before = s.clone();
             let mut t = 0.0;
             for k in 0..40 {
