@@ -1087,12 +1087,7 @@ fn metric_panels(study: &crate::study::Study, result: &crate::study::StudyResult
         StudyKind::Sampling { .. } => "log10(Te / 1 s)",
         StudyKind::Payload { .. } | StudyKind::Drives { .. } => "",
     };
-    let mut keys: Vec<(String, String)> = result
-        .rows
-        .iter()
-        .map(|r| (r.law.clone(), r.group.clone()))
-        .collect();
-    keys.dedup();
+    let groups = crate::study::by_law_and_group(&result.rows);
     let metrics: [(&str, Getter<f64>); 4] = [
         ("RMS |e_pos| [m]", |m| m.rms_e_pos),
         ("RMS |e_rot| [rad]", |m| m.rms_e_rot),
@@ -1106,12 +1101,11 @@ fn metric_panels(study: &crate::study::Study, result: &crate::study::StudyResult
                 name.to_string(),
                 x_label,
                 name.to_string(),
-                keys.iter()
-                    .map(|(law, group)| {
-                        let pts: Vec<(f64, f64)> = result
-                            .rows
+                groups
+                    .iter()
+                    .map(|(law, group, mine)| {
+                        let pts: Vec<(f64, f64)> = mine
                             .iter()
-                            .filter(|r| &r.law == law && &r.group == group)
                             .filter_map(|r| {
                                 r.metrics.as_ref().map(|m| {
                                     (if log_x { r.value.log10() } else { r.value }, get(m))

@@ -215,7 +215,9 @@ pub struct SensingSummary {
     pub measurement: MeasurementError,
 }
 
-fn sensing_of(rows: &[Row]) -> Vec<SensingSummary> {
+/// The rows by law and group: one entry per run of consecutive rows of one law and group,
+/// in row order, with every row of that law and group.
+pub fn by_law_and_group(rows: &[Row]) -> Vec<(String, String, Vec<&Row>)> {
     let mut keys: Vec<(String, String)> = rows
         .iter()
         .map(|r| (r.law.clone(), r.group.clone()))
@@ -223,10 +225,19 @@ fn sensing_of(rows: &[Row]) -> Vec<SensingSummary> {
     keys.dedup();
     keys.into_iter()
         .map(|(law, group)| {
-            let mine: Vec<&Row> = rows
+            let mine = rows
                 .iter()
                 .filter(|r| r.law == law && r.group == group)
                 .collect();
+            (law, group, mine)
+        })
+        .collect()
+}
+
+fn sensing_of(rows: &[Row]) -> Vec<SensingSummary> {
+    by_law_and_group(rows)
+        .into_iter()
+        .map(|(law, group, mine)| {
             let ok: Vec<(&Metrics, MeasurementError)> = mine
                 .iter()
                 .filter_map(|r| r.metrics.as_ref().zip(r.measurement))
@@ -436,11 +447,6 @@ pub struct DivergenceCount {
 }
 
 fn divergence_of(base: &Scenario, rows: &[Row]) -> Vec<DivergenceCount> {
-    let mut keys: Vec<(String, String)> = rows
-        .iter()
-        .map(|r| (r.law.clone(), r.group.clone()))
-        .collect();
-    keys.dedup();
     let crit_gains = AstcGains {
         alpha_bound: AlphaBound::Stability,
         alpha_bound_factor: 1.0,
@@ -454,12 +460,9 @@ fn divergence_of(base: &Scenario, rows: &[Row]) -> Vec<DivergenceCount> {
         &Inertial::of(&base.plant),
         base.sample_period,
     );
-    keys.into_iter()
-        .map(|(law, group)| {
-            let mine: Vec<&Row> = rows
-                .iter()
-                .filter(|r| r.law == law && r.group == group)
-                .collect();
+    by_law_and_group(rows)
+        .into_iter()
+        .map(|(law, group, mine)| {
             let mut rms: Vec<f64> = mine
                 .iter()
                 .filter_map(|r| r.metrics.map(|m| m.rms_e_pos))

@@ -182,67 +182,89 @@ fn random_state(rng: &mut Rng) -> (Vector6<f64>, Vector6<f64>) {
     (pose, rng.vec6(1.5))
 }
 
-#[test]
-fn regular_form_matches_rates_derivative() {
+/// Checks `n` random states z = (pose, pose_dot) and wrenches u (components in [−500, 500)
+/// [N, N m]) drawn from `seed`, on the asymmetric robot: `check` gives the relative error of
+/// one case and the case in words; each error must stay below `tol`.
+fn over_random_states(
+    seed: u64,
+    n: usize,
+    what: &'static str,
+    tol: f64,
+    check: impl Fn(&Inertial, &Vector6<f64>, &Vector6<f64>, &Vector6<f64>) -> (f64, String),
+) {
     let inertial = Inertial::of(&asymmetric_robot(9.81));
-    let mut rng = Rng::new(5);
-    let mut worst = Worst::new("regular form vs pose_ddot", 1e-9);
-    for k in 0..40 {
+    let mut rng = Rng::new(seed);
+    let mut worst = Worst::new(what, tol);
+    for k in 0..n {
         let (pose, pose_dot) = random_state(&mut rng);
         let u = rng.vec6(500.0);
-        let (f, h) = regular_form(&inertial, &pose, &pose_dot).unwrap();
-        let want = pose_ddot(&inertial, &pose, &pose_dot, &u).unwrap();
-        let got = f + h * u;
-        worst.check((got - want).norm() / want.norm(), || {
-            format!("state {k}: f + h u = {got:?}, ż2 = {want:?}")
-        });
+        let (e, case) = check(&inertial, &pose, &pose_dot, &u);
+        worst.check(e, || format!("state {k}: {case}"));
     }
     worst.report();
+}
+
+#[test]
+fn regular_form_matches_rates_derivative() {
+    over_random_states(
+        5,
+        40,
+        "regular form vs pose_ddot",
+        1e-9,
+        |inertial, pose, pose_dot, u| {
+            let (f, h) = regular_form(inertial, pose, pose_dot).unwrap();
+            let want = pose_ddot(inertial, pose, pose_dot, u).unwrap();
+            let got = f + h * u;
+            let case = format!("f + h u = {got:?}, ż2 = {want:?}");
+            ((got - want).norm() / want.norm(), case)
+        },
+    );
 }
 
 /// ż2 from pose_ddot against central differences of z2 = [ṗ; E⁻¹ ω] along the
 /// forward dynamics in twist coordinates: ν̈ = d/dt (E⁻¹(ν) ω).
 #[test]
 fn rates_derivative_matches_twist_dynamics() {
-    let inertial = Inertial::of(&asymmetric_robot(9.81));
-    let mut rng = Rng::new(6);
     let h = 1e-6;
-    for k in 0..20 {
-        let (pose, pose_dot) = random_state(&mut rng);
-        let u = rng.vec6(500.0);
-        let zd2 = pose_ddot(&inertial, &pose, &pose_dot, &u).unwrap();
-        // Move along the exact flow for ±h to first order in the state and compare
-        // ν̇(t ± h) computed from ω(t ± h) = ω + ω̇ (±h).
-        let twist = twist_from_pose_dot(&pose, &pose_dot);
-        let rot = rotation(pose[3], pose[4], pose[5]);
-        let w = Vector3::new(twist[3], twist[4], twist[5]);
-        let xdd = forward(&inertial, &rot, &w, &u).unwrap();
-        let nu_dot_at = |s: f64| {
-            let p2 = pose + pose_dot * s;
-            let t2 = twist + xdd * s;
-            cdpr::kinematics::rates_from_twist(&p2, &t2).unwrap()
-        };
-        let fd = (nu_dot_at(h) - nu_dot_at(-h)) / (2.0 * h);
-        let e = (fd - zd2).norm() / zd2.norm();
-        assert!(e < 1e-6, "state {k}: ż2 {zd2:?}, d/dt z2 {fd:?}, rel {e:e}");
-    }
+    over_random_states(
+        6,
+        20,
+        "ż2 vs d/dt z2",
+        1e-6,
+        |inertial, pose, pose_dot, u| {
+            let zd2 = pose_ddot(inertial, pose, pose_dot, u).unwrap();
+            // Move along the exact flow for ±h to first order in the state and compare
+            // ν̇(t ± h) computed from ω(t ± h) = ω + ω̇ (±h).
+            let twist = twist_from_pose_dot(pose, pose_dot);
+            let rot = rotation(pose[3], pose[4], pose[5]);
+            let w = Vector3::new(twist[3], twist[4], twist[5]);
+            let xdd = forward(inertial, &rot, &w, u).unwrap();
+            let nu_dot_at = |s: f64| {
+                let p2 = pose + pose_dot * s;
+                let t2 = twist + xdd * s;
+                cdpr::kinematics::rates_from_twist(&p2, &t2).unwrap()
+            };
+            let fd = (nu_dot_at(h) - nu_dot_at(-h)) / (2.0 * h);
+            let case = format!("ż2 {zd2:?}, d/dt z2 {fd:?}");
+            ((fd - zd2).norm() / zd2.norm(), case)
+        },
+    );
 }
 
 #[test]
 fn inverse_dynamics_inverts_forward() {
-    let inertial = Inertial::of(&asymmetric_robot(9.81));
-    let mut rng = Rng::new(7);
-    let mut worst = Worst::new("inverse(forward(u)) vs u", 1e-9);
-    for k in 0..40 {
-        let (pose, pose_dot) = random_state(&mut rng);
-        let u = rng.vec6(500.0);
-        let acc = pose_ddot(&inertial, &pose, &pose_dot, &u).unwrap();
-        let back = inverse(&inertial, &pose, &pose_dot, &acc);
-        worst.check((back - u).norm() / u.norm(), || {
-            format!("state {k}: inverse(forward(u)) = {back:?}, u = {u:?}")
-        });
-    }
-    worst.report();
+    over_random_states(
+        7,
+        40,
+        "inverse(forward(u)) vs u",
+        1e-9,
+        |inertial, pose, pose_dot, u| {
+            let acc = pose_ddot(inertial, pose, pose_dot, u).unwrap();
+            let back = inverse(inertial, pose, pose_dot, &acc);
+            let case = format!("inverse(forward(u)) = {back:?}, u = {u:?}");
+            ((back - u).norm() / u.norm(), case)
+        },
+    );
 }
 
 /// The paper robot hangs still at the home pose with the solver's tensions for u = −g.
