@@ -40,6 +40,19 @@ fn rel_wrench_error(w: &Matrix6xX<f64>, t: &[f64], u: &Vector6<f64>) -> f64 {
     (wt(w, t) - u).norm() / u.norm().max(1.0)
 }
 
+/// The largest |a_i − b_i| [N].
+fn max_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max)
+}
+
+/// Whether every tension is in [T_MIN, T_MAX].
+fn in_bounds(t: &[f64]) -> bool {
+    t.iter().all(|&x| (T_MIN..=T_MAX).contains(&x))
+}
+
 /// Minimiser of ½|t_F − t_m|² s.t. W_F t_F = r (W_F full row rank), in closed form.
 fn equality_qp(wf: &DMatrix<f64>, r: &DVector<f64>) -> Option<DVector<f64>> {
     let tm = DVector::from_element(wf.ncols(), T_MID);
@@ -195,7 +208,7 @@ fn closed_form_is_exact_and_optimal() {
             "case {k}: {out:?}, t = {t:?}"
         );
         n += 1;
-        assert!(t.iter().all(|&x| (T_MIN..=T_MAX).contains(&x)), "{t:?}");
+        assert!(in_bounds(&t), "{t:?}");
         let e = rel_wrench_error(&w, &t, &u);
         worst_w = worst_w.max(e);
         assert!(e < 1e-9, "case {k}: |W t − u|/|u| = {e:e}");
@@ -212,11 +225,7 @@ fn closed_form_is_exact_and_optimal() {
         assert!(kkt < 1e-9, "case {k}: t − t_m has a null-space part {proj}");
         // It is also the enumerated QP optimum.
         let t_ref = enumerate_qp(&w, &u).expect("feasible");
-        let d = t
-            .iter()
-            .zip(&t_ref)
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max);
+        let d = max_diff(&t, &t_ref);
         assert!(
             d < 1e-6 * T_MAX,
             "case {k}: closed form {t:?} vs enumeration {t_ref:?}"
@@ -256,7 +265,7 @@ fn qp_path_matches_enumeration_and_beats_feasible_points() {
         let ud = DVector::from_iterator(6, u.iter().copied());
         let c = equality_qp(&wd, &ud).unwrap();
         cf.iter_mut().zip(c.iter()).for_each(|(a, b)| *a = *b);
-        let inside = cf.iter().all(|&x| (T_MIN..=T_MAX).contains(&x));
+        let inside = in_bounds(&cf);
         let Some(t_ref) = enumerate_qp(&w, &u) else {
             continue;
         };
@@ -270,18 +279,11 @@ fn qp_path_matches_enumeration_and_beats_feasible_points() {
             "case {k}: closed form {cf:?} is out of bounds, enumeration found {t_ref:?}; got {out:?}"
         );
         qp_cases += 1;
-        assert!(
-            t.iter().all(|&x| (T_MIN..=T_MAX).contains(&x)),
-            "case {k}: out of bounds {t:?}"
-        );
+        assert!(in_bounds(&t), "case {k}: out of bounds {t:?}");
         let e = rel_wrench_error(&w, &t, &u);
         worst_w = worst_w.max(e);
         assert!(e < 1e-6, "case {k}: |W t − u|/|u| = {e:e}");
-        let d = t
-            .iter()
-            .zip(&t_ref)
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max);
+        let d = max_diff(&t, &t_ref);
         worst_d = worst_d.max(d);
         assert!(
             d < 5e-6 * T_MAX,
@@ -460,11 +462,7 @@ fn seven_cable_robot() {
             matches!(out.status, TensionStatus::Exact | TensionStatus::Qp),
             "{out:?}"
         );
-        let d = t
-            .iter()
-            .zip(&t_ref)
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max);
+        let d = max_diff(&t, &t_ref);
         assert!(d < 5e-6 * T_MAX, "7 cables: {t:?} vs enumerated {t_ref:?}");
         checked += 1;
     }
