@@ -182,12 +182,11 @@ fn random_state(rng: &mut Rng) -> (Vector6<f64>, Vector6<f64>) {
     (pose, rng.vec6(1.5))
 }
 
-/// Checks `n` random states z = (pose, pose_dot) and wrenches u (components in [−500, 500)
+/// Checks 40 random states z = (pose, pose_dot) and wrenches u (components in [−500, 500)
 /// [N, N m]) drawn from `seed`, on the asymmetric robot: `check` gives the relative error of
 /// one case and the case in words; each error must stay below `tol`.
 fn over_random_states(
     seed: u64,
-    n: usize,
     what: &'static str,
     tol: f64,
     check: impl Fn(&Inertial, &Vector6<f64>, &Vector6<f64>, &Vector6<f64>) -> (f64, String),
@@ -195,7 +194,7 @@ fn over_random_states(
     let inertial = Inertial::of(&asymmetric_robot(9.81));
     let mut rng = Rng::new(seed);
     let mut worst = Worst::new(what, tol);
-    for k in 0..n {
+    for k in 0..40 {
         let (pose, pose_dot) = random_state(&mut rng);
         let u = rng.vec6(500.0);
         let (e, case) = check(&inertial, &pose, &pose_dot, &u);
@@ -208,7 +207,6 @@ fn over_random_states(
 fn regular_form_matches_rates_derivative() {
     over_random_states(
         5,
-        40,
         "regular form vs pose_ddot",
         1e-9,
         |inertial, pose, pose_dot, u| {
@@ -226,36 +224,29 @@ fn regular_form_matches_rates_derivative() {
 #[test]
 fn rates_derivative_matches_twist_dynamics() {
     let h = 1e-6;
-    over_random_states(
-        6,
-        20,
-        "ż2 vs d/dt z2",
-        1e-6,
-        |inertial, pose, pose_dot, u| {
-            let zd2 = pose_ddot(inertial, pose, pose_dot, u).unwrap();
-            // Move along the exact flow for ±h to first order in the state and compare
-            // ν̇(t ± h) computed from ω(t ± h) = ω + ω̇ (±h).
-            let twist = twist_from_pose_dot(pose, pose_dot);
-            let rot = rotation(pose[3], pose[4], pose[5]);
-            let w = Vector3::new(twist[3], twist[4], twist[5]);
-            let xdd = forward(inertial, &rot, &w, u).unwrap();
-            let nu_dot_at = |s: f64| {
-                let p2 = pose + pose_dot * s;
-                let t2 = twist + xdd * s;
-                cdpr::kinematics::rates_from_twist(&p2, &t2).unwrap()
-            };
-            let fd = (nu_dot_at(h) - nu_dot_at(-h)) / (2.0 * h);
-            let case = format!("ż2 {zd2:?}, d/dt z2 {fd:?}");
-            ((fd - zd2).norm() / zd2.norm(), case)
-        },
-    );
+    over_random_states(6, "ż2 vs d/dt z2", 1e-6, |inertial, pose, pose_dot, u| {
+        let zd2 = pose_ddot(inertial, pose, pose_dot, u).unwrap();
+        // Move along the exact flow for ±h to first order in the state and compare
+        // ν̇(t ± h) computed from ω(t ± h) = ω + ω̇ (±h).
+        let twist = twist_from_pose_dot(pose, pose_dot);
+        let rot = rotation(pose[3], pose[4], pose[5]);
+        let w = Vector3::new(twist[3], twist[4], twist[5]);
+        let xdd = forward(inertial, &rot, &w, u).unwrap();
+        let nu_dot_at = |s: f64| {
+            let p2 = pose + pose_dot * s;
+            let t2 = twist + xdd * s;
+            cdpr::kinematics::rates_from_twist(&p2, &t2).unwrap()
+        };
+        let fd = (nu_dot_at(h) - nu_dot_at(-h)) / (2.0 * h);
+        let case = format!("ż2 {zd2:?}, d/dt z2 {fd:?}");
+        ((fd - zd2).norm() / zd2.norm(), case)
+    });
 }
 
 #[test]
 fn inverse_dynamics_inverts_forward() {
     over_random_states(
         7,
-        40,
         "inverse(forward(u)) vs u",
         1e-9,
         |inertial, pose, pose_dot, u| {

@@ -53,6 +53,15 @@ fn in_bounds(t: &[f64]) -> bool {
     t.iter().all(|&x| (T_MIN..=T_MAX).contains(&x))
 }
 
+/// Asserts that the tensions `t` of case `k` are in bounds and give `u` to within `tol`
+/// relative; returns |W t − u|/|u|.
+fn assert_gives(w: &Matrix6xX<f64>, t: &[f64], u: &Vector6<f64>, tol: f64, k: usize) -> f64 {
+    assert!(in_bounds(t), "case {k}: out of bounds {t:?}");
+    let e = rel_wrench_error(w, t, u);
+    assert!(e < tol, "case {k}: |W t − u|/|u| = {e:e}");
+    e
+}
+
 /// Minimiser of ½|t_F − t_m|² s.t. W_F t_F = r (W_F full row rank), in closed form.
 fn equality_qp(wf: &DMatrix<f64>, r: &DVector<f64>) -> Option<DVector<f64>> {
     let tm = DVector::from_element(wf.ncols(), T_MID);
@@ -208,10 +217,7 @@ fn closed_form_is_exact_and_optimal() {
             "case {k}: {out:?}, t = {t:?}"
         );
         n += 1;
-        assert!(in_bounds(&t), "{t:?}");
-        let e = rel_wrench_error(&w, &t, &u);
-        worst_w = worst_w.max(e);
-        assert!(e < 1e-9, "case {k}: |W t − u|/|u| = {e:e}");
+        worst_w = worst_w.max(assert_gives(&w, &t, &u, 1e-9, k));
         assert!(
             (out.wrench_error - (wt(&w, &t) - u).norm()).abs() < 1e-9 * u.norm(),
             "reported wrench_error {} disagrees with |W t − u|",
@@ -279,10 +285,7 @@ fn qp_path_matches_enumeration_and_beats_feasible_points() {
             "case {k}: closed form {cf:?} is out of bounds, enumeration found {t_ref:?}; got {out:?}"
         );
         qp_cases += 1;
-        assert!(in_bounds(&t), "case {k}: out of bounds {t:?}");
-        let e = rel_wrench_error(&w, &t, &u);
-        worst_w = worst_w.max(e);
-        assert!(e < 1e-6, "case {k}: |W t − u|/|u| = {e:e}");
+        worst_w = worst_w.max(assert_gives(&w, &t, &u, 1e-6, k));
         let d = max_diff(&t, &t_ref);
         worst_d = worst_d.max(d);
         assert!(
