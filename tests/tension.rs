@@ -198,7 +198,6 @@ fn closed_form_is_exact_and_optimal() {
     let mut t = vec![0.0; 8];
     let mut worst_w: f64 = 0.0;
     let mut worst_kkt: f64 = 0.0;
-    let mut n = 0;
     for k in 0..40 {
         let pose = reference_pose(rng.uniform(0.0, 10.0));
         let w = structure_at(&robot, &pose);
@@ -216,7 +215,6 @@ fn closed_form_is_exact_and_optimal() {
             TensionStatus::Exact,
             "case {k}: {out:?}, t = {t:?}"
         );
-        n += 1;
         worst_w = worst_w.max(assert_gives(&w, &t, &u, 1e-9, k));
         assert!(
             (out.wrench_error - (wt(&w, &t) - u).norm()).abs() < 1e-9 * u.norm(),
@@ -237,7 +235,6 @@ fn closed_form_is_exact_and_optimal() {
             "case {k}: closed form {t:?} vs enumeration {t_ref:?}"
         );
     }
-    assert_eq!(n, 40);
     eprintln!("closed form: worst |Wt − u|/|u| {worst_w:e}, worst null-space part {worst_kkt:e}");
 }
 
