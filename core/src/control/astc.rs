@@ -222,9 +222,9 @@ impl AstcGains {
     /// Check the gains; returns `(key, message)` for every bad one.
     pub fn problems(&self) -> Vec<(String, String)> {
         let mut p = Vec::new();
-        let mut pos6 = |name: &str, v: &[f64; 6], allow_zero: bool| {
+        let mut pos6 = |name: &str, v: &[f64; 6]| {
             for (j, x) in v.iter().enumerate() {
-                if !(x.is_finite() && (*x > 0.0 || (allow_zero && *x == 0.0))) {
+                if !(x.is_finite() && *x > 0.0) {
                     p.push((
                         format!("{name}[{}]", j + 1),
                         format!("must be finite and > 0, got {x}"),
@@ -232,12 +232,12 @@ impl AstcGains {
                 }
             }
         };
-        pos6("lambda", &self.lambda, false);
-        pos6("alpha_min", &self.alpha_min, false);
-        pos6("u_bar", &self.u_bar, false);
-        pos6("mu", &self.mu, false);
+        pos6("lambda", &self.lambda);
+        pos6("alpha_min", &self.alpha_min);
+        pos6("u_bar", &self.u_bar);
+        pos6("mu", &self.mu);
         if let Some(a) = &self.alpha_init {
-            pos6("alpha_init", a, false);
+            pos6("alpha_init", a);
         }
         for (name, v) in [
             ("omega_alpha", self.omega_alpha),
