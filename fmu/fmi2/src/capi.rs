@@ -36,7 +36,7 @@ use crate::types::{
     fmi2False, fmi2Real, fmi2Status, fmi2String, fmi2ValueReference,
 };
 
-use crate::fmustate::{self, LayerState, Snapshot};
+use crate::fmustate::{self, Snapshot};
 use crate::instance::{
     restored_state_ok, Fail, Guard, Instance, ModelData, Step, DO_STEP_TIME_TOLERANCE,
 };
@@ -808,82 +808,36 @@ pub unsafe fn setup_experiment<M: Model>(
     unsafe { call::<M>(c, Function::SetupExperiment, body) }
 }
 
-/// fmi2EnterInitializationMode.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    let body = |s: &mut Instance<M>| {
-        s.trace(|| "fmi2EnterInitializationMode()".into());
-        let start = s.layer.start_time;
-        let r = s
-            .model
-            .enter_initialization(start, &mut ModelLog { logger: &s.logger });
-        s.model_result(r)?;
-        s.layer.state = State::InitializationMode;
-        s.layer.time = start;
-        s.event(|| format!("entered initialization mode at t = {start}"));
-        Ok(fmi2Status::Ok)
-    };
-    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
-    unsafe { call::<M>(c, Function::EnterInitializationMode, body) }
+/// The C functions of the fmi2 functions without arguments, one row each (`name =>
+/// Function`): the state check and the rest of [`call`], then `Instance::transition`.
+macro_rules! without_arguments {
+    ($($(#[$doc:meta])* $name:ident => $f:ident;)*) => {$(
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// See the module documentation.
+        pub unsafe fn $name<M: Model>(c: fmi2Component) -> fmi2Status {
+            // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+            unsafe { call::<M>(c, Function::$f, |s| s.transition(Function::$f)) }
+        }
+    )*};
 }
 
-/// fmi2ExitInitializationMode.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    let body = |s: &mut Instance<M>| {
-        s.trace(|| "fmi2ExitInitializationMode()".into());
-        let r = s
-            .model
-            .exit_initialization(&mut ModelLog { logger: &s.logger });
-        s.model_result(r)?;
-        s.layer.state = match s.ctx.interface {
-            Interface::ModelExchange => State::EventMode,
-            Interface::CoSimulation => State::StepComplete,
-        };
-        s.layer.last_successful_time = s.layer.time;
-        s.event(|| format!("initialization done, now in state {}", s.layer.state));
-        Ok(fmi2Status::Ok)
-    };
-    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
-    unsafe { call::<M>(c, Function::ExitInitializationMode, body) }
-}
-
-/// fmi2Terminate.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
-    let body = |s: &mut Instance<M>| {
-        s.trace(|| "fmi2Terminate()".into());
-        s.layer.state = State::Terminated;
-        s.event(|| format!("terminated at t = {}", s.layer.time));
-        Ok(fmi2Status::Ok)
-    };
-    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
-    unsafe { call::<M>(c, Function::Terminate, body) }
-}
-
-/// fmi2Reset: the model is instantiated again from the stored context (start values), the
-/// state is Instantiated, the logging settings are kept.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
-    let body = |s: &mut Instance<M>| {
-        s.trace(|| "fmi2Reset()".into());
-        let r = M::instantiate(&s.ctx);
-        s.model = s.model_result(r)?;
-        s.layer = LayerState::initial(s.layer.co_simulation);
-        s.strings.clear();
-        s.event(|| "reset to the start values, state Instantiated".into());
-        Ok(fmi2Status::Ok)
-    };
-    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
-    unsafe { call::<M>(c, Function::Reset, body) }
+without_arguments! {
+    /// fmi2EnterInitializationMode: the model's `enter_initialization` at the start time.
+    enter_initialization_mode => EnterInitializationMode;
+    /// fmi2ExitInitializationMode: the model's `exit_initialization`; then Event Mode (Model
+    /// Exchange) or Step Complete (Co-Simulation).
+    exit_initialization_mode => ExitInitializationMode;
+    /// fmi2Terminate.
+    terminate => Terminate;
+    /// fmi2Reset: the model is instantiated again from the stored context (start values), the
+    /// state is Instantiated, the logging settings are kept.
+    reset => Reset;
+    /// fmi2EnterEventMode.
+    enter_event_mode => EnterEventMode;
+    /// fmi2EnterContinuousTimeMode.
+    enter_continuous_time_mode => EnterContinuousTimeMode;
 }
 
 // ------------------------------------------------------------------ get / set
@@ -1285,21 +1239,6 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 
 // ------------------------------------------------------------------ Model Exchange
 
-/// fmi2EnterEventMode.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn enter_event_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    let body = |s: &mut Instance<M>| {
-        s.trace(|| "fmi2EnterEventMode()".into());
-        s.layer.state = State::EventMode;
-        s.event(|| format!("event mode at t = {}", s.layer.time));
-        Ok(fmi2Status::Ok)
-    };
-    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
-    unsafe { call::<M>(c, Function::EnterEventMode, body) }
-}
-
 /// fmi2NewDiscreteStates: this layer has no discrete-state iteration; reports no event.
 ///
 /// # Safety
@@ -1327,20 +1266,6 @@ pub unsafe fn new_discrete_states<M: Model>(
     };
     // SAFETY: `c` is NULL or a live component of this model (contract of this function).
     unsafe { with::<M>(c, Function::NewDiscreteStates, body) }
-}
-
-/// fmi2EnterContinuousTimeMode.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    let body = |s: &mut Instance<M>| {
-        s.trace(|| "fmi2EnterContinuousTimeMode()".into());
-        s.layer.state = State::ContinuousTimeMode;
-        Ok(fmi2Status::Ok)
-    };
-    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
-    unsafe { call::<M>(c, Function::EnterContinuousTimeMode, body) }
 }
 
 /// fmi2CompletedIntegratorStep: never requests an event or termination.

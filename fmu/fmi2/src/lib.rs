@@ -53,6 +53,7 @@ mod scalar;
 mod state;
 #[cfg(feature = "testing")]
 pub mod testing;
+mod transition;
 pub mod types;
 mod unload;
 mod uri;
