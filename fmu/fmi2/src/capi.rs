@@ -36,7 +36,7 @@ use crate::types::{
     fmi2False, fmi2Real, fmi2Status, fmi2String, fmi2ValueReference,
 };
 
-use crate::fmustate::{self, Snapshot};
+use crate::fmustate::{self, LayerState, Snapshot};
 use crate::instance::{
     restored_state_ok, Fail, Guard, Instance, ModelData, Step, DO_STEP_TIME_TOLERANCE,
 };
@@ -542,15 +542,14 @@ pub unsafe fn instantiate<M: Model>(
             utf8_string(resource_location),
         )
     };
-    instantiate_from::<M>(
-        statics,
-        sink,
+    let request = Request {
         name,
         fmu_type,
         guid,
-        Location::Uri(location),
-        logging_on != fmi2False,
-    )
+        location: Location::Uri(location),
+        logging_on: logging_on != fmi2False,
+    };
+    instantiate_from::<M>(statics, sink, request)
 }
 
 /// Where an importer says the FMU's resources are.
@@ -561,17 +560,34 @@ enum Location {
     Dir(Option<PathBuf>),
 }
 
+/// The arguments of fmi2Instantiate (and of FMI 3.0's fmi3Instantiate…) once read from C.
+struct Request {
+    /// instanceName (`None` for NULL or not UTF-8).
+    name: Option<String>,
+    /// 0 (Model Exchange) or 1 (Co-Simulation).
+    fmu_type: i32,
+    /// fmuGUID (FMI 3.0: instantiationToken).
+    guid: Option<String>,
+    /// Where the resources are.
+    location: Location,
+    /// loggingOn.
+    logging_on: bool,
+}
+
 /// What fmi2Instantiate does once the C arguments are read: `sink` builds the instance's
-/// log sink, `fmu_type` is 0 (Model Exchange) or 1 (Co-Simulation).
+/// log sink.
 fn instantiate_from<M: Model>(
     statics: &'static Statics,
     sink: impl Fn() -> Sink,
-    name: Option<String>,
-    fmu_type: i32,
-    guid: Option<String>,
-    location: Location,
-    logging_on: bool,
+    request: Request,
 ) -> fmi2Component {
+    let Request {
+        name,
+        fmu_type,
+        guid,
+        location,
+        logging_on,
+    } = request;
     let log_name = name.clone().unwrap_or_else(|| "?".into());
 
     let data = match catch_unwind(AssertUnwindSafe(|| statics.data::<M>().clone())) {
@@ -658,15 +674,14 @@ pub fn instantiate_fmi3<M: Model>(
         Interface::CoSimulation => 1,
     };
     let sink = || Sink::Fmi3 { logger, env };
-    instantiate_from::<M>(
-        statics,
-        sink,
+    let request = Request {
         name,
         fmu_type,
-        token,
-        Location::Dir(resource_dir),
+        guid: token,
+        location: Location::Dir(resource_dir),
         logging_on,
-    )
+    };
+    instantiate_from::<M>(statics, sink, request)
 }
 
 /// The declaration an FMU of `M` with its resources in `resource_dir` has (its
@@ -997,6 +1012,51 @@ fn register<M: Model>(inst: &mut Instance<M>, b: Box<Snapshot<M>>) -> fmi2FMUsta
     p.cast()
 }
 
+/// The out-argument `*state` of fmi2GetFMUstate and fmi2DeSerializeFMUstate, and the
+/// snapshot it holds to reuse (`None` when `*state` is NULL).
+///
+/// # Safety
+/// `state` is NULL or points to an `fmi2FMUstate` that is NULL or a state of this model.
+unsafe fn reusable<'a, M: Model>(
+    state: *mut fmi2FMUstate,
+) -> Result<(&'a mut fmi2FMUstate, Option<&'a mut Snapshot<M>>), ArgError> {
+    // SAFETY: the caller's contract.
+    let slot = unsafe { out(state, "FMUstate") }?;
+    let existing = if slot.is_null() {
+        None
+    } else {
+        // SAFETY: a non-NULL *FMUstate is a state of this model (the caller's contract).
+        Some(unsafe { snapshot::<M>(*slot) }?)
+    };
+    Ok((slot, existing))
+}
+
+/// Store `layer` and `model` (`None`: the instance's model, copied) as an FMU state of `s`:
+/// into `existing` (overwritten) or a new snapshot handed out in `*slot`.
+fn store<M: Model>(
+    s: &mut Instance<M>,
+    slot: &mut fmi2FMUstate,
+    existing: Option<&mut Snapshot<M>>,
+    layer: LayerState,
+    model: Option<M>,
+) {
+    match existing {
+        Some(snap) => {
+            snap.layer = layer;
+            match model {
+                Some(m) => snap.model = m,
+                None => snap.model.clone_from(&s.model),
+            }
+            snap.guid.clone_from(&s.data.info.guid);
+        }
+        None => {
+            let guid = s.data.info.guid.clone();
+            let model = model.unwrap_or_else(|| s.model.clone());
+            *slot = register(s, Box::new(Snapshot::new(guid, layer, model)));
+        }
+    }
+}
+
 /// fmi2GetFMUstate: into `*state` when it is a state of this instance to reuse (it is
 /// overwritten), else into a new snapshot.
 ///
@@ -1006,27 +1066,11 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
     let body = |inst: &mut Instance<M>| {
         let f = Function::GetFMUstate;
         // SAFETY: by contract `state` is NULL or points to an fmi2FMUstate.
-        let slot = try_arg!(inst, f, unsafe { out(state, "FMUstate") });
-        let existing = if slot.is_null() {
-            None
-        } else {
-            // SAFETY: a non-NULL *FMUstate must be a state of this model (contract).
-            Some(try_arg!(inst, f, unsafe { snapshot::<M>(*slot) }))
-        };
+        let (slot, existing) = try_arg!(inst, f, unsafe { reusable::<M>(state) });
         inst.call(f, |s| {
             s.trace(|| format!("fmi2GetFMUstate(reuse={})", existing.is_some()));
-            match existing {
-                Some(snap) => {
-                    snap.layer = s.layer;
-                    snap.model.clone_from(&s.model);
-                    snap.guid.clone_from(&s.data.info.guid);
-                }
-                None => {
-                    let guid = s.data.info.guid.clone();
-                    let snap = Box::new(Snapshot::new(guid, s.layer, s.model.clone()));
-                    *slot = register(s, snap);
-                }
-            }
+            let layer = s.layer;
+            store(s, slot, existing, layer, None);
             Ok(fmi2Status::Ok)
         })
     };
@@ -1207,29 +1251,13 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
         // SAFETY: `bytes` holds `size` bytes (contract).
         let buf = try_arg!(inst, f, unsafe { slice(bytes, size, "serializedState") });
         // SAFETY: by contract `state` is NULL or points to an fmi2FMUstate.
-        let slot = try_arg!(inst, f, unsafe { out(state, "FMUstate") });
-        let existing = if slot.is_null() {
-            None
-        } else {
-            // SAFETY: a non-NULL *FMUstate must be a state of this model (contract).
-            Some(try_arg!(inst, f, unsafe { snapshot::<M>(*slot) }))
-        };
+        let (slot, existing) = try_arg!(inst, f, unsafe { reusable::<M>(state) });
         inst.call(f, |s| {
             s.trace(|| format!("fmi2DeSerializeFMUstate(size={})", buf.len()));
             let (layer, model) = fmustate::deserialize::<M>(&s.data.info.guid, buf)
                 .map_err(|e| Fail::error(e.to_string()))?;
             restored_state_ok(&layer, &model, &s.model)?;
-            match existing {
-                Some(snap) => {
-                    snap.layer = layer;
-                    snap.model = model;
-                    snap.guid.clone_from(&s.data.info.guid);
-                }
-                None => {
-                    let guid = s.data.info.guid.clone();
-                    *slot = register(s, Box::new(Snapshot::new(guid, layer, model)));
-                }
-            }
+            store(s, slot, existing, layer, Some(model));
             Ok(fmi2Status::Ok)
         })
     };
@@ -1253,14 +1281,8 @@ pub unsafe fn new_discrete_states<M: Model>(
         let info = try_arg!(inst, f, unsafe { out(info, "fmi2eventInfo") });
         inst.call(f, |s| {
             s.trace(|| "fmi2NewDiscreteStates()".into());
-            *info = fmi2EventInfo {
-                newDiscreteStatesNeeded: fmi2False,
-                terminateSimulation: fmi2False,
-                nominalsOfContinuousStatesChanged: fmi2False,
-                valuesOfContinuousStatesChanged: fmi2False,
-                nextEventTimeDefined: fmi2False,
-                nextEventTime: 0.0,
-            };
+            // no event: every flag fmi2False, nextEventTime 0
+            *info = fmi2EventInfo::default();
             Ok(fmi2Status::Ok)
         })
     };
