@@ -513,7 +513,7 @@ pub struct CdprController {
     /// Buffers of the torque mapping (reused: no allocation once sized).
     #[serde(skip)]
     scratch: TorqueScratch,
-    /// In the layer's step backup ([`Model::save_step_by`]): it holds the controller's
+    /// In the layer's step backup ([`Model::save_step`]): it holds the controller's
     /// advance state only (the step only advanced past a sample already computed).
     #[serde(skip)]
     advance_backup: bool,
@@ -855,43 +855,27 @@ impl Model for CdprController {
         self.controller().map(|_| ())
     }
 
-    fn save_step_by(&self, backup: &mut Self, t: f64, h: f64) -> bool {
+    fn save_step(&self, backup: &mut Self, t: f64, h: f64) -> bool {
+        // a step changes the sampled controller's step state, the warning flag and the
+        // forward kinematics (measurement = 2); it builds the controller when there is
+        // none, which changes more: then the whole model is kept
+        let Some(c) = &self.controller else {
+            backup.advance_backup = false;
+            return false;
+        };
         // a step over a sample whose command a get computed from the inputs set (pose
         // sensing: those inputs are the measurement) only advances the controller: its
         // advance state is all it changes of it
         let advance = self.sensing == Sensing::Pose
             && self.fk.is_none()
             && backup.controller.is_some()
-            && self
-                .controller
-                .as_ref()
-                .is_some_and(|c| c.step_only_advances(t, h, &self.meas, &self.reference));
-        if !advance {
-            return self.save_step(backup);
-        }
-        if let (Some(c), Some(b)) = (&self.controller, &mut backup.controller) {
-            b.copy_advance_state_from(c);
-        }
-        backup.advance_backup = true;
-        backup.long_step_warned = self.long_step_warned;
-        backup.fk.clone_from(&self.fk);
-        backup.held_torque.clone_from(&self.held_torque);
-        true
-    }
-
-    fn save_step(&self, backup: &mut Self) -> bool {
-        backup.advance_backup = false;
-        // a step changes the sampled controller's step state, the warning flag and the
-        // forward kinematics (measurement = 2); it
-        // builds the controller when there is none, which changes more: then the whole
-        // model is kept
-        let Some(c) = &self.controller else {
-            return false;
-        };
+            && c.step_only_advances(t, h, &self.meas, &self.reference);
         match &mut backup.controller {
+            Some(b) if advance => b.copy_advance_state_from(c),
             Some(b) => b.copy_step_state_from(c),
             None => backup.controller = Some(c.clone()),
         }
+        backup.advance_backup = advance;
         backup.long_step_warned = self.long_step_warned;
         // the forward kinematics' warm start and cached result (measurement = 2)
         backup.fk.clone_from(&self.fk);

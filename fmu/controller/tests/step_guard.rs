@@ -1,6 +1,6 @@
 //! The controller's step guard through the C ABI: a fmi2DoStep after a get computed the
 //! sample keeps only the controller's advance state for the rollback
-//! (`Model::save_step_by`); a refused step put back from that copy leaves the controller
+//! (`Model::save_step`); a refused step put back from that copy leaves the controller
 //! as a twin that was never refused, sample after sample, bit for bit.
 
 use fmi2_export::testing as abi;

@@ -276,7 +276,7 @@ pub(crate) enum Guard {
     /// A copy of the whole model to go back to, the walk of the whole model after.
     Whole,
     /// fmi2DoStep from `t` by `h` [s] of a model that declares what a step changes
-    /// ([`Model::save_step_by`]): that part copied into the instance's spare model, and
+    /// ([`Model::save_step`]): that part copied into the instance's spare model, and
     /// walked after.
     Step {
         /// The communication point of the call [s].
@@ -486,10 +486,10 @@ impl<M: Model> Instance<M> {
     }
 
     /// Copy what a step from `t` by `h` changes into the spare model
-    /// ([`Model::save_step_by`]); `false` when the model does not declare it.
+    /// ([`Model::save_step`]); `false` when the model does not declare it.
     fn save_step(&mut self, t: f64, h: f64) -> bool {
         let spare = self.spare.get_or_insert_with(|| self.model.clone());
-        self.model.save_step_by(spare, t, h)
+        self.model.save_step(spare, t, h)
     }
 
     /// Put back what [`Self::save_step`] saved.
@@ -807,7 +807,7 @@ mod step_guard_tests {
         fn exit_initialization(&mut self, _log: &mut dyn Log) -> ModelResult<()> {
             Ok(())
         }
-        fn save_step(&self, backup: &mut Self) -> bool {
+        fn save_step(&self, backup: &mut Self, _t: f64, _h: f64) -> bool {
             backup.x = self.x;
             true
         }

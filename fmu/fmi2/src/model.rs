@@ -358,23 +358,17 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
         Ok(())
     }
 
-    /// The step guard (docs/fmu.md, "What the guard checks"): copy into `backup` what
-    /// fmi2DoStep can change in `self`, and return `true`. `backup` is a value the instance
-    /// cloned from its model once and keeps for this: only what this method writes is read
-    /// back ([`Model::restore_step`]), its other fields may be stale; a copy into it should
-    /// reuse its buffers, so that a step allocates nothing. Return `false` (the default)
-    /// when the model does not know what a step changes (e.g. its working objects are not
-    /// built yet): the layer then keeps a copy of the whole model and walks all of it.
-    fn save_step(&self, _backup: &mut Self) -> bool {
+    /// The step guard (docs/fmu.md, "What the guard checks"): copy into `backup` what the
+    /// fmi2DoStep from `t` by `h` [s] about to run can change in `self`, and return `true`.
+    /// `backup` is a value the instance cloned from its model once and keeps for this: only
+    /// what this method writes is read back ([`Model::restore_step`]), its other fields may
+    /// be stale; a copy into it should reuse its buffers, so that a step allocates nothing.
+    /// A model that knows that this step changes less (e.g. a sample already computed from
+    /// the inputs set) copies less. Return `false` (the default) when the model does not
+    /// know what a step changes (e.g. its working objects are not built yet): the layer
+    /// then keeps a copy of the whole model and walks all of it.
+    fn save_step(&self, _backup: &mut Self, _t: f64, _h: f64) -> bool {
         false
-    }
-
-    /// [`Model::save_step`] for the fmi2DoStep from `t` by `h` [s] about to run (what the
-    /// layer calls): a model that knows that such a step changes less (e.g. a sample
-    /// already computed from the inputs set) copies less. The default is
-    /// [`Model::save_step`].
-    fn save_step_by(&self, backup: &mut Self, _t: f64, _h: f64) -> bool {
-        self.save_step(backup)
     }
 
     /// Put back what [`Model::save_step`] copied into `backup` (the step failed or left a

@@ -625,7 +625,7 @@ impl Model for CdprPlant {
         self.build()
     }
 
-    fn save_step(&self, backup: &mut Self) -> bool {
+    fn save_step(&self, backup: &mut Self, _t: f64, _h: f64) -> bool {
         // a step changes the plant's step state (and drops `derived` and `drive_derived`,
         // caches); it builds the plant when there is none, which changes more: then the
         // whole model is kept

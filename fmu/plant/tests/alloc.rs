@@ -161,7 +161,7 @@ fn drive_plant_steps_without_allocating(name: &str, open: bool) {
             }
             m.changed(Causality::Input);
             assert!(
-                m.save_step(&mut spare),
+                m.save_step(&mut spare, t, h),
                 "the drive plant keeps the whole model"
             );
             m.do_step(t, h, &mut Quiet).unwrap();

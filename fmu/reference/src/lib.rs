@@ -275,7 +275,7 @@ impl Model for CdprReference {
         self.check()
     }
 
-    fn save_step(&self, backup: &mut Self) -> bool {
+    fn save_step(&self, backup: &mut Self, _t: f64, _h: f64) -> bool {
         // a step changes the time (and drops `outputs`, a cache of the functions of time)
         backup.time = self.time;
         true
