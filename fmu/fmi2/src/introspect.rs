@@ -88,6 +88,65 @@ pub struct LibraryDescription {
     pub problems: Vec<String>,
 }
 
+/// A shared library built with this layer (or fmi3-export's), loaded, with the errors of
+/// [`IntrospectError`] naming it: what [`read_library`] and `fmi3_export::read_library`
+/// read a description through.
+#[derive(Debug)]
+pub struct Loaded {
+    lib: libloading::Library,
+    path: PathBuf,
+}
+
+impl Loaded {
+    /// Load the library at `path`. Loading a library runs its initializers; only load
+    /// libraries you built.
+    pub fn open(path: &Path) -> Result<Self, IntrospectError> {
+        // SAFETY: loading a shared library runs its initialization code; the caller only
+        // passes libraries built from this workspace (Rust cdylibs without custom
+        // initializers).
+        let lib = unsafe { libloading::Library::new(path) }.map_err(|e| IntrospectError::Load {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        Ok(Loaded {
+            lib,
+            path: path.to_path_buf(),
+        })
+    }
+
+    /// The library's path.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// The symbol `symbol` (valid while `self` lives); `hint` says what its absence suggests.
+    ///
+    /// # Safety
+    /// `T` is the type the symbol has (a function pointer type of the export layer).
+    pub unsafe fn symbol<T>(
+        &self,
+        symbol: &str,
+        hint: &'static str,
+    ) -> Result<libloading::Symbol<'_, T>, IntrospectError> {
+        // SAFETY: the caller's contract: `T` is the symbol's type.
+        unsafe { self.lib.get::<T>(symbol.as_bytes()) }.map_err(|e| IntrospectError::NoSymbol {
+            path: self.path.clone(),
+            symbol: symbol.to_string(),
+            hint,
+            message: e.to_string(),
+        })
+    }
+}
+
+/// `dir` as a C string (the argument of the description functions).
+pub fn c_path(dir: &Path) -> Result<std::ffi::CString, IntrospectError> {
+    std::ffi::CString::new(dir.to_string_lossy().as_bytes()).map_err(|_| {
+        IntrospectError::NulInPath {
+            dir: dir.to_path_buf(),
+        }
+    })
+}
+
 /// Load `path` and read its [`LibraryDescription`].
 ///
 /// Loading a library runs its initializers; only load libraries you built.
@@ -107,22 +166,16 @@ pub fn read_library_configured(
 }
 
 fn read(path: &Path, resource_dir: Option<&Path>) -> Result<LibraryDescription, IntrospectError> {
-    // SAFETY: loading a shared library runs its initialization code; the caller only passes
-    // libraries built from this workspace (Rust cdylibs without custom initializers).
-    let lib = unsafe { libloading::Library::new(path) }.map_err(|e| IntrospectError::Load {
-        path: path.to_path_buf(),
-        message: e.to_string(),
-    })?;
+    let lib = Loaded::open(path)?;
     let get = |symbol: &str| -> Result<String, IntrospectError> {
         // SAFETY: the symbol, when present, was emitted by export_fmu! with exactly this
         // signature: `extern "C" fn() -> *const c_char`.
-        let f = unsafe { lib.get::<unsafe extern "C" fn() -> *const c_char>(symbol.as_bytes()) }
-            .map_err(|e| IntrospectError::NoSymbol {
-                path: path.to_path_buf(),
-                symbol: symbol.to_string(),
-                hint: "not built with export_fmu!?",
-                message: e.to_string(),
-            })?;
+        let f = unsafe {
+            lib.symbol::<unsafe extern "C" fn() -> *const c_char>(
+                symbol,
+                "not built with export_fmu!?",
+            )
+        }?;
         // SAFETY: the function takes no argument and returns a pointer to a static string.
         let p = unsafe { f() };
         if p.is_null() {
@@ -136,24 +189,15 @@ fn read(path: &Path, resource_dir: Option<&Path>) -> Result<LibraryDescription, 
         Ok(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
     };
     if let Some(dir) = resource_dir {
-        let c_dir = std::ffi::CString::new(dir.to_string_lossy().as_bytes()).map_err(|_| {
-            IntrospectError::NulInPath {
-                dir: dir.to_path_buf(),
-            }
-        })?;
+        let c_dir = c_path(dir)?;
         // SAFETY: the symbol, when present, was emitted by export_fmu! with exactly this
         // signature: `unsafe extern "C" fn(*const c_char, i32) -> *const c_char`.
         let describe = unsafe {
-            lib.get::<unsafe extern "C" fn(*const c_char, i32) -> *const c_char>(
-                b"fmi2_export_describe",
+            lib.symbol::<unsafe extern "C" fn(*const c_char, i32) -> *const c_char>(
+                "fmi2_export_describe",
+                "built with an older fmi2-export?",
             )
-        }
-        .map_err(|e| IntrospectError::NoSymbol {
-            path: path.to_path_buf(),
-            symbol: "fmi2_export_describe".into(),
-            hint: "built with an older fmi2-export?",
-            message: e.to_string(),
-        })?;
+        }?;
         let text = |what: i32| -> Option<String> {
             // SAFETY: `c_dir` is NUL-terminated and outlives the call.
             let p = unsafe { describe(c_dir.as_ptr(), what) };

@@ -111,34 +111,14 @@ pub fn read_library(
     path: &std::path::Path,
     resource_dir: Option<&std::path::Path>,
 ) -> Result<String, fmi2_export::introspect::IntrospectError> {
-    use fmi2_export::introspect::IntrospectError;
+    use fmi2_export::introspect::{c_path, IntrospectError, Loaded};
     type Describe =
         unsafe extern "C" fn(*const std::ffi::c_char, *mut u8, usize, *mut i32) -> usize;
-    // SAFETY: loading a library runs its initialization code; the caller passes libraries
-    // built from this workspace.
-    let lib = unsafe { libloading::Library::new(path) }.map_err(|e| IntrospectError::Load {
-        path: path.to_path_buf(),
-        message: e.to_string(),
-    })?;
+    let lib = Loaded::open(path)?;
     // SAFETY: the symbol, when present, was emitted by export_fmu3! with this signature.
-    let describe = unsafe { lib.get::<Describe>(b"fmi3_export_describe") }.map_err(|e| {
-        IntrospectError::NoSymbol {
-            path: path.to_path_buf(),
-            symbol: "fmi3_export_describe".into(),
-            hint: "not built with export_fmu3!",
-            message: e.to_string(),
-        }
-    })?;
-    let dir = match resource_dir {
-        Some(d) => Some(
-            std::ffi::CString::new(d.to_string_lossy().as_bytes()).map_err(|_| {
-                IntrospectError::NulInPath {
-                    dir: d.to_path_buf(),
-                }
-            })?,
-        ),
-        None => None,
-    };
+    let describe =
+        unsafe { lib.symbol::<Describe>("fmi3_export_describe", "not built with export_fmu3!") }?;
+    let dir = resource_dir.map(c_path).transpose()?;
     let dir_ptr = dir.as_ref().map_or(std::ptr::null(), |d| d.as_ptr());
     let mut is_error = 0;
     // SAFETY: a NULL buffer of size 0 asks for the length only; `dir_ptr` is NULL or valid.
