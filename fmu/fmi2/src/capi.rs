@@ -258,7 +258,7 @@ pub fn panic_message(payload: &(dyn Any + Send)) -> String {
 }
 
 /// Drop a panic payload without letting a panicking `Drop` escape.
-fn drop_payload(payload: Box<dyn Any + Send>) {
+pub fn drop_payload(payload: Box<dyn Any + Send>) {
     let _ = catch_unwind(AssertUnwindSafe(move || drop(payload)));
 }
 

@@ -657,12 +657,21 @@ impl<M: Model> Instance<M> {
 
     /// Called by the C layer after a panic was caught in `f`: log, enter Fatal.
     pub fn on_panic(&mut self, f: Function, message: &str) -> fmi2Status {
+        self.fatal(&format!("panic in {}: {message}", f.name()))
+    }
+
+    /// Enter the Fatal state (only fmi2FreeInstance remains) and log `message` under
+    /// logStatusFatal: after a panic caught by this layer ([`Self::on_panic`]) or by the
+    /// FMI 3.0 layer.
+    pub fn fatal(&mut self, message: &str) -> fmi2Status {
         self.layer.state = State::Fatal;
-        self.logger.log_status(
-            fmi2Status::Fatal,
-            &format!("panic in {}: {message}", f.name()),
-        );
+        self.logger.log_status(fmi2Status::Fatal, message);
         fmi2Status::Fatal
+    }
+
+    /// Whether the instance is in the Fatal state (a call failed fatally or panicked).
+    pub fn is_fatal(&self) -> bool {
+        self.layer.state == State::Fatal
     }
 
     /// Reject a call of `f` for a reason found by the C layer (NULL pointer, ...):

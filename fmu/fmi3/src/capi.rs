@@ -233,6 +233,12 @@ impl<M: Export3> Instance3<M> {
         unsafe { &*self.inner.cast::<Instance<M>>() }
     }
 
+    /// The shared layer's instance, to change (its state).
+    fn inner_mut(&mut self) -> &mut Instance<M> {
+        // SAFETY: as in `inner`; `&mut self` is the only reference to this instance.
+        unsafe { &mut *self.inner.cast::<Instance<M>>() }
+    }
+
     fn log_error(&self, f: &str, message: &str) {
         self.inner()
             .logger()
@@ -279,9 +285,10 @@ impl<M: Export3> Instance3<M> {
 }
 
 /// Run `body` on the FMI 3.0 instance behind `instance`: fmi3Error for NULL or a foreign
-/// pointer (nothing to log with), a failure logged under `f`, a panic caught (fmi3Fatal;
-/// logged as "`f`: panic in the FMI 3.0 layer: <message>" through the importer's logger,
-/// not printed to stderr: the FMI 2.0 layer's guard, [`c2::catch_unwind`]).
+/// pointer (nothing to log with) and for an instance in the Fatal state (logged), a
+/// failure logged under `f`, a panic caught (fmi3Fatal, the instance enters the Fatal
+/// state; logged as "`f`: panic in the FMI 3.0 layer: <message>" through the importer's
+/// logger, not printed to stderr: the FMI 2.0 layer's guard, [`c2::catch_unwind`]).
 ///
 /// # Safety
 /// See the module documentation.
@@ -305,6 +312,10 @@ unsafe fn with<M: Export3>(
     }
     // SAFETY: a live instance (checked header), used by this call only (contract).
     let w = unsafe { &mut *p };
+    if w.inner().is_fatal() {
+        w.log_error(f, "not allowed in state Fatal");
+        return Fmi3Status::Error;
+    }
     let r = c2::catch_unwind(AssertUnwindSafe(|| body(&mut *w)));
     match r {
         Ok(Ok(s)) => s,
@@ -317,11 +328,9 @@ unsafe fn with<M: Export3>(
                 "{f}: panic in the FMI 3.0 layer: {}",
                 c2::panic_message(&*payload)
             );
-            // a panicking drop of the payload or logger stays inside the guard
-            let _ = c2::catch_unwind(AssertUnwindSafe(move || {
-                drop(payload);
-                w.inner().logger().log_status(fmi2Status::Fatal, &message);
-            }));
+            c2::drop_payload(payload);
+            // a panicking logger stays inside the guard
+            let _ = c2::catch_unwind(AssertUnwindSafe(|| w.inner_mut().fatal(&message)));
             Fmi3Status::Fatal
         }
     }
@@ -820,12 +829,14 @@ pub unsafe fn instantiate<M: Export3>(
             return refuse(&format!("fmi3Instantiate: the FMI 3.0 variables: {e}"));
         }
         Err(payload) => {
-            // SAFETY: as above.
-            unsafe { c2::free_instance::<M>(inner) };
-            return refuse(&format!(
+            let message = format!(
                 "fmi3Instantiate: panic while building the FMI 3.0 variables: {}",
                 c2::panic_message(&*payload)
-            ));
+            );
+            c2::drop_payload(payload);
+            // SAFETY: as above.
+            unsafe { c2::free_instance::<M>(inner) };
+            return refuse(&message);
         }
     };
     let w = Instance3::<M> {

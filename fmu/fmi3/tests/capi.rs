@@ -358,6 +358,17 @@ fn panic_child() {
         "{:?}",
         log.lock().unwrap()
     );
+    // the instance is in the Fatal state: every call but fmi3FreeInstance is refused, those
+    // the FMI 3.0 layer answers itself (the time, value reference 0) and the one that would
+    // reach the model again included
+    assert_eq!(fmu.get_f64(c, &[0], 1).0, ERROR);
+    assert_eq!(fmu.update(c).0, ERROR);
+    assert_eq!(fmu.do_step(c, 0.0, 0.1).0, ERROR);
+    assert!(
+        logged(&log, "fmi3GetFloat64: not allowed in state Fatal"),
+        "{:?}",
+        log.lock().unwrap()
+    );
     fmu.free(c);
     eprintln!("child done");
 }
