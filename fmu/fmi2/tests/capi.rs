@@ -109,20 +109,14 @@ fn instantiate_checks_guid_type_and_callbacks() {
     let api = api();
     let name = cstr("n");
     let guid = cstr(GUID);
-    // NULL callbacks: NULL, no crash
-    // SAFETY: deliberately invalid argument the layer must reject
-    let c = unsafe {
-        (api.fmi2Instantiate)(
-            name.as_ptr(),
-            CS,
-            guid.as_ptr(),
-            ptr::null(),
-            ptr::null(),
-            0,
-            0,
-        )
+    // fmi2Instantiate of "n" in Co-Simulation with the fmuGUID `guid` and the callbacks `cb`
+    let raw = |guid: *const std::ffi::c_char, cb: *const c_void| {
+        // SAFETY: deliberately invalid arguments the layer must reject: `guid` NULL or a C
+        // string, `cb` NULL or pointing to an fmi2CallbackFunctions-sized struct
+        unsafe { (api.fmi2Instantiate)(name.as_ptr(), CS, guid, ptr::null(), cb, 0, 0) }
     };
-    assert!(c.is_null());
+    // NULL callbacks: NULL, no crash
+    assert!(raw(guid.as_ptr(), ptr::null()).is_null());
     // NULL logger inside the callbacks: NULL, no crash
     #[repr(C)]
     struct NullLogger {
@@ -139,34 +133,10 @@ fn instantiate_checks_guid_type_and_callbacks() {
         step: ptr::null(),
         env: ptr::null(),
     };
-    // SAFETY: as above
-    let c = unsafe {
-        (api.fmi2Instantiate)(
-            name.as_ptr(),
-            CS,
-            guid.as_ptr(),
-            ptr::null(),
-            &cb as *const NullLogger as *const c_void,
-            0,
-            0,
-        )
-    };
-    assert!(c.is_null());
+    assert!(raw(guid.as_ptr(), &cb as *const NullLogger as *const c_void).is_null());
     // NULL GUID
     let (cb2, log) = callbacks();
-    // SAFETY: as above
-    let c = unsafe {
-        (api.fmi2Instantiate)(
-            name.as_ptr(),
-            CS,
-            ptr::null(),
-            ptr::null(),
-            &*cb2 as *const _ as *const c_void,
-            0,
-            0,
-        )
-    };
-    assert!(c.is_null());
+    assert!(raw(ptr::null(), &*cb2 as *const _ as *const c_void).is_null());
     assert!(has(log, "fmuGUID is NULL"));
 }
 
@@ -199,11 +169,7 @@ fn resource_location_is_decoded_or_warned() {
 fn illegal_call_sequence_is_an_error_with_a_log_and_no_effect() {
     let i = instantiate(CS);
     assert_eq!(i.do_step(0.0, 0.1), fmi2Status::Error);
-    assert!(
-        has(i.log, "fmi2DoStep: not allowed in state Instantiated"),
-        "{:?}",
-        messages(i.log)
-    );
+    assert_logged(i.log, "fmi2DoStep: not allowed in state Instantiated");
     // errors are delivered although logging is off
     assert_eq!(i.log.lock().unwrap()[0].status, fmi2Status::Error);
     assert_eq!(i.exit_init(), fmi2Status::Error);
@@ -246,13 +212,9 @@ fn illegal_call_sequence_is_an_error_with_a_log_and_no_effect() {
 fn non_finite_set_real_is_rejected_and_nothing_changes() {
     let i = instantiate(CS);
     assert_eq!(i.set_real(&[F, M], &[2.5, f64::NAN]), fmi2Status::Error);
-    assert!(
-        has(
-            i.log,
-            "value NaN for variable 'm' (vr 6) is not finite; nothing was set"
-        ),
-        "{:?}",
-        messages(i.log)
+    assert_logged(
+        i.log,
+        "value NaN for variable 'm' (vr 6) is not finite; nothing was set",
     );
     assert_eq!(i.set_real(&[F], &[f64::INFINITY]), fmi2Status::Error);
     assert!(has(i.log, "value inf for variable 'F' (vr 5)"));
@@ -279,11 +241,7 @@ fn set_rules_and_value_references() {
     );
     // an output computed by the model is never settable
     assert_eq!(i.set_real(&[ENERGY], &[1.0]), fmi2Status::Error);
-    assert!(
-        has(i.log, "variable 'energy' (vr 9, causality output"),
-        "{:?}",
-        messages(i.log)
-    );
+    assert_logged(i.log, "variable 'energy' (vr 9, causality output");
     // the independent variable neither
     assert_eq!(i.set_real(&[TIME], &[1.0]), fmi2Status::Error);
     assert!(has(i.log, "variable 'time' (vr 0, causality independent"));
@@ -304,20 +262,12 @@ fn set_rules_and_value_references() {
     // unknown value reference and wrong type class, with vr and name in the log
     let (s, _) = i.get_real(&[X, 99]);
     assert_eq!(s, fmi2Status::Error);
-    assert!(
-        has(i.log, "fmi2GetReal: unknown value reference 99"),
-        "{:?}",
-        messages(i.log)
-    );
+    assert_logged(i.log, "fmi2GetReal: unknown value reference 99");
     let (s, _) = i.get_integer(LABEL + 7);
     assert_eq!(s, fmi2Status::Error);
-    assert!(
-        has(
-            i.log,
-            "value reference 7 is the Real variable 'k', not an Integer"
-        ),
-        "{:?}",
-        messages(i.log)
+    assert_logged(
+        i.log,
+        "value reference 7 is the Real variable 'k', not an Integer",
     );
     // enumeration values must be items
     let (s, v) = i.get_integer(INTEGRATOR);
@@ -347,13 +297,9 @@ fn set_rules_and_value_references() {
 fn enumeration_boolean_and_string_variables() {
     let i = instantiate(CS);
     assert_eq!(i.set_integer(INTEGRATOR, 3), fmi2Status::Error);
-    assert!(
-        has(
-            i.log,
-            "value 3 for variable 'integrator' (vr 1) is no item of enumeration 'Integrator'"
-        ),
-        "{:?}",
-        messages(i.log)
+    assert_logged(
+        i.log,
+        "value 3 for variable 'integrator' (vr 1) is no item of enumeration 'Integrator'",
     );
     assert_eq!(i.set_integer(INTEGRATOR, 2), fmi2Status::Ok);
     assert_eq!(i.set_string(LABEL, "a%sb#c"), fmi2Status::Ok);
@@ -393,7 +339,10 @@ fn do_step_checks_time_and_step_size() {
     assert_eq!(i.enter_init(), fmi2Status::Ok);
     assert_eq!(i.exit_init(), fmi2Status::Ok);
     assert_eq!(i.do_step(0.0, 0.1), fmi2Status::Error);
-    assert!(has(i.log, "fmi2DoStep: currentCommunicationPoint does not match the FMU time: expected 1.5, got 0"), "{:?}", messages(i.log));
+    assert_logged(
+        i.log,
+        "fmi2DoStep: currentCommunicationPoint does not match the FMU time: expected 1.5, got 0",
+    );
     for h in [0.0, -0.1, f64::NAN, f64::INFINITY] {
         assert_eq!(i.do_step(1.5, h), fmi2Status::Error);
     }
@@ -704,21 +653,14 @@ fn event_and_vector_calls(i: &Inst) {
             ],
             [0; 5]
         );
-        assert_eq!(
-            (api.fmi2SetContinuousStates)(i.c, x.as_ptr(), 2),
-            fmi2Status::Error,
-            "not in event mode"
-        );
+        assert_eq!(i.set_states(&x), fmi2Status::Error, "not in event mode");
         assert_eq!((api.fmi2EnterContinuousTimeMode)(i.c), fmi2Status::Ok);
         assert_eq!(
             (api.fmi2GetContinuousStates)(i.c, x.as_mut_ptr(), 2),
             fmi2Status::Ok
         );
         assert_eq!(x, [1.0, 0.0]);
-        assert_eq!(
-            (api.fmi2GetDerivatives)(i.c, dx.as_mut_ptr(), 2),
-            fmi2Status::Ok
-        );
+        assert_eq!(i.derivatives(&mut dx), fmi2Status::Ok);
         assert_eq!(dx, [0.0, -4.0]);
         assert_eq!(
             (api.fmi2GetEventIndicators)(i.c, ptr::null_mut(), 0),
@@ -733,10 +675,7 @@ fn event_and_vector_calls(i: &Inst) {
             fmi2Status::Error
         );
         let bad = [0.5, f64::NAN];
-        assert_eq!(
-            (api.fmi2SetContinuousStates)(i.c, bad.as_ptr(), 2),
-            fmi2Status::Error
-        );
+        assert_eq!(i.set_states(&bad), fmi2Status::Error);
         assert_eq!((api.fmi2SetTime)(i.c, f64::NAN), fmi2Status::Error);
     }
 }
@@ -753,14 +692,8 @@ fn integrate_rk4(i: &Inst) -> f64 {
         // SAFETY: arrays of 2
         unsafe {
             assert_eq!((api.fmi2SetTime)(i.c, t), fmi2Status::Ok);
-            assert_eq!(
-                (api.fmi2SetContinuousStates)(i.c, x.as_ptr(), 2),
-                fmi2Status::Ok
-            );
-            assert_eq!(
-                (api.fmi2GetDerivatives)(i.c, d.as_mut_ptr(), 2),
-                fmi2Status::Ok
-            );
+            assert_eq!(i.set_states(x), fmi2Status::Ok);
+            assert_eq!(i.derivatives(&mut d), fmi2Status::Ok);
         }
         d
     };
@@ -784,10 +717,7 @@ fn integrate_rk4(i: &Inst) -> f64 {
         // SAFETY: arrays of 2, valid out pointers
         unsafe {
             assert_eq!((api.fmi2SetTime)(i.c, t), fmi2Status::Ok);
-            assert_eq!(
-                (api.fmi2SetContinuousStates)(i.c, state.as_ptr(), 2),
-                fmi2Status::Ok
-            );
+            assert_eq!(i.set_states(&state), fmi2Status::Ok);
             assert_eq!(
                 (api.fmi2CompletedIntegratorStep)(i.c, 1, &mut e, &mut term),
                 fmi2Status::Ok
@@ -848,7 +778,7 @@ fn debug_logging_switches_categories() {
     );
     assert_eq!(i.debug_logging(true, &["logAll"]), fmi2Status::Ok);
     assert_eq!(i.do_step(0.0, 0.5), fmi2Status::Ok);
-    assert!(has(i.log, "fmi2DoStep(t=0, h=0.5"), "{:?}", messages(i.log));
+    assert_logged(i.log, "fmi2DoStep(t=0, h=0.5");
     assert_eq!(i.debug_logging(false, &[]), fmi2Status::Ok);
     clear(i.log);
     assert_eq!(i.do_step(0.5, 0.5), fmi2Status::Ok);

@@ -294,6 +294,16 @@ pub fn has(log: &Log, needle: &str) -> bool {
         .any(|m| m.message.contains(needle))
 }
 
+/// Assert that a message containing `needle` was logged (the messages listed when not).
+#[track_caller]
+pub fn assert_logged(log: &Log, needle: &str) {
+    assert!(
+        has(log, needle),
+        "{needle:?} not logged in {:?}",
+        messages(log)
+    );
+}
+
 /// The first message logged whose text satisfies `pred`.
 pub fn first(log: &Log, pred: impl Fn(&str) -> bool) -> Option<Msg> {
     log.lock()
@@ -467,6 +477,16 @@ impl Inst {
     pub fn do_step(&self, t: f64, h: f64) -> fmi2Status {
         // SAFETY: live instance
         unsafe { (api().fmi2DoStep)(self.c, t, h, fmi2True) }
+    }
+    /// fmi2SetContinuousStates of `x`.
+    pub fn set_states(&self, x: &[f64]) -> fmi2Status {
+        // SAFETY: an array of x.len() elements
+        unsafe { (api().fmi2SetContinuousStates)(self.c, x.as_ptr(), x.len()) }
+    }
+    /// fmi2GetDerivatives into `dx`.
+    pub fn derivatives(&self, dx: &mut [f64]) -> fmi2Status {
+        // SAFETY: an array of dx.len() elements
+        unsafe { (api().fmi2GetDerivatives)(self.c, dx.as_mut_ptr(), dx.len()) }
     }
     pub fn debug_logging(&self, on: bool, categories: &[&str]) -> fmi2Status {
         let cs: Vec<CString> = categories.iter().map(|c| cstr(c)).collect();
