@@ -15,8 +15,7 @@ use cdpr_fmu_controller::CdprController;
 fn the_controller_steps_without_allocating() {
     let s = Scenario::paper();
     let ctrl = abi::Instance::<CdprController>::new();
-    let m = s.plant.cables();
-    let tension_vr = abi::vrs::<CdprController>("tension", m);
+    let tension_vr = abi::vrs::<CdprController>("tension", s.plant.cables());
     let inputs_vr = common::input_vrs();
     let r0 = s.reference.eval(0.0);
     let mut plant = Plant::new(
@@ -28,29 +27,20 @@ fn the_controller_steps_without_allocating() {
     )
     .unwrap();
     let mut u = [0.0; 30];
-    let mut tension = vec![0.0; m];
+    let mut tension = vec![0.0; tension_vr.len()];
     let te = s.sample_period;
-    let mut k = 0usize;
-    let allocs = abi::allocations_of(|_| {
-        for _ in 0..200 {
-            let t = k as f64 * te;
-            let (y, r) = (plant.measurement(), s.reference.eval(t));
-            for (j, v) in [&y.pose, &y.pose_dot, &r.pose, &r.pose_dot, &r.accel]
-                .iter()
-                .enumerate()
-            {
-                u[6 * j..6 * j + 6].copy_from_slice(v.as_slice());
-            }
-            ctrl.set(&inputs_vr, &u);
-            ctrl.get(&tension_vr, &mut tension);
-            ctrl.step(t, te);
-            let zeta = s.disturbance.eval(t);
-            plant.step(te, s.plant_step, &tension, &|_| zeta).unwrap();
-            k += 1;
+    abi::assert_steps_allocate_nothing("controller", 200, te, |t| {
+        let (y, r) = (plant.measurement(), s.reference.eval(t));
+        for (j, v) in [&y.pose, &y.pose_dot, &r.pose, &r.pose_dot, &r.accel]
+            .iter()
+            .enumerate()
+        {
+            u[6 * j..6 * j + 6].copy_from_slice(v.as_slice());
         }
+        ctrl.set(&inputs_vr, &u);
+        ctrl.get(&tension_vr, &mut tension);
+        ctrl.step(t, te);
+        let zeta = s.disturbance.eval(t);
+        plant.step(te, s.plant_step, &tension, &|_| zeta).unwrap();
     });
-    assert_eq!(
-        allocs, 0,
-        "{allocs} allocations in 200 controller steps through the C ABI"
-    );
 }

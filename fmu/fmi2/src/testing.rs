@@ -233,3 +233,20 @@ pub fn allocations_of(mut pass: impl FnMut(usize)) -> usize {
     pass(1);
     allocs() - before
 }
+
+/// Assert that `steps` communication steps of `h` [s] allocate nothing once warm
+/// ([`allocations_of`]): `step(t)` is called at t = k h, k counting on from the warm-up
+/// pass into the counted one; `what` names the steps in the failure message.
+pub fn assert_steps_allocate_nothing(what: &str, steps: usize, h: f64, mut step: impl FnMut(f64)) {
+    let mut k = 0usize;
+    let allocs = allocations_of(|_| {
+        for _ in 0..steps {
+            step(k as f64 * h);
+            k += 1;
+        }
+    });
+    assert_eq!(
+        allocs, 0,
+        "{allocs} allocations in {steps} {what} steps through the C ABI"
+    );
+}

@@ -137,10 +137,10 @@ fn panic_child() {
     i.init();
     assert_eq!(i.set_boolean(PANIC, true), fmi2Status::Ok);
     assert_eq!(i.do_step(0.0, 0.1), fmi2Status::Fatal);
-    assert!(has(
+    assert_logged(
         i.log,
-        "panic in fmi2DoStep: deliberate test panic in do_step"
-    ));
+        "panic in fmi2DoStep: deliberate test panic in do_step",
+    );
     eprintln!("child done");
 }
 
@@ -148,8 +148,7 @@ fn panic_child() {
 /// the host's stderr (Rust's default panic hook printed "thread ... panicked at ...").
 #[test]
 fn a_panic_is_logged_not_printed_to_stderr() {
-    let stderr = cargo::panic_child_stderr("FMI2_PANIC_CHILD");
-    assert!(!stderr.contains("panicked"), "{stderr}");
+    cargo::assert_panic_child_quiet("FMI2_PANIC_CHILD");
 }
 
 /// A measurement far outside the robot (the fuzzer's pose_meas = (-10, -1000, 10, 0, 1.4,

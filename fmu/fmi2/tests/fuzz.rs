@@ -189,6 +189,14 @@ struct Case<'a, 'b> {
     seq: u64,
 }
 
+impl<'a> Case<'a, '_> {
+    /// The FMU under test, its C API and the instance.
+    fn parts(&self) -> (&'a Fmu, &'a Api, fmi2Component) {
+        let fmu = self.comp.fmu;
+        (fmu, &fmu.api, self.comp.c)
+    }
+}
+
 impl Fuzzer<'_> {
     fn vr(&mut self, fmu: &Fmu, ty: &str) -> u32 {
         let of_type: Vec<u32> = fmu
@@ -292,9 +300,7 @@ impl Fuzzer<'_> {
 
     /// One random call of setup, initialization and the scalar get/set calls (picks 0 to 10).
     fn scalar_call(&mut self, case: &mut Case, pick: usize) -> Outcome {
-        let fmu = case.comp.fmu;
-        let api = &fmu.api;
-        let c = case.comp.c;
+        let (fmu, api, c) = case.parts();
         // SAFETY (whole match): every pointer passed points to a live buffer of the length
         // passed with it; `c` is the live instance of `api`; states are ones this instance
         // returned and has not freed.
@@ -394,9 +400,7 @@ impl Fuzzer<'_> {
 
     /// One random call of fmi2DoStep with a hostile or step-like h (picks 11 to 13).
     fn step_call(&mut self, case: &mut Case, pick: usize) -> Outcome {
-        let fmu = case.comp.fmu;
-        let api = &fmu.api;
-        let c = case.comp.c;
+        let (fmu, api, c) = case.parts();
         // SAFETY (whole match): every pointer passed points to a live buffer of the length
         // passed with it; `c` is the live instance of `api`; states are ones this instance
         // returned and has not freed.
@@ -437,9 +441,7 @@ impl Fuzzer<'_> {
 
     /// One random call of the Model Exchange vectors, time and mode calls (picks 14 to 18).
     fn vector_or_mode_call(&mut self, case: &mut Case, pick: usize, nx: usize) -> Outcome {
-        let fmu = case.comp.fmu;
-        let api = &fmu.api;
-        let c = case.comp.c;
+        let (_, api, c) = case.parts();
         // SAFETY (whole match): every pointer passed points to a live buffer of the length
         // passed with it; `c` is the live instance of `api`; states are ones this instance
         // returned and has not freed.
@@ -504,9 +506,7 @@ impl Fuzzer<'_> {
 
     /// One random call of the FMU-state calls, then terminate/reset/cancel (picks 19 and up).
     fn state_or_end_call(&mut self, case: &mut Case, pick: usize) -> Outcome {
-        let fmu = case.comp.fmu;
-        let api = &fmu.api;
-        let c = case.comp.c;
+        let (_, api, c) = case.parts();
         // SAFETY (whole match): every pointer passed points to a live buffer of the length
         // passed with it; `c` is the live instance of `api`; states are ones this instance
         // returned and has not freed.

@@ -379,8 +379,7 @@ fn panic_child() {
 /// "thread ... panicked at ...").
 #[test]
 fn a_panic_in_the_fmi3_layer_is_logged_not_printed_to_stderr() {
-    let stderr = cargo::panic_child_stderr("FMI3_PANIC_CHILD");
-    assert!(!stderr.contains("panicked"), "{stderr}");
+    cargo::assert_panic_child_quiet("FMI3_PANIC_CHILD");
 }
 
 #[test]

@@ -17,34 +17,24 @@ use cdpr_fmu_plant::CdprPlant;
 fn the_plant_steps_without_allocating() {
     let s = Scenario::paper();
     let plant = abi::Instance::<CdprPlant>::new();
-    let m = s.plant.cables();
-    let tension_vr = abi::vrs::<CdprPlant>("tension", m);
+    let tension_vr = abi::vrs::<CdprPlant>("tension", s.plant.cables());
     let wrench_vr = abi::vrs::<CdprPlant>("wrench_ext", 6);
     let meas_vr = abi::vrs_all::<CdprPlant>(&["pose_meas", "pose_dot_meas"], 6);
     let mut ctrl = Controller::new(Law::AstcFf, &s.nominal, &s.gains, s.sample_period).unwrap();
     let mut y = [0.0; 12];
     let te = s.sample_period;
-    let mut k = 0usize;
-    let allocs = abi::allocations_of(|_| {
-        for _ in 0..200 {
-            let t = k as f64 * te;
-            plant.get(&meas_vr, &mut y);
-            let meas = Measurement {
-                pose: Vector6::from_column_slice(&y[..6]),
-                pose_dot: Vector6::from_column_slice(&y[6..]),
-            };
-            ctrl.command(&meas, &s.reference.eval(t)).unwrap();
-            ctrl.advance();
-            plant.set(&tension_vr, &ctrl.last().tension);
-            plant.set(&wrench_vr, s.disturbance.eval(t).as_slice());
-            plant.step(t, te);
-            k += 1;
-        }
+    abi::assert_steps_allocate_nothing("plant", 200, te, |t| {
+        plant.get(&meas_vr, &mut y);
+        let meas = Measurement {
+            pose: Vector6::from_column_slice(&y[..6]),
+            pose_dot: Vector6::from_column_slice(&y[6..]),
+        };
+        ctrl.command(&meas, &s.reference.eval(t)).unwrap();
+        ctrl.advance();
+        plant.set(&tension_vr, &ctrl.last().tension);
+        plant.set(&wrench_vr, s.disturbance.eval(t).as_slice());
+        plant.step(t, te);
     });
-    assert_eq!(
-        allocs, 0,
-        "{allocs} allocations in 200 plant steps through the C ABI"
-    );
 }
 
 /// A log that drops what the model logs (nothing on the counted path).

@@ -16,17 +16,9 @@ fn the_reference_steps_without_allocating() {
         .collect();
     let mut y = [0.0; 24];
     let te = 1e-3;
-    let mut k = 0usize;
-    let allocs = abi::allocations_of(|_| {
-        for _ in 0..200 {
-            r.get(&outputs, &mut y);
-            r.step(k as f64 * te, te);
-            k += 1;
-        }
+    abi::assert_steps_allocate_nothing("reference", 200, te, |t| {
+        r.get(&outputs, &mut y);
+        r.step(t, te);
     });
     assert!(y.iter().all(|v| v.is_finite()));
-    assert_eq!(
-        allocs, 0,
-        "{allocs} allocations in 200 reference steps through the C ABI"
-    );
 }

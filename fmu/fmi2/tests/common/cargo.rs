@@ -55,9 +55,10 @@ pub fn library_in(dir: &std::path::Path, stem: &str) -> PathBuf {
 }
 
 /// Run this test binary's test `panic_child` alone, with the environment variable `env`
-/// set (the child of a test that a panic is logged, not printed), check that it passed and
-/// printed "child done", and return its stderr.
-pub fn panic_child_stderr(env: &str) -> String {
+/// set (the child of a test that a panic is logged, not printed), and check that it passed,
+/// printed "child done" and no "panicked" (Rust's default panic hook prints "thread ...
+/// panicked at ...").
+pub fn assert_panic_child_quiet(env: &str) {
     let exe = std::env::current_exe().expect("current_exe");
     let out = Command::new(exe)
         .args(["--exact", "panic_child", "--nocapture", "--test-threads=1"])
@@ -67,5 +68,5 @@ pub fn panic_child_stderr(env: &str) -> String {
     let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
     assert!(out.status.success(), "{stderr}");
     assert!(stderr.contains("child done"), "{stderr}");
-    stderr
+    assert!(!stderr.contains("panicked"), "{stderr}");
 }
