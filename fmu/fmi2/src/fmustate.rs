@@ -115,15 +115,8 @@ impl<M: 'static> Snapshot<M> {
     /// `ptr` must be null or point to at least `size_of::<u64>() + size_of::<TypeId>()`
     /// readable bytes.
     pub unsafe fn is_valid_ptr(ptr: *const Self) -> bool {
-        if ptr.is_null() || !ptr.is_aligned() {
-            return false;
-        }
-        // SAFETY: the caller guarantees the header (the two leading repr(C) fields) is readable;
-        // only these fields are read, by raw pointer, without creating a reference to `M`.
-        unsafe {
-            std::ptr::addr_of!((*ptr).magic).read() == SNAPSHOT_MAGIC
-                && std::ptr::addr_of!((*ptr).type_id).read() == TypeId::of::<M>()
-        }
+        // SAFETY: the caller's contract; `Snapshot` is repr(C) and leads with the header.
+        unsafe { crate::instance::has_header(ptr, SNAPSHOT_MAGIC, TypeId::of::<M>()) }
     }
 }
 

@@ -267,6 +267,36 @@ pub(crate) fn restored_state_ok<M: Model>(layer: &LayerState, model: &M, current
 
 const INSTANCE_MAGIC: u64 = 0x464d_4932_494e_5354; // "FMI2INST"
 
+/// The leading fields of the values this layer (and fmi3-export) hands to an importer
+/// behind a pointer (`Instance`, `Snapshot`, the FMI 3.0 instance): each is `repr(C)` and
+/// starts with a `magic: u64` and the `type_id: TypeId` of its model.
+#[repr(C)]
+struct Header {
+    magic: u64,
+    type_id: TypeId,
+}
+
+/// Whether `ptr` is non-NULL, aligned and points to a value whose header ([`Header`]: the
+/// leading `magic: u64` and `type_id: TypeId` of a `repr(C)` struct) holds `magic` and
+/// `type_id`: a defence against an importer passing another FMU's pointer; it cannot
+/// detect every invalid pointer.
+///
+/// # Safety
+/// `ptr` is NULL or points to at least `size_of::<u64>() + size_of::<TypeId>()` readable
+/// bytes laid out as [`Header`] (`T` is `repr(C)` and leads with those two fields).
+pub unsafe fn has_header<T>(ptr: *const T, magic: u64, type_id: TypeId) -> bool {
+    if ptr.is_null() || !ptr.is_aligned() {
+        return false;
+    }
+    let h = ptr.cast::<Header>();
+    // SAFETY: the caller's contract: the header is readable; it is read by raw pointer,
+    // without creating a reference to the whole value.
+    unsafe {
+        std::ptr::addr_of!((*h).magic).read() == magic
+            && std::ptr::addr_of!((*h).type_id).read() == type_id
+    }
+}
+
 /// How a call is guarded ([`crate::guard`], docs/fmu.md "What the guard checks").
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum Guard {
@@ -384,15 +414,8 @@ impl<M: Model> Instance<M> {
     /// `ptr` must be null or point to at least `size_of::<u64>() + size_of::<TypeId>()`
     /// readable bytes.
     pub unsafe fn is_valid_ptr(ptr: *const Self) -> bool {
-        if ptr.is_null() || !ptr.is_aligned() {
-            return false;
-        }
-        // SAFETY: the caller guarantees the two leading repr(C) fields are readable; they are
-        // read by raw pointer without creating a reference to the whole instance.
-        unsafe {
-            std::ptr::addr_of!((*ptr).magic).read() == INSTANCE_MAGIC
-                && std::ptr::addr_of!((*ptr).type_id).read() == TypeId::of::<M>()
-        }
+        // SAFETY: the caller's contract; `Instance` is repr(C) and leads with the header.
+        unsafe { has_header(ptr, INSTANCE_MAGIC, TypeId::of::<M>()) }
     }
 
     /// Mark as freed (defence against use after fmi2FreeInstance).

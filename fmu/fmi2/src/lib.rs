@@ -65,7 +65,7 @@ pub use model::*;
 #[doc(hidden)]
 pub mod __export {
     pub use crate::capi;
-    pub use crate::instance::Instance;
+    pub use crate::instance::{has_header, Instance};
     pub use crate::state::Function;
     pub use crate::types::{
         fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate,

@@ -335,10 +335,37 @@ mod tests {
         ALL.into_iter().filter(|s| f.check(*s, i).is_ok()).collect()
     }
 
-    /// Each function of `cases` is allowed for `i` in exactly its states.
-    fn assert_allowed(i: Interface, cases: &[(Function, &[State])]) {
-        for (f, states) in cases {
-            assert_eq!(allowed(*f, i), *states, "{f:?}");
+    /// Each function is allowed for its interface in exactly its states: the
+    /// initialization sequence (Co-Simulation) and the Model Exchange modes.
+    #[test]
+    fn the_states_of_the_initialization_and_the_modes() {
+        let (cs, me) = (Interface::CoSimulation, Interface::ModelExchange);
+        let cases: [(Interface, Function, &[State]); 6] = [
+            (cs, Function::SetupExperiment, &[State::Instantiated]),
+            (
+                cs,
+                Function::EnterInitializationMode,
+                &[State::Instantiated],
+            ),
+            (
+                cs,
+                Function::ExitInitializationMode,
+                &[State::InitializationMode],
+            ),
+            (
+                me,
+                Function::SetContinuousStates,
+                &[State::ContinuousTimeMode],
+            ),
+            (
+                me,
+                Function::EnterEventMode,
+                &[State::EventMode, State::ContinuousTimeMode],
+            ),
+            (me, Function::NewDiscreteStates, &[State::EventMode]),
+        ];
+        for (i, f, states) in cases {
+            assert_eq!(allowed(f, i), states, "{f:?} ({i:?})");
         }
     }
 
@@ -366,17 +393,6 @@ mod tests {
     #[test]
     fn initialization_sequence() {
         let cs = Interface::CoSimulation;
-        assert_allowed(
-            cs,
-            &[
-                (Function::SetupExperiment, &[State::Instantiated]),
-                (Function::EnterInitializationMode, &[State::Instantiated]),
-                (
-                    Function::ExitInitializationMode,
-                    &[State::InitializationMode],
-                ),
-            ],
-        );
         assert!(Function::GetReal.check(State::Instantiated, cs).is_err());
         assert!(Function::GetReal
             .check(State::InitializationMode, cs)
@@ -410,17 +426,6 @@ mod tests {
     #[test]
     fn me_modes() {
         let me = Interface::ModelExchange;
-        assert_allowed(
-            me,
-            &[
-                (Function::SetContinuousStates, &[State::ContinuousTimeMode]),
-                (
-                    Function::EnterEventMode,
-                    &[State::EventMode, State::ContinuousTimeMode],
-                ),
-                (Function::NewDiscreteStates, &[State::EventMode]),
-            ],
-        );
         assert!(Function::SetInteger
             .check(State::ContinuousTimeMode, me)
             .is_err());

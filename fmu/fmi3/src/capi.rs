@@ -49,7 +49,7 @@ use std::ptr;
 
 use fmi2_export::__export::capi::{self as c2, Fmi3LoggerFn, Statics};
 use fmi2_export::__export::{
-    fmi2Boolean, fmi2Component, fmi2EventInfo, fmi2Status, Function, Instance,
+    fmi2Boolean, fmi2Component, fmi2EventInfo, fmi2Status, has_header, Function, Instance,
 };
 use fmi2_export::{Interface, Model, ModelInfo, TypeClass};
 
@@ -298,16 +298,8 @@ unsafe fn with<M: Export3>(
     body: impl FnOnce(&mut Instance3<M>) -> R<Fmi3Status>,
 ) -> Fmi3Status {
     let p = instance.cast::<Instance3<M>>();
-    if p.is_null() || !p.is_aligned() {
-        return Fmi3Status::Error;
-    }
-    // SAFETY: NULL or an instance of this model by contract: its leading repr(C) fields are
-    // readable; read by raw pointer without a reference to the whole.
-    let valid = unsafe {
-        ptr::addr_of!((*p).magic).read() == MAGIC
-            && ptr::addr_of!((*p).type_id).read() == TypeId::of::<M>()
-    };
-    if !valid {
+    // SAFETY: NULL or an instance of this model by contract (repr(C), the header first).
+    if !unsafe { has_header(p, MAGIC, TypeId::of::<M>()) } {
         return Fmi3Status::Error;
     }
     // SAFETY: a live instance (checked header), used by this call only (contract).
@@ -879,15 +871,8 @@ pub unsafe fn instantiate_scheduled(env: *mut c_void, logger: Option<Fmi3LoggerF
 /// See the module documentation; `instance` is not used afterwards.
 pub unsafe fn free_instance<M: Export3>(instance: *mut c_void) {
     let p = instance.cast::<Instance3<M>>();
-    if p.is_null() || !p.is_aligned() {
-        return;
-    }
-    // SAFETY: NULL or an instance of this model: its header is readable.
-    let valid = unsafe {
-        ptr::addr_of!((*p).magic).read() == MAGIC
-            && ptr::addr_of!((*p).type_id).read() == TypeId::of::<M>()
-    };
-    if !valid {
+    // SAFETY: NULL or an instance of this model by contract (repr(C), the header first).
+    if !unsafe { has_header(p, MAGIC, TypeId::of::<M>()) } {
         return;
     }
     // SAFETY: from Box::into_raw in `instantiate`, freed once (header cleared).
