@@ -106,12 +106,12 @@ const ALIVE: u16 =
 const GETTABLE: u16 = INIT | EVENT | CONT | STEP_OK | STEP_FAILED | STEP_CANCELED | TERM | ERROR;
 
 macro_rules! functions {
-    ($($variant:ident => $name:literal, $mask:expr, $iface:expr;)*) => {
-        /// An entry point of the FMI 2.0 C API.
+    ($($variant:ident => $mask:expr, $iface:expr;)*) => {
+        /// An entry point of the FMI 2.0 C API (its C name: `fmi2` and the variant's name).
         #[derive(Debug, Clone, Copy, PartialEq, Eq)]
         pub enum Function {
             $(
-                #[doc = concat!("`", $name, "`")]
+                #[doc = concat!("`fmi2", stringify!($variant), "`")]
                 $variant,
             )*
         }
@@ -119,7 +119,7 @@ macro_rules! functions {
         impl Function {
             /// The C name, e.g. `fmi2DoStep`.
             pub fn name(self) -> &'static str {
-                match self { $(Function::$variant => $name,)* }
+                match self { $(Function::$variant => concat!("fmi2", stringify!($variant)),)* }
             }
             /// The states in which the call is allowed (bit mask of [`State`]s).
             #[inline]
@@ -139,49 +139,47 @@ const ME: Option<Interface> = Some(Interface::ModelExchange);
 const CS: Option<Interface> = Some(Interface::CoSimulation);
 
 functions! {
-    SetDebugLogging => "fmi2SetDebugLogging", ALIVE, None;
-    FreeInstance => "fmi2FreeInstance", ALIVE | FATAL, None;
-    SetupExperiment => "fmi2SetupExperiment", INST, None;
-    EnterInitializationMode => "fmi2EnterInitializationMode", INST, None;
-    ExitInitializationMode => "fmi2ExitInitializationMode", INIT, None;
-    Terminate => "fmi2Terminate", EVENT | CONT | STEP_OK | STEP_FAILED, None;
-    Reset => "fmi2Reset", ALIVE, None;
-    GetReal => "fmi2GetReal", GETTABLE, None;
-    GetInteger => "fmi2GetInteger", GETTABLE, None;
-    GetBoolean => "fmi2GetBoolean", GETTABLE, None;
-    GetString => "fmi2GetString", GETTABLE, None;
-    SetReal => "fmi2SetReal", INST | INIT | EVENT | CONT | STEP_OK, None;
-    SetInteger => "fmi2SetInteger", INST | INIT | EVENT | STEP_OK, None;
-    SetBoolean => "fmi2SetBoolean", INST | INIT | EVENT | STEP_OK, None;
-    SetString => "fmi2SetString", INST | INIT | EVENT | STEP_OK, None;
-    GetFMUstate => "fmi2GetFMUstate", ALIVE, None;
-    SetFMUstate => "fmi2SetFMUstate", ALIVE, None;
-    FreeFMUstate => "fmi2FreeFMUstate", ALIVE, None;
-    SerializedFMUstateSize => "fmi2SerializedFMUstateSize", ALIVE, None;
-    SerializeFMUstate => "fmi2SerializeFMUstate", ALIVE, None;
-    DeSerializeFMUstate => "fmi2DeSerializeFMUstate", ALIVE, None;
-    GetDirectionalDerivative => "fmi2GetDirectionalDerivative", GETTABLE, None;
-    EnterEventMode => "fmi2EnterEventMode", EVENT | CONT, ME;
-    NewDiscreteStates => "fmi2NewDiscreteStates", EVENT, ME;
-    EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode", EVENT, ME;
-    CompletedIntegratorStep => "fmi2CompletedIntegratorStep", CONT, ME;
-    SetTime => "fmi2SetTime", EVENT | CONT, ME;
-    SetContinuousStates => "fmi2SetContinuousStates", CONT, ME;
-    GetDerivatives => "fmi2GetDerivatives", INIT | EVENT | CONT | TERM | ERROR, ME;
-    GetEventIndicators => "fmi2GetEventIndicators", INIT | EVENT | CONT | TERM | ERROR, ME;
-    GetContinuousStates => "fmi2GetContinuousStates", INIT | EVENT | CONT | TERM | ERROR, ME;
-    GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
-        INST | INIT | EVENT | CONT | TERM | ERROR, ME;
-    SetRealInputDerivatives => "fmi2SetRealInputDerivatives", INST | INIT | STEP_OK, CS;
-    GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
-        STEP_OK | STEP_FAILED | STEP_CANCELED | TERM | ERROR, CS;
-    DoStep => "fmi2DoStep", STEP_OK, CS;
-    CancelStep => "fmi2CancelStep", 0, CS;
-    GetStatus => "fmi2GetStatus", STEP_OK | STEP_FAILED | STEP_CANCELED | TERM, CS;
-    GetRealStatus => "fmi2GetRealStatus", STEP_OK | STEP_FAILED | STEP_CANCELED | TERM, CS;
-    GetIntegerStatus => "fmi2GetIntegerStatus", STEP_OK | STEP_FAILED | STEP_CANCELED | TERM, CS;
-    GetBooleanStatus => "fmi2GetBooleanStatus", STEP_OK | STEP_FAILED | STEP_CANCELED | TERM, CS;
-    GetStringStatus => "fmi2GetStringStatus", STEP_OK | STEP_FAILED | STEP_CANCELED | TERM, CS;
+    SetDebugLogging => ALIVE, None;
+    FreeInstance => ALIVE | FATAL, None;
+    SetupExperiment => INST, None;
+    EnterInitializationMode => INST, None;
+    ExitInitializationMode => INIT, None;
+    Terminate => EVENT | CONT | STEP_OK | STEP_FAILED, None;
+    Reset => ALIVE, None;
+    GetReal => GETTABLE, None;
+    GetInteger => GETTABLE, None;
+    GetBoolean => GETTABLE, None;
+    GetString => GETTABLE, None;
+    SetReal => INST | INIT | EVENT | CONT | STEP_OK, None;
+    SetInteger => INST | INIT | EVENT | STEP_OK, None;
+    SetBoolean => INST | INIT | EVENT | STEP_OK, None;
+    SetString => INST | INIT | EVENT | STEP_OK, None;
+    GetFMUstate => ALIVE, None;
+    SetFMUstate => ALIVE, None;
+    FreeFMUstate => ALIVE, None;
+    SerializedFMUstateSize => ALIVE, None;
+    SerializeFMUstate => ALIVE, None;
+    DeSerializeFMUstate => ALIVE, None;
+    GetDirectionalDerivative => GETTABLE, None;
+    EnterEventMode => EVENT | CONT, ME;
+    NewDiscreteStates => EVENT, ME;
+    EnterContinuousTimeMode => EVENT, ME;
+    CompletedIntegratorStep => CONT, ME;
+    SetTime => EVENT | CONT, ME;
+    SetContinuousStates => CONT, ME;
+    GetDerivatives => INIT | EVENT | CONT | TERM | ERROR, ME;
+    GetEventIndicators => INIT | EVENT | CONT | TERM | ERROR, ME;
+    GetContinuousStates => INIT | EVENT | CONT | TERM | ERROR, ME;
+    GetNominalsOfContinuousStates => INST | INIT | EVENT | CONT | TERM | ERROR, ME;
+    SetRealInputDerivatives => INST | INIT | STEP_OK, CS;
+    GetRealOutputDerivatives => STEP_OK | STEP_FAILED | STEP_CANCELED | TERM | ERROR, CS;
+    DoStep => STEP_OK, CS;
+    CancelStep => 0, CS;
+    GetStatus => STEP_OK | STEP_FAILED | STEP_CANCELED | TERM, CS;
+    GetRealStatus => STEP_OK | STEP_FAILED | STEP_CANCELED | TERM, CS;
+    GetIntegerStatus => STEP_OK | STEP_FAILED | STEP_CANCELED | TERM, CS;
+    GetBooleanStatus => STEP_OK | STEP_FAILED | STEP_CANCELED | TERM, CS;
+    GetStringStatus => STEP_OK | STEP_FAILED | STEP_CANCELED | TERM, CS;
 }
 
 /// A call the state machine refuses (logged as it reads, fmi2Error).
