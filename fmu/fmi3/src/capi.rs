@@ -463,13 +463,12 @@ pub trait Value3: Copy {
 }
 
 macro_rules! value3 {
-    ($t:ty, $f2:ty, $scalar:ty, $ty:expr, $get:literal, $set:literal, $from:expr, $to:expr
-        $(, $extra:item)*) => {
+    ($($t:ty => $f2:ty, $scalar:ty, $ty:ident, $from:expr, $to:expr $(, { $($extra:item)* })?;)*) => {$(
         impl Value3 for $t {
             type F2 = $f2;
-            const TY: Ty = $ty;
-            const GET: &'static str = $get;
-            const SET: &'static str = $set;
+            const TY: Ty = Ty::$ty;
+            const GET: &'static str = concat!("fmi3Get", stringify!($ty));
+            const SET: &'static str = concat!("fmi3Set", stringify!($ty));
             unsafe fn get2<M: Model>(c: fmi2Component, vr: *const u32, n: usize,
                 v: *mut $f2) -> fmi2Status {
                 // SAFETY: forwarded under the same contract.
@@ -486,77 +485,22 @@ macro_rules! value3 {
             fn to2(self) -> Option<$f2> {
                 ($to)(self)
             }
-            $($extra)*
+            $($($extra)*)?
         }
-    };
+    )*};
 }
 
-value3!(
-    f64,
-    f64,
-    f64,
-    Ty::Float64,
-    "fmi3GetFloat64",
-    "fmi3SetFloat64",
-    |v| v,
-    Some,
-    fn time(t: f64) -> Option<Self> {
-        Some(t)
-    }
-);
-value3!(
-    i32,
-    i32,
-    i32,
-    Ty::Int32,
-    "fmi3GetInt32",
-    "fmi3SetInt32",
-    |v| v,
-    Some
-);
-value3!(
-    i64,
-    i32,
-    i32,
-    Ty::Int64,
-    "fmi3GetInt64",
-    "fmi3SetInt64",
-    i64::from,
-    |v: i64| i32::try_from(v).ok()
-);
-value3!(
-    bool,
-    fmi2Boolean,
-    bool,
-    Ty::Boolean,
-    "fmi3GetBoolean",
-    "fmi3SetBoolean",
-    |v: fmi2Boolean| v != 0,
-    |v: bool| Some(fmi2Boolean::from(v))
-);
-value3!(
-    *const c_char,
-    *const c_char,
-    String,
-    Ty::String,
-    "fmi3GetString",
-    "fmi3SetString",
-    |v| v,
-    Some
-);
-value3!(
-    u64,
-    f64,
-    f64,
-    Ty::UInt64,
-    "fmi3GetUInt64",
-    "fmi3SetUInt64",
-    |_| 0,
-    |_| None,
-    fn cables(n: u64) -> Option<Self> {
-        Some(n)
-    }
-);
+// the FMI 3.0 type => its FMI 2.0 C value, the shared layer's scalar type, the FMI 3.0 type's
+// name (`Ty`, and the functions fmi3Get<name> / fmi3Set<name>), the conversions from and
+// to the FMI 2.0 value
+value3! {
+    f64 => f64, f64, Float64, |v| v, Some, { fn time(t: f64) -> Option<Self> { Some(t) } };
+    i32 => i32, i32, Int32, |v| v, Some;
+    i64 => i32, i32, Int64, i64::from, |v: i64| i32::try_from(v).ok();
+    bool => fmi2Boolean, bool, Boolean, |v: fmi2Boolean| v != 0, |v: bool| Some(fmi2Boolean::from(v));
+    *const c_char => *const c_char, String, String, |v| v, Some;
+    u64 => f64, f64, UInt64, |_| 0, |_| None, { fn cables(n: u64) -> Option<Self> { Some(n) } };
+}
 
 macro_rules! no_var {
     ($($t:ty, $name:literal, $get:literal, $set:literal;)*) => {$(
