@@ -157,6 +157,35 @@ fn file_kind(m: &std::fs::Metadata) -> &'static str {
     }
 }
 
+/// The `Model` methods of an FMU declared from its configuration, inside its `impl Model`:
+/// `declare` (the paper's FMU: `declare_for(None)`, which must succeed; `$paper` says
+/// what it declares), `configuration` ([`configuration`]) and `declare_configured`
+/// (`declare_for` of the [`Setup`] the configuration text parses to). `declare_for` is
+/// the adapter's `fn(Option<&Setup>) -> ModelResult<Vars<Self>>`.
+#[macro_export]
+macro_rules! declared_from_setup {
+    ($declare_for:path, $paper:literal) => {
+        fn declare() -> $crate::__fmi2::declare::Vars<Self> {
+            $declare_for(None).expect($paper)
+        }
+
+        fn configuration(
+            resource_dir: &::std::path::Path,
+        ) -> $crate::__fmi2::ModelResult<Option<String>> {
+            $crate::configuration(resource_dir)
+        }
+
+        fn declare_configured(
+            configuration: &str,
+        ) -> $crate::__fmi2::ModelResult<$crate::__fmi2::declare::Vars<Self>> {
+            $declare_for(Some(&$crate::Setup::parse(configuration)?))
+        }
+    };
+}
+
+#[doc(hidden)]
+pub use fmi2_export as __fmi2;
+
 /// The configuration in the resources folder `dir` (the text [`Setup::parse`] reads): `None`
 /// when there is no [`CONFIG_FILE`] (the paper's FMU). Each file must be a regular file of
 /// at most [`MAX_RESOURCE_BYTES`] bytes of UTF-8 text ([`read_resource`]: a FIFO or a link

@@ -34,7 +34,6 @@ use fmi2_export::{
     Causality, Initial, InstanceContext, Interface, Log, Model, ModelError, ModelResult, ValueRef,
 };
 use serde::{Deserialize, Serialize};
-use std::path::Path;
 
 /// The start values: the paper's (the paper robot with its true parameters, the paper
 /// scenario) or those of the robot and scenario an FMU was packed for.
@@ -553,17 +552,7 @@ impl HasRobot for CdprPlant {
 }
 
 impl Model for CdprPlant {
-    fn declare() -> Vars<Self> {
-        declare_for(None).expect("the paper's start values")
-    }
-
-    fn configuration(resource_dir: &Path) -> ModelResult<Option<String>> {
-        cdpr_fmu_common::configuration(resource_dir)
-    }
-
-    fn declare_configured(configuration: &str) -> ModelResult<Vars<Self>> {
-        declare_for(Some(&Setup::parse(configuration)?))
-    }
+    cdpr_fmu_common::declared_from_setup!(declare_for, "the paper's start values");
 
     fn instantiate(ctx: &InstanceContext) -> ModelResult<Self> {
         let st = Starts::of(Setup::of(ctx)?.as_ref())?;

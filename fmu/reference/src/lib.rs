@@ -14,7 +14,6 @@ use cdpr_fmu_common::{
 use fmi2_export::declare::Vars;
 use fmi2_export::{Causality, InstanceContext, Log, Model, ModelError, ModelResult};
 use serde::{Deserialize, Serialize};
-use std::path::Path;
 
 /// Number of disturbance pulses of the paper's FMU.
 pub const PULSES: usize = 4;
@@ -214,17 +213,7 @@ fn refuse_if(r: Result<(), Vec<ReferenceProblem>>, field: ReferenceField) -> Mod
 }
 
 impl Model for CdprReference {
-    fn declare() -> Vars<Self> {
-        declare_for(None).expect("the paper's reference")
-    }
-
-    fn configuration(resource_dir: &Path) -> ModelResult<Option<String>> {
-        cdpr_fmu_common::configuration(resource_dir)
-    }
-
-    fn declare_configured(configuration: &str) -> ModelResult<Vars<Self>> {
-        declare_for(Some(&Setup::parse(configuration)?))
-    }
+    cdpr_fmu_common::declared_from_setup!(declare_for, "the paper's reference");
 
     fn instantiate(ctx: &InstanceContext) -> ModelResult<Self> {
         let (trajectory, disturbance) = starts(Setup::of(ctx)?.as_ref())?;
