@@ -276,14 +276,14 @@ struct Header {
     type_id: TypeId,
 }
 
-/// Whether `ptr` is non-NULL, aligned and points to a value whose header ([`Header`]: the
+/// Whether `ptr` is non-NULL, aligned and points to a value whose header (`Header`: the
 /// leading `magic: u64` and `type_id: TypeId` of a `repr(C)` struct) holds `magic` and
 /// `type_id`: a defence against an importer passing another FMU's pointer; it cannot
 /// detect every invalid pointer.
 ///
 /// # Safety
 /// `ptr` is NULL or points to at least `size_of::<u64>() + size_of::<TypeId>()` readable
-/// bytes laid out as [`Header`] (`T` is `repr(C)` and leads with those two fields).
+/// bytes laid out as `Header` (`T` is `repr(C)` and leads with those two fields).
 pub unsafe fn has_header<T>(ptr: *const T, magic: u64, type_id: TypeId) -> bool {
     if ptr.is_null() || !ptr.is_aligned() {
         return false;

@@ -359,7 +359,7 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     }
 
     /// The step guard (docs/fmu.md, "What the guard checks"): copy into `backup` what the
-    /// fmi2DoStep from `t` by `h` [s] about to run can change in `self`, and return `true`.
+    /// fmi2DoStep from `t` by `h` (s) about to run can change in `self`, and return `true`.
     /// `backup` is a value the instance cloned from its model once and keeps for this: only
     /// what this method writes is read back ([`Model::restore_step`]), its other fields may
     /// be stale; a copy into it should reuse its buffers, so that a step allocates nothing.

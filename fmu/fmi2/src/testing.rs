@@ -234,7 +234,7 @@ pub fn allocations_of(mut pass: impl FnMut(usize)) -> usize {
     allocs() - before
 }
 
-/// Assert that `steps` communication steps of `h` [s] allocate nothing once warm
+/// Assert that `steps` communication steps of `h` (s) allocate nothing once warm
 /// ([`allocations_of`]): `step(t)` is called at t = k h, k counting on from the warm-up
 /// pass into the counted one; `what` names the steps in the failure message.
 pub fn assert_steps_allocate_nothing(what: &str, steps: usize, h: f64, mut step: impl FnMut(f64)) {

@@ -45,23 +45,42 @@ pub const fmi2True: fmi2Boolean = 1;
 /// `fmi2False`.
 pub const fmi2False: fmi2Boolean = 0;
 
-/// `fmi2Status`: what every function returns. The layer only produces it.
-#[repr(i32)]
-#[derive(PartialEq, Eq, PartialOrd, Ord, Clone, Copy)]
-pub enum fmi2Status {
-    /// `fmi2OK`.
-    Ok = 0,
-    /// `fmi2Warning`.
-    Warning = 1,
-    /// `fmi2Discard`.
-    Discard = 2,
-    /// `fmi2Error`.
-    Error = 3,
-    /// `fmi2Fatal`.
-    Fatal = 4,
-    /// `fmi2Pending`.
-    Pending = 5,
+/// Declare the status enum `$name` of an FMI standard whose C names start with `$prefix`:
+/// the codes OK, Warning, Discard, Error and Fatal (0 to 4), then the `$more` codes
+/// (`Name = value`); `$attr` are its attributes (its `repr` among them). fmi2Status here,
+/// fmi3-export's `Fmi3Status`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! fmi_status {
+    ($(#[$attr:meta])* $name:ident, $prefix:literal $(, $more:ident = $value:literal)*) => {
+        $(#[$attr])*
+        pub enum $name {
+            #[doc = concat!("`", $prefix, "OK`.")]
+            Ok = 0,
+            #[doc = concat!("`", $prefix, "Warning`.")]
+            Warning = 1,
+            #[doc = concat!("`", $prefix, "Discard`.")]
+            Discard = 2,
+            #[doc = concat!("`", $prefix, "Error`.")]
+            Error = 3,
+            #[doc = concat!("`", $prefix, "Fatal`.")]
+            Fatal = 4,
+            $(
+                #[doc = concat!("`", $prefix, stringify!($more), "`.")]
+                $more = $value,
+            )*
+        }
+    };
 }
+
+fmi_status!(
+    /// `fmi2Status`: what every function returns. The layer only produces it.
+    #[repr(i32)]
+    #[derive(PartialEq, Eq, PartialOrd, Ord, Clone, Copy)]
+    fmi2Status,
+    "fmi2",
+    Pending = 5
+);
 
 impl fmt::Debug for fmi2Status {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {

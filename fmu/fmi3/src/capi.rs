@@ -56,21 +56,13 @@ use fmi2_export::{Interface, Model, ModelInfo, TypeClass};
 use crate::arrays::{layout, Kind};
 use crate::Options;
 
-/// `fmi3Status`.
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Fmi3Status {
-    /// `fmi3OK`.
-    Ok = 0,
-    /// `fmi3Warning`.
-    Warning = 1,
-    /// `fmi3Discard`.
-    Discard = 2,
-    /// `fmi3Error`.
-    Error = 3,
-    /// `fmi3Fatal`.
-    Fatal = 4,
-}
+fmi2_export::fmi_status!(
+    /// `fmi3Status`.
+    #[repr(C)]
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+    Fmi3Status,
+    "fmi3"
+);
 
 impl From<fmi2Status> for Fmi3Status {
     fn from(s: fmi2Status) -> Self {
