@@ -592,13 +592,7 @@ impl Variable {
     }
 
     /// A continuous Real input with its start value.
-    #[cfg(test)]
-    pub(crate) fn input(
-        name: impl Into<String>,
-        vr: ValueRef,
-        start: f64,
-        unit: Option<&str>,
-    ) -> Self {
+    pub fn input(name: impl Into<String>, vr: ValueRef, start: f64, unit: Option<&str>) -> Self {
         Self::real(name, vr, Causality::Input, Variability::Continuous, unit)
             .with_start(Start::Real(start))
     }
@@ -624,8 +618,7 @@ impl Variable {
     }
 
     /// The derivative of the state with value reference `of` (local, continuous, calculated).
-    #[cfg(test)]
-    pub(crate) fn derivative(
+    pub fn derivative(
         name: impl Into<String>,
         vr: ValueRef,
         of: ValueRef,
@@ -701,7 +694,6 @@ impl Variable {
     }
 
     /// Set the start value.
-    #[cfg(test)]
     pub(crate) fn with_start(mut self, start: Start) -> Self {
         self.start = Some(start);
         self

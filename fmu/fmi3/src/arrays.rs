@@ -460,20 +460,7 @@ mod tests {
         let mut x1 = param("x[1]", 0, "m");
         let mut x2 = param("x[2]", 1, "rad");
         (x1.causality, x2.causality) = (Causality::Local, Causality::Local);
-        let d = |name: &str, vr, of| {
-            let mut v = Variable::real(
-                name,
-                vr,
-                Causality::Local,
-                Variability::Continuous,
-                Some("m"),
-            );
-            v.ty = VarType::Real {
-                unit: Some("m".into()),
-                derivative_of: Some(of),
-            };
-            v
-        };
+        let d = |name: &str, vr, of| Variable::derivative(name, vr, of, Some("m"));
         let vars = vec![x1, x2, d("der(x[1])", 2, 0), d("der(x[2])", 3, 1)];
         let l = layout(&info(vars.clone()), &Options::default()).unwrap();
         assert!(l.variables.iter().all(|v| v.dims.is_empty()), "{l:?}");

@@ -345,16 +345,7 @@ mod tests {
         info.units = vec![UnitDef::new("N", 1, 1, -2, 0)];
         info.enumerations = vec![Enumeration::new("Mode", &[("a", 1, "first"), ("b", 2, "")])];
         let p = |name: &str, vr, start| {
-            let mut v = Variable::real(
-                name,
-                vr,
-                Causality::Input,
-                Variability::Continuous,
-                Some("N"),
-            );
-            v.start = Some(Start::Real(start));
-            v.description = format!("{name} in");
-            v
+            Variable::input(name, vr, start, Some("N")).describe(format!("{name} in"))
         };
         let mut vars = vec![p("t[1]", 0, 1.0), p("t[2]", 1, 2.0)];
         for (i, name) in ["k[1,1]", "k[1,2]", "k[2,1]", "k[2,2]"].iter().enumerate() {
