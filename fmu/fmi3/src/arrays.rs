@@ -360,6 +360,14 @@ mod tests {
         v
     }
 
+    /// The name and value reference of each FMI 3.0 variable of `l`, in order.
+    fn names_and_vrs(l: &Layout) -> Vec<(&str, u32)> {
+        l.variables
+            .iter()
+            .map(|v| (v.name.as_str(), v.vr))
+            .collect()
+    }
+
     fn info(variables: Vec<Variable>) -> ModelInfo {
         ModelInfo {
             variables,
@@ -402,13 +410,8 @@ mod tests {
             }
         }
         let l = layout(&info(vars), &cables(2, &["a"])).unwrap();
-        let names: Vec<_> = l
-            .variables
-            .iter()
-            .map(|v| (v.name.as_str(), v.vr))
-            .collect();
         assert_eq!(
-            names,
+            names_and_vrs(&l),
             [
                 ("time", 0),
                 ("cables", 1),
