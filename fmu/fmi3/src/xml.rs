@@ -111,14 +111,13 @@ fn write_types(w: &mut W, info: &ModelInfo) -> io::Result<()> {
     )
 }
 
-/// The FMI 3.0 element name of a type.
+/// The FMI 3.0 element name of a type: `Float64` for a Real, `Int32` for an Integer, else
+/// the FMI 2.0 name (`Boolean`, `String` and `Enumeration` are the same in both).
 fn element(ty: &VarType) -> &'static str {
     match ty {
         VarType::Real { .. } => "Float64",
         VarType::Integer => "Int32",
-        VarType::Boolean => "Boolean",
-        VarType::String => "String",
-        VarType::Enumeration { .. } => "Enumeration",
+        other => other.element_name(),
     }
 }
 
