@@ -15,8 +15,7 @@ use cdpr_fmu_controller::CdprController;
 fn the_controller_steps_without_allocating() {
     let s = Scenario::paper();
     let ctrl = abi::Instance::<CdprController>::new();
-    let tension_vr = abi::vrs::<CdprController>("tension", s.plant.cables());
-    let inputs_vr = common::input_vrs();
+    let (tension_vr, inputs_vr) = common::vrs(s.plant.cables());
     let r0 = s.reference.eval(0.0);
     let mut plant = Plant::new(
         &s.plant,

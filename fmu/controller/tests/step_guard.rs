@@ -19,8 +19,7 @@ fn a_refused_step_after_a_computed_sample_changes_nothing() {
         abi::Instance::<CdprController>::new(),
         abi::Instance::<CdprController>::new(),
     );
-    let tension_vr = abi::vrs::<CdprController>("tension", m);
-    let inputs_vr = common::input_vrs();
+    let (tension_vr, inputs_vr) = common::vrs(m);
     let te = s.sample_period;
     let (mut a, mut b) = (vec![0.0; m], vec![0.0; m]);
     let mut u = [0.0; 30];
