@@ -258,7 +258,7 @@ pub fn panic_message(payload: &(dyn Any + Send)) -> String {
 }
 
 /// Drop a panic payload without letting a panicking `Drop` escape.
-fn drop_payload(payload: Box<dyn Any + Send>) {
+pub fn drop_payload(payload: Box<dyn Any + Send>) {
     let _ = catch_unwind(AssertUnwindSafe(move || drop(payload)));
 }
 
@@ -542,15 +542,14 @@ pub unsafe fn instantiate<M: Model>(
             utf8_string(resource_location),
         )
     };
-    instantiate_from::<M>(
-        statics,
-        sink,
+    let request = Request {
         name,
         fmu_type,
         guid,
-        Location::Uri(location),
-        logging_on != fmi2False,
-    )
+        location: Location::Uri(location),
+        logging_on: logging_on != fmi2False,
+    };
+    instantiate_from::<M>(statics, sink, request)
 }
 
 /// Where an importer says the FMU's resources are.
@@ -561,17 +560,34 @@ enum Location {
     Dir(Option<PathBuf>),
 }
 
+/// The arguments of fmi2Instantiate (and of FMI 3.0's fmi3Instantiate…) once read from C.
+struct Request {
+    /// instanceName (`None` for NULL or not UTF-8).
+    name: Option<String>,
+    /// 0 (Model Exchange) or 1 (Co-Simulation).
+    fmu_type: i32,
+    /// fmuGUID (FMI 3.0: instantiationToken).
+    guid: Option<String>,
+    /// Where the resources are.
+    location: Location,
+    /// loggingOn.
+    logging_on: bool,
+}
+
 /// What fmi2Instantiate does once the C arguments are read: `sink` builds the instance's
-/// log sink, `fmu_type` is 0 (Model Exchange) or 1 (Co-Simulation).
+/// log sink.
 fn instantiate_from<M: Model>(
     statics: &'static Statics,
     sink: impl Fn() -> Sink,
-    name: Option<String>,
-    fmu_type: i32,
-    guid: Option<String>,
-    location: Location,
-    logging_on: bool,
+    request: Request,
 ) -> fmi2Component {
+    let Request {
+        name,
+        fmu_type,
+        guid,
+        location,
+        logging_on,
+    } = request;
     let log_name = name.clone().unwrap_or_else(|| "?".into());
 
     let data = match catch_unwind(AssertUnwindSafe(|| statics.data::<M>().clone())) {
@@ -658,15 +674,14 @@ pub fn instantiate_fmi3<M: Model>(
         Interface::CoSimulation => 1,
     };
     let sink = || Sink::Fmi3 { logger, env };
-    instantiate_from::<M>(
-        statics,
-        sink,
+    let request = Request {
         name,
         fmu_type,
-        token,
-        Location::Dir(resource_dir),
+        guid: token,
+        location: Location::Dir(resource_dir),
         logging_on,
-    )
+    };
+    instantiate_from::<M>(statics, sink, request)
 }
 
 /// The declaration an FMU of `M` with its resources in `resource_dir` has (its
@@ -808,82 +823,36 @@ pub unsafe fn setup_experiment<M: Model>(
     unsafe { call::<M>(c, Function::SetupExperiment, body) }
 }
 
-/// fmi2EnterInitializationMode.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    let body = |s: &mut Instance<M>| {
-        s.trace(|| "fmi2EnterInitializationMode()".into());
-        let start = s.layer.start_time;
-        let r = s
-            .model
-            .enter_initialization(start, &mut ModelLog { logger: &s.logger });
-        s.model_result(r)?;
-        s.layer.state = State::InitializationMode;
-        s.layer.time = start;
-        s.event(|| format!("entered initialization mode at t = {start}"));
-        Ok(fmi2Status::Ok)
-    };
-    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
-    unsafe { call::<M>(c, Function::EnterInitializationMode, body) }
+/// The C functions of the fmi2 functions without arguments, one row each (`name =>
+/// Function`): the state check and the rest of [`call`], then `Instance::transition`.
+macro_rules! without_arguments {
+    ($($(#[$doc:meta])* $name:ident => $f:ident;)*) => {$(
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// See the module documentation.
+        pub unsafe fn $name<M: Model>(c: fmi2Component) -> fmi2Status {
+            // SAFETY: `c` is NULL or a live component of this model (contract of this function).
+            unsafe { call::<M>(c, Function::$f, |s| s.transition(Function::$f)) }
+        }
+    )*};
 }
 
-/// fmi2ExitInitializationMode.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    let body = |s: &mut Instance<M>| {
-        s.trace(|| "fmi2ExitInitializationMode()".into());
-        let r = s
-            .model
-            .exit_initialization(&mut ModelLog { logger: &s.logger });
-        s.model_result(r)?;
-        s.layer.state = match s.ctx.interface {
-            Interface::ModelExchange => State::EventMode,
-            Interface::CoSimulation => State::StepComplete,
-        };
-        s.layer.last_successful_time = s.layer.time;
-        s.event(|| format!("initialization done, now in state {}", s.layer.state));
-        Ok(fmi2Status::Ok)
-    };
-    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
-    unsafe { call::<M>(c, Function::ExitInitializationMode, body) }
-}
-
-/// fmi2Terminate.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
-    let body = |s: &mut Instance<M>| {
-        s.trace(|| "fmi2Terminate()".into());
-        s.layer.state = State::Terminated;
-        s.event(|| format!("terminated at t = {}", s.layer.time));
-        Ok(fmi2Status::Ok)
-    };
-    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
-    unsafe { call::<M>(c, Function::Terminate, body) }
-}
-
-/// fmi2Reset: the model is instantiated again from the stored context (start values), the
-/// state is Instantiated, the logging settings are kept.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
-    let body = |s: &mut Instance<M>| {
-        s.trace(|| "fmi2Reset()".into());
-        let r = M::instantiate(&s.ctx);
-        s.model = s.model_result(r)?;
-        s.layer = LayerState::initial(s.layer.co_simulation);
-        s.strings.clear();
-        s.event(|| "reset to the start values, state Instantiated".into());
-        Ok(fmi2Status::Ok)
-    };
-    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
-    unsafe { call::<M>(c, Function::Reset, body) }
+without_arguments! {
+    /// fmi2EnterInitializationMode: the model's `enter_initialization` at the start time.
+    enter_initialization_mode => EnterInitializationMode;
+    /// fmi2ExitInitializationMode: the model's `exit_initialization`; then Event Mode (Model
+    /// Exchange) or Step Complete (Co-Simulation).
+    exit_initialization_mode => ExitInitializationMode;
+    /// fmi2Terminate.
+    terminate => Terminate;
+    /// fmi2Reset: the model is instantiated again from the stored context (start values), the
+    /// state is Instantiated, the logging settings are kept.
+    reset => Reset;
+    /// fmi2EnterEventMode.
+    enter_event_mode => EnterEventMode;
+    /// fmi2EnterContinuousTimeMode.
+    enter_continuous_time_mode => EnterContinuousTimeMode;
 }
 
 // ------------------------------------------------------------------ get / set
@@ -1043,6 +1012,51 @@ fn register<M: Model>(inst: &mut Instance<M>, b: Box<Snapshot<M>>) -> fmi2FMUsta
     p.cast()
 }
 
+/// The out-argument `*state` of fmi2GetFMUstate and fmi2DeSerializeFMUstate, and the
+/// snapshot it holds to reuse (`None` when `*state` is NULL).
+///
+/// # Safety
+/// `state` is NULL or points to an `fmi2FMUstate` that is NULL or a state of this model.
+unsafe fn reusable<'a, M: Model>(
+    state: *mut fmi2FMUstate,
+) -> Result<(&'a mut fmi2FMUstate, Option<&'a mut Snapshot<M>>), ArgError> {
+    // SAFETY: the caller's contract.
+    let slot = unsafe { out(state, "FMUstate") }?;
+    let existing = if slot.is_null() {
+        None
+    } else {
+        // SAFETY: a non-NULL *FMUstate is a state of this model (the caller's contract).
+        Some(unsafe { snapshot::<M>(*slot) }?)
+    };
+    Ok((slot, existing))
+}
+
+/// Store `layer` and `model` (`None`: the instance's model, copied) as an FMU state of `s`:
+/// into `existing` (overwritten) or a new snapshot handed out in `*slot`.
+fn store<M: Model>(
+    s: &mut Instance<M>,
+    slot: &mut fmi2FMUstate,
+    existing: Option<&mut Snapshot<M>>,
+    layer: LayerState,
+    model: Option<M>,
+) {
+    match existing {
+        Some(snap) => {
+            snap.layer = layer;
+            match model {
+                Some(m) => snap.model = m,
+                None => snap.model.clone_from(&s.model),
+            }
+            snap.guid.clone_from(&s.data.info.guid);
+        }
+        None => {
+            let guid = s.data.info.guid.clone();
+            let model = model.unwrap_or_else(|| s.model.clone());
+            *slot = register(s, Box::new(Snapshot::new(guid, layer, model)));
+        }
+    }
+}
+
 /// fmi2GetFMUstate: into `*state` when it is a state of this instance to reuse (it is
 /// overwritten), else into a new snapshot.
 ///
@@ -1052,27 +1066,11 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
     let body = |inst: &mut Instance<M>| {
         let f = Function::GetFMUstate;
         // SAFETY: by contract `state` is NULL or points to an fmi2FMUstate.
-        let slot = try_arg!(inst, f, unsafe { out(state, "FMUstate") });
-        let existing = if slot.is_null() {
-            None
-        } else {
-            // SAFETY: a non-NULL *FMUstate must be a state of this model (contract).
-            Some(try_arg!(inst, f, unsafe { snapshot::<M>(*slot) }))
-        };
+        let (slot, existing) = try_arg!(inst, f, unsafe { reusable::<M>(state) });
         inst.call(f, |s| {
             s.trace(|| format!("fmi2GetFMUstate(reuse={})", existing.is_some()));
-            match existing {
-                Some(snap) => {
-                    snap.layer = s.layer;
-                    snap.model.clone_from(&s.model);
-                    snap.guid.clone_from(&s.data.info.guid);
-                }
-                None => {
-                    let guid = s.data.info.guid.clone();
-                    let snap = Box::new(Snapshot::new(guid, s.layer, s.model.clone()));
-                    *slot = register(s, snap);
-                }
-            }
+            let layer = s.layer;
+            store(s, slot, existing, layer, None);
             Ok(fmi2Status::Ok)
         })
     };
@@ -1253,29 +1251,13 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
         // SAFETY: `bytes` holds `size` bytes (contract).
         let buf = try_arg!(inst, f, unsafe { slice(bytes, size, "serializedState") });
         // SAFETY: by contract `state` is NULL or points to an fmi2FMUstate.
-        let slot = try_arg!(inst, f, unsafe { out(state, "FMUstate") });
-        let existing = if slot.is_null() {
-            None
-        } else {
-            // SAFETY: a non-NULL *FMUstate must be a state of this model (contract).
-            Some(try_arg!(inst, f, unsafe { snapshot::<M>(*slot) }))
-        };
+        let (slot, existing) = try_arg!(inst, f, unsafe { reusable::<M>(state) });
         inst.call(f, |s| {
             s.trace(|| format!("fmi2DeSerializeFMUstate(size={})", buf.len()));
             let (layer, model) = fmustate::deserialize::<M>(&s.data.info.guid, buf)
                 .map_err(|e| Fail::error(e.to_string()))?;
             restored_state_ok(&layer, &model, &s.model)?;
-            match existing {
-                Some(snap) => {
-                    snap.layer = layer;
-                    snap.model = model;
-                    snap.guid.clone_from(&s.data.info.guid);
-                }
-                None => {
-                    let guid = s.data.info.guid.clone();
-                    *slot = register(s, Box::new(Snapshot::new(guid, layer, model)));
-                }
-            }
+            store(s, slot, existing, layer, Some(model));
             Ok(fmi2Status::Ok)
         })
     };
@@ -1284,21 +1266,6 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 }
 
 // ------------------------------------------------------------------ Model Exchange
-
-/// fmi2EnterEventMode.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn enter_event_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    let body = |s: &mut Instance<M>| {
-        s.trace(|| "fmi2EnterEventMode()".into());
-        s.layer.state = State::EventMode;
-        s.event(|| format!("event mode at t = {}", s.layer.time));
-        Ok(fmi2Status::Ok)
-    };
-    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
-    unsafe { call::<M>(c, Function::EnterEventMode, body) }
-}
 
 /// fmi2NewDiscreteStates: this layer has no discrete-state iteration; reports no event.
 ///
@@ -1314,33 +1281,13 @@ pub unsafe fn new_discrete_states<M: Model>(
         let info = try_arg!(inst, f, unsafe { out(info, "fmi2eventInfo") });
         inst.call(f, |s| {
             s.trace(|| "fmi2NewDiscreteStates()".into());
-            *info = fmi2EventInfo {
-                newDiscreteStatesNeeded: fmi2False,
-                terminateSimulation: fmi2False,
-                nominalsOfContinuousStatesChanged: fmi2False,
-                valuesOfContinuousStatesChanged: fmi2False,
-                nextEventTimeDefined: fmi2False,
-                nextEventTime: 0.0,
-            };
+            // no event: every flag fmi2False, nextEventTime 0
+            *info = fmi2EventInfo::default();
             Ok(fmi2Status::Ok)
         })
     };
     // SAFETY: `c` is NULL or a live component of this model (contract of this function).
     unsafe { with::<M>(c, Function::NewDiscreteStates, body) }
-}
-
-/// fmi2EnterContinuousTimeMode.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    let body = |s: &mut Instance<M>| {
-        s.trace(|| "fmi2EnterContinuousTimeMode()".into());
-        s.layer.state = State::ContinuousTimeMode;
-        Ok(fmi2Status::Ok)
-    };
-    // SAFETY: `c` is NULL or a live component of this model (contract of this function).
-    unsafe { call::<M>(c, Function::EnterContinuousTimeMode, body) }
 }
 
 /// fmi2CompletedIntegratorStep: never requests an event or termination.

@@ -267,6 +267,36 @@ pub(crate) fn restored_state_ok<M: Model>(layer: &LayerState, model: &M, current
 
 const INSTANCE_MAGIC: u64 = 0x464d_4932_494e_5354; // "FMI2INST"
 
+/// The leading fields of the values this layer (and fmi3-export) hands to an importer
+/// behind a pointer (`Instance`, `Snapshot`, the FMI 3.0 instance): each is `repr(C)` and
+/// starts with a `magic: u64` and the `type_id: TypeId` of its model.
+#[repr(C)]
+struct Header {
+    magic: u64,
+    type_id: TypeId,
+}
+
+/// Whether `ptr` is non-NULL, aligned and points to a value whose header (`Header`: the
+/// leading `magic: u64` and `type_id: TypeId` of a `repr(C)` struct) holds `magic` and
+/// `type_id`: a defence against an importer passing another FMU's pointer; it cannot
+/// detect every invalid pointer.
+///
+/// # Safety
+/// `ptr` is NULL or points to at least `size_of::<u64>() + size_of::<TypeId>()` readable
+/// bytes laid out as `Header` (`T` is `repr(C)` and leads with those two fields).
+pub unsafe fn has_header<T>(ptr: *const T, magic: u64, type_id: TypeId) -> bool {
+    if ptr.is_null() || !ptr.is_aligned() {
+        return false;
+    }
+    let h = ptr.cast::<Header>();
+    // SAFETY: the caller's contract: the header is readable; it is read by raw pointer,
+    // without creating a reference to the whole value.
+    unsafe {
+        std::ptr::addr_of!((*h).magic).read() == magic
+            && std::ptr::addr_of!((*h).type_id).read() == type_id
+    }
+}
+
 /// How a call is guarded ([`crate::guard`], docs/fmu.md "What the guard checks").
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum Guard {
@@ -276,7 +306,7 @@ pub(crate) enum Guard {
     /// A copy of the whole model to go back to, the walk of the whole model after.
     Whole,
     /// fmi2DoStep from `t` by `h` [s] of a model that declares what a step changes
-    /// ([`Model::save_step_by`]): that part copied into the instance's spare model, and
+    /// ([`Model::save_step`]): that part copied into the instance's spare model, and
     /// walked after.
     Step {
         /// The communication point of the call [s].
@@ -384,15 +414,8 @@ impl<M: Model> Instance<M> {
     /// `ptr` must be null or point to at least `size_of::<u64>() + size_of::<TypeId>()`
     /// readable bytes.
     pub unsafe fn is_valid_ptr(ptr: *const Self) -> bool {
-        if ptr.is_null() || !ptr.is_aligned() {
-            return false;
-        }
-        // SAFETY: the caller guarantees the two leading repr(C) fields are readable; they are
-        // read by raw pointer without creating a reference to the whole instance.
-        unsafe {
-            std::ptr::addr_of!((*ptr).magic).read() == INSTANCE_MAGIC
-                && std::ptr::addr_of!((*ptr).type_id).read() == TypeId::of::<M>()
-        }
+        // SAFETY: the caller's contract; `Instance` is repr(C) and leads with the header.
+        unsafe { has_header(ptr, INSTANCE_MAGIC, TypeId::of::<M>()) }
     }
 
     /// Mark as freed (defence against use after fmi2FreeInstance).
@@ -486,10 +509,10 @@ impl<M: Model> Instance<M> {
     }
 
     /// Copy what a step from `t` by `h` changes into the spare model
-    /// ([`Model::save_step_by`]); `false` when the model does not declare it.
+    /// ([`Model::save_step`]); `false` when the model does not declare it.
     fn save_step(&mut self, t: f64, h: f64) -> bool {
         let spare = self.spare.get_or_insert_with(|| self.model.clone());
-        self.model.save_step_by(spare, t, h)
+        self.model.save_step(spare, t, h)
     }
 
     /// Put back what [`Self::save_step`] saved.
@@ -657,12 +680,21 @@ impl<M: Model> Instance<M> {
 
     /// Called by the C layer after a panic was caught in `f`: log, enter Fatal.
     pub fn on_panic(&mut self, f: Function, message: &str) -> fmi2Status {
+        self.fatal(&format!("panic in {}: {message}", f.name()))
+    }
+
+    /// Enter the Fatal state (only fmi2FreeInstance remains) and log `message` under
+    /// logStatusFatal: after a panic caught by this layer ([`Self::on_panic`]) or by the
+    /// FMI 3.0 layer.
+    pub fn fatal(&mut self, message: &str) -> fmi2Status {
         self.layer.state = State::Fatal;
-        self.logger.log_status(
-            fmi2Status::Fatal,
-            &format!("panic in {}: {message}", f.name()),
-        );
+        self.logger.log_status(fmi2Status::Fatal, message);
         fmi2Status::Fatal
+    }
+
+    /// Whether the instance is in the Fatal state (a call failed fatally or panicked).
+    pub fn is_fatal(&self) -> bool {
+        self.layer.state == State::Fatal
     }
 
     /// Reject a call of `f` for a reason found by the C layer (NULL pointer, ...):
@@ -807,7 +839,7 @@ mod step_guard_tests {
         fn exit_initialization(&mut self, _log: &mut dyn Log) -> ModelResult<()> {
             Ok(())
         }
-        fn save_step(&self, backup: &mut Self) -> bool {
+        fn save_step(&self, backup: &mut Self, _t: f64, _h: f64) -> bool {
             backup.x = self.x;
             true
         }

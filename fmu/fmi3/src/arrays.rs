@@ -360,6 +360,14 @@ mod tests {
         v
     }
 
+    /// The name and value reference of each FMI 3.0 variable of `l`, in order.
+    fn names_and_vrs(l: &Layout) -> Vec<(&str, u32)> {
+        l.variables
+            .iter()
+            .map(|v| (v.name.as_str(), v.vr))
+            .collect()
+    }
+
     fn info(variables: Vec<Variable>) -> ModelInfo {
         ModelInfo {
             variables,
@@ -402,13 +410,8 @@ mod tests {
             }
         }
         let l = layout(&info(vars), &cables(2, &["a"])).unwrap();
-        let names: Vec<_> = l
-            .variables
-            .iter()
-            .map(|v| (v.name.as_str(), v.vr))
-            .collect();
         assert_eq!(
-            names,
+            names_and_vrs(&l),
             [
                 ("time", 0),
                 ("cables", 1),
@@ -460,20 +463,7 @@ mod tests {
         let mut x1 = param("x[1]", 0, "m");
         let mut x2 = param("x[2]", 1, "rad");
         (x1.causality, x2.causality) = (Causality::Local, Causality::Local);
-        let d = |name: &str, vr, of| {
-            let mut v = Variable::real(
-                name,
-                vr,
-                Causality::Local,
-                Variability::Continuous,
-                Some("m"),
-            );
-            v.ty = VarType::Real {
-                unit: Some("m".into()),
-                derivative_of: Some(of),
-            };
-            v
-        };
+        let d = |name: &str, vr, of| Variable::derivative(name, vr, of, Some("m"));
         let vars = vec![x1, x2, d("der(x[1])", 2, 0), d("der(x[2])", 3, 1)];
         let l = layout(&info(vars.clone()), &Options::default()).unwrap();
         assert!(l.variables.iter().all(|v| v.dims.is_empty()), "{l:?}");

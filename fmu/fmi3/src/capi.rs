@@ -49,28 +49,20 @@ use std::ptr;
 
 use fmi2_export::__export::capi::{self as c2, Fmi3LoggerFn, Statics};
 use fmi2_export::__export::{
-    fmi2Boolean, fmi2Component, fmi2EventInfo, fmi2Status, Function, Instance,
+    fmi2Boolean, fmi2Component, fmi2EventInfo, fmi2Status, has_header, Function, Instance,
 };
 use fmi2_export::{Interface, Model, ModelInfo, TypeClass};
 
 use crate::arrays::{layout, Kind};
 use crate::Options;
 
-/// `fmi3Status`.
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Fmi3Status {
-    /// `fmi3OK`.
-    Ok = 0,
-    /// `fmi3Warning`.
-    Warning = 1,
-    /// `fmi3Discard`.
-    Discard = 2,
-    /// `fmi3Error`.
-    Error = 3,
-    /// `fmi3Fatal`.
-    Fatal = 4,
-}
+fmi2_export::fmi_status!(
+    /// `fmi3Status`.
+    #[repr(C)]
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+    Fmi3Status,
+    "fmi3"
+);
 
 impl From<fmi2Status> for Fmi3Status {
     fn from(s: fmi2Status) -> Self {
@@ -233,6 +225,12 @@ impl<M: Export3> Instance3<M> {
         unsafe { &*self.inner.cast::<Instance<M>>() }
     }
 
+    /// The shared layer's instance, to change (its state).
+    fn inner_mut(&mut self) -> &mut Instance<M> {
+        // SAFETY: as in `inner`; `&mut self` is the only reference to this instance.
+        unsafe { &mut *self.inner.cast::<Instance<M>>() }
+    }
+
     fn log_error(&self, f: &str, message: &str) {
         self.inner()
             .logger()
@@ -279,9 +277,10 @@ impl<M: Export3> Instance3<M> {
 }
 
 /// Run `body` on the FMI 3.0 instance behind `instance`: fmi3Error for NULL or a foreign
-/// pointer (nothing to log with), a failure logged under `f`, a panic caught (fmi3Fatal;
-/// logged as "`f`: panic in the FMI 3.0 layer: <message>" through the importer's logger,
-/// not printed to stderr: the FMI 2.0 layer's guard, [`c2::catch_unwind`]).
+/// pointer (nothing to log with) and for an instance in the Fatal state (logged), a
+/// failure logged under `f`, a panic caught (fmi3Fatal, the instance enters the Fatal
+/// state; logged as "`f`: panic in the FMI 3.0 layer: <message>" through the importer's
+/// logger, not printed to stderr: the FMI 2.0 layer's guard, [`c2::catch_unwind`]).
 ///
 /// # Safety
 /// See the module documentation.
@@ -291,20 +290,16 @@ unsafe fn with<M: Export3>(
     body: impl FnOnce(&mut Instance3<M>) -> R<Fmi3Status>,
 ) -> Fmi3Status {
     let p = instance.cast::<Instance3<M>>();
-    if p.is_null() || !p.is_aligned() {
-        return Fmi3Status::Error;
-    }
-    // SAFETY: NULL or an instance of this model by contract: its leading repr(C) fields are
-    // readable; read by raw pointer without a reference to the whole.
-    let valid = unsafe {
-        ptr::addr_of!((*p).magic).read() == MAGIC
-            && ptr::addr_of!((*p).type_id).read() == TypeId::of::<M>()
-    };
-    if !valid {
+    // SAFETY: NULL or an instance of this model by contract (repr(C), the header first).
+    if !unsafe { has_header(p, MAGIC, TypeId::of::<M>()) } {
         return Fmi3Status::Error;
     }
     // SAFETY: a live instance (checked header), used by this call only (contract).
     let w = unsafe { &mut *p };
+    if w.inner().is_fatal() {
+        w.log_error(f, "not allowed in state Fatal");
+        return Fmi3Status::Error;
+    }
     let r = c2::catch_unwind(AssertUnwindSafe(|| body(&mut *w)));
     match r {
         Ok(Ok(s)) => s,
@@ -317,11 +312,9 @@ unsafe fn with<M: Export3>(
                 "{f}: panic in the FMI 3.0 layer: {}",
                 c2::panic_message(&*payload)
             );
-            // a panicking drop of the payload or logger stays inside the guard
-            let _ = c2::catch_unwind(AssertUnwindSafe(move || {
-                drop(payload);
-                w.inner().logger().log_status(fmi2Status::Fatal, &message);
-            }));
+            c2::drop_payload(payload);
+            // a panicking logger stays inside the guard
+            let _ = c2::catch_unwind(AssertUnwindSafe(|| w.inner_mut().fatal(&message)));
             Fmi3Status::Fatal
         }
     }
@@ -462,13 +455,12 @@ pub trait Value3: Copy {
 }
 
 macro_rules! value3 {
-    ($t:ty, $f2:ty, $scalar:ty, $ty:expr, $get:literal, $set:literal, $from:expr, $to:expr
-        $(, $extra:item)*) => {
+    ($($t:ty => $f2:ty, $scalar:ty, $ty:ident, $from:expr, $to:expr $(, { $($extra:item)* })?;)*) => {$(
         impl Value3 for $t {
             type F2 = $f2;
-            const TY: Ty = $ty;
-            const GET: &'static str = $get;
-            const SET: &'static str = $set;
+            const TY: Ty = Ty::$ty;
+            const GET: &'static str = concat!("fmi3Get", stringify!($ty));
+            const SET: &'static str = concat!("fmi3Set", stringify!($ty));
             unsafe fn get2<M: Model>(c: fmi2Component, vr: *const u32, n: usize,
                 v: *mut $f2) -> fmi2Status {
                 // SAFETY: forwarded under the same contract.
@@ -485,77 +477,22 @@ macro_rules! value3 {
             fn to2(self) -> Option<$f2> {
                 ($to)(self)
             }
-            $($extra)*
+            $($($extra)*)?
         }
-    };
+    )*};
 }
 
-value3!(
-    f64,
-    f64,
-    f64,
-    Ty::Float64,
-    "fmi3GetFloat64",
-    "fmi3SetFloat64",
-    |v| v,
-    Some,
-    fn time(t: f64) -> Option<Self> {
-        Some(t)
-    }
-);
-value3!(
-    i32,
-    i32,
-    i32,
-    Ty::Int32,
-    "fmi3GetInt32",
-    "fmi3SetInt32",
-    |v| v,
-    Some
-);
-value3!(
-    i64,
-    i32,
-    i32,
-    Ty::Int64,
-    "fmi3GetInt64",
-    "fmi3SetInt64",
-    i64::from,
-    |v: i64| i32::try_from(v).ok()
-);
-value3!(
-    bool,
-    fmi2Boolean,
-    bool,
-    Ty::Boolean,
-    "fmi3GetBoolean",
-    "fmi3SetBoolean",
-    |v: fmi2Boolean| v != 0,
-    |v: bool| Some(fmi2Boolean::from(v))
-);
-value3!(
-    *const c_char,
-    *const c_char,
-    String,
-    Ty::String,
-    "fmi3GetString",
-    "fmi3SetString",
-    |v| v,
-    Some
-);
-value3!(
-    u64,
-    f64,
-    f64,
-    Ty::UInt64,
-    "fmi3GetUInt64",
-    "fmi3SetUInt64",
-    |_| 0,
-    |_| None,
-    fn cables(n: u64) -> Option<Self> {
-        Some(n)
-    }
-);
+// the FMI 3.0 type => its FMI 2.0 C value, the shared layer's scalar type, the FMI 3.0 type's
+// name (`Ty`, and the functions fmi3Get<name> / fmi3Set<name>), the conversions from and
+// to the FMI 2.0 value
+value3! {
+    f64 => f64, f64, Float64, |v| v, Some, { fn time(t: f64) -> Option<Self> { Some(t) } };
+    i32 => i32, i32, Int32, |v| v, Some;
+    i64 => i32, i32, Int64, i64::from, |v: i64| i32::try_from(v).ok();
+    bool => fmi2Boolean, bool, Boolean, |v: fmi2Boolean| v != 0, |v: bool| Some(fmi2Boolean::from(v));
+    *const c_char => *const c_char, String, String, |v| v, Some;
+    u64 => f64, f64, UInt64, |_| 0, |_| None, { fn cables(n: u64) -> Option<Self> { Some(n) } };
+}
 
 macro_rules! no_var {
     ($($t:ty, $name:literal, $get:literal, $set:literal;)*) => {$(
@@ -820,12 +757,14 @@ pub unsafe fn instantiate<M: Export3>(
             return refuse(&format!("fmi3Instantiate: the FMI 3.0 variables: {e}"));
         }
         Err(payload) => {
-            // SAFETY: as above.
-            unsafe { c2::free_instance::<M>(inner) };
-            return refuse(&format!(
+            let message = format!(
                 "fmi3Instantiate: panic while building the FMI 3.0 variables: {}",
                 c2::panic_message(&*payload)
-            ));
+            );
+            c2::drop_payload(payload);
+            // SAFETY: as above.
+            unsafe { c2::free_instance::<M>(inner) };
+            return refuse(&message);
         }
     };
     let w = Instance3::<M> {
@@ -868,15 +807,8 @@ pub unsafe fn instantiate_scheduled(env: *mut c_void, logger: Option<Fmi3LoggerF
 /// See the module documentation; `instance` is not used afterwards.
 pub unsafe fn free_instance<M: Export3>(instance: *mut c_void) {
     let p = instance.cast::<Instance3<M>>();
-    if p.is_null() || !p.is_aligned() {
-        return;
-    }
-    // SAFETY: NULL or an instance of this model: its header is readable.
-    let valid = unsafe {
-        ptr::addr_of!((*p).magic).read() == MAGIC
-            && ptr::addr_of!((*p).type_id).read() == TypeId::of::<M>()
-    };
-    if !valid {
+    // SAFETY: NULL or an instance of this model by contract (repr(C), the header first).
+    if !unsafe { has_header(p, MAGIC, TypeId::of::<M>()) } {
         return;
     }
     // SAFETY: from Box::into_raw in `instantiate`, freed once (header cleared).
