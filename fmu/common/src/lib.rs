@@ -188,8 +188,8 @@ pub use fmi2_export as __fmi2;
 
 /// The configuration in the resources folder `dir` (the text [`Setup::parse`] reads): `None`
 /// when there is no [`CONFIG_FILE`] (the paper's FMU). Each file must be a regular file of
-/// at most [`MAX_RESOURCE_BYTES`] bytes of UTF-8 text ([`read_resource`]: a FIFO or a link
-/// to a device is refused before it is opened); a file that is not is an error naming it,
+/// at most [`MAX_RESOURCE_BYTES`] bytes of UTF-8 text (a FIFO or a link to a device is
+/// refused before it is opened); a file that is not is an error naming it,
 /// its path and why.
 pub fn configuration(dir: &Path) -> ModelResult<Option<String>> {
     let Some(config) = read_resource(&dir.join(CONFIG_FILE), CONFIG_FILE, true)? else {
