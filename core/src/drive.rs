@@ -30,7 +30,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{terms, Inertial};
 use crate::kinematics::{rotation, twist_from_pose_dot};
-use crate::plant::{substeps, Noise, Plant, PlantError, PlantStepState, MAX_SUBSTEPS};
+use crate::plant::{
+    substeps, Noise, Plant, PlantError, PlantStepState, StepConstants, MAX_SUBSTEPS,
+};
 use crate::robot::{Problem, Robot};
 
 /// The drive train and cable data of a robot, the same for every cable (the `[drive]`
@@ -618,15 +620,14 @@ impl DrivePlant {
         Ok(())
     }
 
-    /// The right-hand side at state `y` into `dy`, the drive's tension loop closed on
-    /// `set_point` when given; `c` holds the cables of `y` after.
-    #[allow(clippy::too_many_arguments)] // the stage's inputs and its two buffers
+    /// The right-hand side at state `y` into `dy` under the motor torques `torque`, the
+    /// drive's tension loop closed on `set_point` when given, with the step's constants
+    /// `fixed`; `c` holds the cables of `y` after.
     fn rhs(
         &self,
-        time: f64,
-        y: &[f64],
-        torque: &[f64],
-        set_point: Option<&[f64]>,
+        fixed: &StepConstants,
+        (time, y): (f64, &[f64]),
+        (torque, set_point): (&[f64], Option<&[f64]>),
         external: &Vector6<f64>,
         c: &mut Cables,
         dy: &mut [f64],
@@ -635,7 +636,9 @@ impl DrivePlant {
         let (p, v) = Self::split(y);
         self.stretch_and_tension(time, y, c)?;
         let (t, rate) = (&c.t, &c.rate);
-        let a = self.plant.rhs(time, &p, &v, t, external)?;
+        let a = self
+            .plant
+            .rhs_factored(&fixed.chol, time, &p, &v, t, external)?;
         let d = &self.drive;
         let scale = d.drum_radius / d.gear_ratio;
         let inner = |i: usize| match set_point {
@@ -652,13 +655,15 @@ impl DrivePlant {
         Ok(())
     }
 
-    /// One RK4 step of `dt` from (`t`, `y`) into `out`, in the buffers `st`.
-    #[allow(clippy::too_many_arguments)] // the step's inputs and its two buffers
+    /// One RK4 step of `dt` from (`t`, `y`) into `out` under `input` (torques, set point),
+    /// in the buffers `st`, with the step's constants `fixed`. Each stage's pose is checked
+    /// by [`stays_in_domain`](crate::plant::stays_in_domain) with the bound from the
+    /// shortest cable at `y`.
     fn rk4(
         &self,
+        fixed: &StepConstants,
         (t, y, dt): (f64, &[f64], f64),
-        torque: &[f64],
-        set_point: Option<&[f64]>,
+        input: (&[f64], Option<&[f64]>),
         external: &dyn Fn(f64) -> Vector6<f64>,
         st: &mut Stages,
         out: &mut [f64],
@@ -670,32 +675,29 @@ impl DrivePlant {
         };
         let robot = self.plant.robot();
         let p0 = Vector6::from_column_slice(&y[0..6]);
-        let domain = |z: &[f64]| {
-            crate::plant::stays_in_domain(
-                robot,
-                t,
-                &p0,
-                &Vector6::from_column_slice(&z[0..6]),
-                None,
-            )
-        };
         let Stages {
             k: [k1, k2, k3, k4],
             y: ys,
             cables: c,
         } = st;
-        let sp = set_point;
-        self.rhs(t, y, torque, sp, &external(t), c, k1)?;
+        self.rhs(fixed, (t, y), input, &external(t), c, k1)?;
+        // the lengths at y, each checked > 0 (not NaN) by the stage
+        let shortest = c.l.iter().copied().fold(f64::INFINITY, f64::min);
+        let bound = Some((shortest, fixed.reach));
+        let domain = |z: &[f64]| {
+            let b = Vector6::from_column_slice(&z[0..6]);
+            crate::plant::stays_in_domain(robot, t, &p0, &b, bound)
+        };
         axpy(ys, y, 0.5 * dt, k1);
         domain(ys)?;
         let zm = external(t + 0.5 * dt);
-        self.rhs(t + 0.5 * dt, ys, torque, sp, &zm, c, k2)?;
+        self.rhs(fixed, (t + 0.5 * dt, ys), input, &zm, c, k2)?;
         axpy(ys, y, 0.5 * dt, k2);
         domain(ys)?;
-        self.rhs(t + 0.5 * dt, ys, torque, sp, &zm, c, k3)?;
+        self.rhs(fixed, (t + 0.5 * dt, ys), input, &zm, c, k3)?;
         axpy(ys, y, dt, k3);
         domain(ys)?;
-        self.rhs(t + dt, ys, torque, sp, &external(t + dt), c, k4)?;
+        self.rhs(fixed, (t + dt, ys), input, &external(t + dt), c, k4)?;
         for j in 0..y.len() {
             out[j] = y[j] + (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j]) * (dt / 6.0);
         }
@@ -805,13 +807,14 @@ impl DrivePlant {
         let n = substeps(h, dt_max);
         let dt = h / n as f64;
         let t0 = self.time();
+        let fixed = StepConstants::of(&self.plant, t0)?;
         self.state_into(&mut sc.y);
         let mut events = 0;
         let input = (torque, set_point);
         for k in 0..n {
             let t = t0 + k as f64 * dt;
             let t_end = t0 + (k + 1) as f64 * dt;
-            events += self.substep(t, t_end, input, external, sc)?;
+            events += self.substep(&fixed, (t, t_end), input, external, sc)?;
         }
         let y = &sc.y;
         if let Some(x) = y.iter().find(|x| !x.is_finite()) {
@@ -836,9 +839,9 @@ impl DrivePlant {
     /// crossings it locates (at most [`MAX_EVENTS_PER_SUBSTEP`]); their number.
     fn substep(
         &self,
-        mut t: f64,
-        t_end: f64,
-        (torque, sp): (&[f64], Option<&[f64]>),
+        fixed: &StepConstants,
+        (mut t, t_end): (f64, f64),
+        input: (&[f64], Option<&[f64]>),
         external: &dyn Fn(f64) -> Vector6<f64>,
         sc: &mut Scratch,
     ) -> Result<usize, PlantError> {
@@ -846,7 +849,7 @@ impl DrivePlant {
         loop {
             let rest = t_end - t;
             let st = &mut sc.stages;
-            self.rk4((t, &sc.y, rest), torque, sp, external, st, &mut sc.y1)?;
+            self.rk4(fixed, (t, &sc.y, rest), input, external, st, &mut sc.y1)?;
             self.stretch_and_tension(t, &sc.y, &mut st.cables)?;
             taut_into(&st.cables.s, &mut sc.before);
             self.stretch_and_tension(t + rest, &sc.y1, &mut st.cables)?;
@@ -859,7 +862,7 @@ impl DrivePlant {
             let (mut lo, mut hi) = (0.0, rest);
             while hi - lo > 1e-12 * rest {
                 let mid = 0.5 * (lo + hi);
-                self.rk4((t, &sc.y, mid), torque, sp, external, st, &mut sc.probe)?;
+                self.rk4(fixed, (t, &sc.y, mid), input, external, st, &mut sc.probe)?;
                 self.stretch_and_tension(t + mid, &sc.probe, &mut st.cables)?;
                 taut_into(&st.cables.s, &mut sc.now);
                 if sc.now == sc.before {
@@ -873,7 +876,7 @@ impl DrivePlant {
                 std::mem::swap(&mut sc.y, &mut sc.y1);
                 return Ok(found);
             }
-            self.rk4((t, &sc.y, hi), torque, sp, external, st, &mut sc.probe)?;
+            self.rk4(fixed, (t, &sc.y, hi), input, external, st, &mut sc.probe)?;
             std::mem::swap(&mut sc.y, &mut sc.probe);
             t += hi;
         }
@@ -973,7 +976,9 @@ impl DrivePlant {
         self.state_into(&mut sc.y);
         let mut dy = vec![0.0; 12 + 2 * m];
         let c = &mut sc.stages.cables;
-        let r = self.rhs(self.time(), &sc.y, torque, set_point, external, c, &mut dy);
+        let input = (torque, set_point);
+        let r = StepConstants::of(&self.plant, self.time())
+            .and_then(|fixed| self.rhs(&fixed, (self.time(), &sc.y), input, external, c, &mut dy));
         self.scratch = sc;
         r.map(|()| dy)
     }

@@ -14,7 +14,8 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::kinematics::{
-    euler_rate_map, euler_rate_map_dot, euler_rate_map_inv, rotation, skew, KinematicsError, Trig,
+    check_pitch, euler_rate_map, euler_rate_map_dot, euler_rate_map_inv, rotation, skew,
+    KinematicsError, Trig,
 };
 use crate::robot::Robot;
 
@@ -153,7 +154,8 @@ pub fn forward_factored(
 }
 
 /// Regular-form acceleration ż2 = [p̈; ν̈] at z1 = `pose`, z2 = `pose_dot` = [ṗ; ν̇] under the
-/// total wrench `wrench`: ν̈ = E⁻¹ (ω̇ − Ė ν̇). Errors near gimbal lock.
+/// total wrench `wrench`: ν̈ = E⁻¹ (ω̇ − Ė ν̇). Errors near gimbal lock, then on a mass
+/// matrix that is not positive definite.
 pub fn pose_ddot(
     inertial: &Inertial,
     pose: &Vector6<f64>,
@@ -161,27 +163,18 @@ pub fn pose_ddot(
     wrench: &Vector6<f64>,
 ) -> Result<Vector6<f64>, DynamicsError> {
     let trig = Trig::of(pose);
-    pose_ddot_at(inertial, &trig, &trig.rotation(), pose_dot, wrench)
+    check_pitch(trig.theta)?;
+    let chol = inertia_factor(inertial)?;
+    pose_ddot_factored(inertial, &chol, &trig, &trig.rotation(), pose_dot, wrench)
 }
 
-/// [`pose_ddot`] with the pose's sines and cosines `trig` and its rotation `rot`
-/// already computed (the plant computes them once per state).
-pub fn pose_ddot_at(
-    inertial: &Inertial,
-    trig: &Trig,
-    rot: &Matrix3<f64>,
-    pose_dot: &Vector6<f64>,
-    wrench: &Vector6<f64>,
-) -> Result<Vector6<f64>, DynamicsError> {
-    pose_ddot_factored(inertial, None, trig, rot, pose_dot, wrench)
-}
-
-/// [`pose_ddot_at`] with the Cholesky factor of the body inertia `chol`
-/// ([`inertia_factor`] of `inertial`) when the caller keeps it (`None`: computed here):
-/// the same numbers, bit for bit.
+/// [`pose_ddot`] with the Cholesky factor of the body inertia `chol` ([`inertia_factor`]
+/// of `inertial`), the pose's sines and cosines `trig` and its rotation `rot` already
+/// computed (the plant factors once per step and computes the angles once per state): the
+/// same numbers, bit for bit.
 pub fn pose_ddot_factored(
     inertial: &Inertial,
-    chol: Option<&Cholesky<f64, U3>>,
+    chol: &Cholesky<f64, U3>,
     trig: &Trig,
     rot: &Matrix3<f64>,
     pose_dot: &Vector6<f64>,
@@ -191,10 +184,7 @@ pub fn pose_ddot_factored(
     let e = trig.euler_rate_map();
     let nu_dot = Vector3::new(pose_dot[3], pose_dot[4], pose_dot[5]);
     let omega = e * nu_dot;
-    let xdd = match chol {
-        Some(chol) => forward_factored(inertial, chol, rot, &omega, wrench)?,
-        None => forward(inertial, rot, &omega, wrench)?,
-    };
+    let xdd = forward_factored(inertial, chol, rot, &omega, wrench)?;
     let edot = trig.euler_rate_map_dot(pose_dot[4], pose_dot[5]);
     let nu_dd = einv * (Vector3::new(xdd[3], xdd[4], xdd[5]) - edot * nu_dot);
     Ok(Vector6::new(

@@ -365,6 +365,17 @@ pub fn cable_wrench(
     rot: &Matrix3<f64>,
     t: &[f64],
 ) -> Result<Vector6<f64>, KinematicsError> {
+    cable_wrench_shortest(robot, pose, rot, t).map(|(u, _)| u)
+}
+
+/// [`cable_wrench`] and the shortest cable length min_i |a_i − p − R b_i| [m] it measured
+/// on the way (what the plant's domain bound starts from).
+pub(crate) fn cable_wrench_shortest(
+    robot: &Robot,
+    pose: &Vector6<f64>,
+    rot: &Matrix3<f64>,
+    t: &[f64],
+) -> Result<(Vector6<f64>, f64), KinematicsError> {
     // One pass over the cables, in cable order: each number is the same expression, in the
     // same order, as the vector form (R b, a - p - R b, |l|, l t/|l|, R b × f), so the
     // result is the same to the bit.
@@ -376,6 +387,7 @@ pub fn cable_wrench(
     let m = robot.world_anchors.len();
     let mut f = Vector3::zeros();
     let mut moment = Vector3::zeros();
+    let mut shortest = f64::INFINITY;
     let cables = robot.world_anchors.iter().zip(&robot.platform_anchors);
     for (i, ((a, b), ti)) in cables.zip(&t[..m]).enumerate() {
         let (bx, by, bz) = (b.x, b.y, b.z);
@@ -393,12 +405,19 @@ pub fn cable_wrench(
                 length: len,
             });
         }
+        // len is not NaN here
+        if len < shortest {
+            shortest = len;
+        }
         let s = ti / len;
         let fv = Vector3::new(lx * s, ly * s, lz * s);
         f += fv;
         moment += Vector3::new(x, y, z).cross(&fv);
     }
-    Ok(Vector6::new(f.x, f.y, f.z, moment.x, moment.y, moment.z))
+    Ok((
+        Vector6::new(f.x, f.y, f.z, moment.x, moment.y, moment.z),
+        shortest,
+    ))
 }
 
 /// The first non-finite component of `pose` as an error.

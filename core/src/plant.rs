@@ -13,7 +13,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::Measurement;
 use crate::dynamics::{inertia_factor, pose_ddot_factored, DynamicsError, Inertial};
-use crate::kinematics::{cable_wrench, check_finite_pose, twist_from_pose_dot, CableState, Trig};
+use crate::kinematics::{
+    cable_wrench_shortest, check_finite_pose, twist_from_pose_dot, CableState, Trig,
+};
 use crate::robot::Robot;
 
 /// Seeded Gaussian measurement noise: each sample draws 12 standard normals, in the order
@@ -248,28 +250,27 @@ pub struct Plant {
     /// Scratch: the true cable speeds of the current sample.
     #[serde(skip)]
     true_speed: Vec<f64>,
-    /// Cache: the Cholesky factor of `inertial`'s body inertia.
-    #[serde(skip)]
-    inertia_factor: InertiaFactor,
 }
 
-/// The Cholesky factor of the true body inertia ([`inertia_factor`] of the plant's
-/// inertial parameters), computed when they are set so that the RK4 stages do not factor
-/// it again; `None` (a plant restored by serde, or parameters that do not factor): each
-/// stage factors it, with the same numbers. A function of the inertial parameters, so it
-/// compares equal always.
-#[derive(Debug, Clone, Default)]
-struct InertiaFactor(Option<Cholesky<f64, U3>>);
-
-impl InertiaFactor {
-    fn of(inertial: &Inertial) -> Self {
-        Self(inertia_factor(inertial).ok())
-    }
+/// What the RK4 stages of one step share, computed once per step: the Cholesky factor of
+/// the true body inertia ([`inertia_factor`] of the plant's inertial parameters) and the
+/// largest platform-anchor radius ([`platform_reach`]) for the domain bound.
+pub(crate) struct StepConstants {
+    /// The factor of the body inertia.
+    pub(crate) chol: Cholesky<f64, U3>,
+    /// max_i |b_i| [m].
+    pub(crate) reach: f64,
 }
 
-impl PartialEq for InertiaFactor {
-    fn eq(&self, _: &Self) -> bool {
-        true
+impl StepConstants {
+    /// Of `plant`; a mass matrix that is not positive definite is the error, at `time` [s].
+    pub(crate) fn of(plant: &Plant, time: f64) -> Result<Self, PlantError> {
+        let chol = inertia_factor(&plant.inertial)
+            .map_err(|source| PlantError::Dynamics { time, source })?;
+        Ok(Self {
+            chol,
+            reach: platform_reach(&plant.robot),
+        })
     }
 }
 
@@ -329,7 +330,6 @@ impl Plant {
             cables,
             cable_measured,
             true_speed,
-            inertia_factor: _, // follows `inertial`
         } = other;
         self.time = *time;
         self.pose = *pose;
@@ -367,7 +367,6 @@ impl Plant {
                 speed: vec![0.0; robot.cables()],
             },
             true_speed: vec![0.0; robot.cables()],
-            inertia_factor: InertiaFactor::of(&Inertial::of(robot)),
         };
         p.cables
             .update(robot, &pose)
@@ -426,7 +425,6 @@ impl Plant {
     /// Replace the true inertial parameters (e.g. a payload picked up), keeping the state.
     pub fn set_inertial(&mut self, inertial: Inertial) {
         self.inertial = inertial;
-        self.inertia_factor = InertiaFactor::of(&inertial);
     }
 
     /// The true inertial parameters in use.
@@ -505,7 +503,8 @@ impl Plant {
     /// The right-hand side f(z, t_cables, ζ) of [`Plant::derivative`] without touching the
     /// cable scratch (what the RK4 stages evaluate): the angles' sines and cosines once, the
     /// cable wrench without forming W, the mass-matrix solve by its structure
-    /// ([`crate::dynamics::forward`]).
+    /// ([`crate::dynamics::forward`]). Errors on inertial parameters whose mass matrix is not
+    /// positive definite, then as the stages do.
     pub fn rhs(
         &self,
         time: f64,
@@ -514,34 +513,47 @@ impl Plant {
         tension: &[f64],
         external: &Vector6<f64>,
     ) -> Result<Vector6<f64>, PlantError> {
-        let trig = Trig::of(pose);
-        self.rhs_at(
-            time,
-            pose,
-            (&trig, &trig.rotation()),
-            pose_dot,
-            tension,
-            external,
-        )
+        let chol = inertia_factor(&self.inertial)
+            .map_err(|source| PlantError::Dynamics { time, source })?;
+        self.rhs_factored(&chol, time, pose, pose_dot, tension, external)
     }
 
-    /// [`Plant::rhs`] with the sines and cosines of `pose`'s angles and its rotation
-    /// `at` = ([`Trig::of`] `pose`, its rotation) already computed.
-    fn rhs_at(
+    /// [`Plant::rhs`] with the Cholesky factor `chol` of the body inertia already computed
+    /// ([`StepConstants`]).
+    pub(crate) fn rhs_factored(
         &self,
+        chol: &Cholesky<f64, U3>,
         time: f64,
         pose: &Vector6<f64>,
-        (trig, rot): (&Trig, &Matrix3<f64>),
         pose_dot: &Vector6<f64>,
         tension: &[f64],
         external: &Vector6<f64>,
     ) -> Result<Vector6<f64>, PlantError> {
+        let trig = Trig::of(pose);
+        let at = (&trig, &trig.rotation(), chol);
+        let (a, _) = self.rhs_at(time, pose, at, pose_dot, tension, external)?;
+        Ok(a)
+    }
+
+    /// [`Plant::rhs`] with `at` = (the sines and cosines of `pose`'s angles ([`Trig::of`]),
+    /// its rotation, the factor of the body inertia) already computed; also the shortest
+    /// cable length at `pose` [m] (where the domain bound of the substep starts).
+    fn rhs_at(
+        &self,
+        time: f64,
+        pose: &Vector6<f64>,
+        (trig, rot, chol): (&Trig, &Matrix3<f64>, &Cholesky<f64, U3>),
+        pose_dot: &Vector6<f64>,
+        tension: &[f64],
+        external: &Vector6<f64>,
+    ) -> Result<(Vector6<f64>, f64), PlantError> {
         let err = |e: DynamicsError| PlantError::Dynamics { time, source: e };
         check_finite_pose(pose).map_err(|e| err(e.into()))?;
-        let u =
-            cable_wrench(&self.robot, pose, rot, tension).map_err(|e| err(e.into()))? + external;
-        let chol = self.inertia_factor.0.as_ref();
-        pose_ddot_factored(&self.inertial, chol, trig, rot, pose_dot, &u).map_err(err)
+        let (u, shortest) =
+            cable_wrench_shortest(&self.robot, pose, rot, tension).map_err(|e| err(e.into()))?;
+        let a = pose_ddot_factored(&self.inertial, chol, trig, rot, pose_dot, &(u + external))
+            .map_err(err)?;
+        Ok((a, shortest))
     }
 
     /// Advance by `h` with RK4 substeps of at most `max_step`, tensions held, the external
@@ -649,6 +661,9 @@ impl Plant {
         Ok(())
     }
 
+    /// The RK4 substeps of [`Plant::step`]: the new (pose, pose_dot), the cable scratch at
+    /// the new pose. `external` is a function of time: a time of the stages met again (the
+    /// end of a substep, the start of the next) takes the wrench already evaluated there.
     fn integrate(
         &mut self,
         h: f64,
@@ -660,25 +675,34 @@ impl Plant {
         let dt = h / n as f64;
         let t0 = self.time;
         let (mut p, mut v) = (self.pose, self.pose_dot);
-        let reach = platform_reach(&self.robot);
+        let fixed = StepConstants::of(self, t0)?;
+        let chol = &fixed.chol;
+        // the wrench at the end of the last substep, and its time
+        let mut end: Option<(f64, Vector6<f64>)> = None;
         for k in 0..n {
             let t = t0 + k as f64 * dt;
+            let z1 = match end {
+                Some((te, z)) if te == t => z,
+                _ => external(t),
+            };
             let trig = Trig::of(&p);
             let rot = trig.rotation();
-            let a1 = self.rhs_at(t, &p, (&trig, &rot), &v, tension, &external(t))?;
+            let (a1, shortest) = self.rhs_at(t, &p, (&trig, &rot, chol), &v, tension, &z1)?;
             let (p2, v2) = (p + v * (0.5 * dt), v + a1 * (0.5 * dt));
             let zm = external(t + 0.5 * dt);
-            let shortest = shortest_cable(&self.robot, &p, &rot);
-            let domain =
-                |b: &Vector6<f64>| stays_in_domain(&self.robot, t, &p, b, Some((shortest, reach)));
+            let domain = |b: &Vector6<f64>| {
+                stays_in_domain(&self.robot, t, &p, b, Some((shortest, fixed.reach)))
+            };
             domain(&p2)?;
-            let a2 = self.rhs(t + 0.5 * dt, &p2, &v2, tension, &zm)?;
+            let a2 = self.rhs_factored(chol, t + 0.5 * dt, &p2, &v2, tension, &zm)?;
             let (p3, v3) = (p + v2 * (0.5 * dt), v + a2 * (0.5 * dt));
             domain(&p3)?;
-            let a3 = self.rhs(t + 0.5 * dt, &p3, &v3, tension, &zm)?;
+            let a3 = self.rhs_factored(chol, t + 0.5 * dt, &p3, &v3, tension, &zm)?;
             let (p4, v4) = (p + v3 * dt, v + a3 * dt);
             domain(&p4)?;
-            let a4 = self.rhs(t + dt, &p4, &v4, tension, &external(t + dt))?;
+            let z4 = external(t + dt);
+            end = Some((t + dt, z4));
+            let a4 = self.rhs_factored(chol, t + dt, &p4, &v4, tension, &z4)?;
             let p_new = p + (v + (v2 + v3) * 2.0 + v4) * (dt / 6.0);
             domain(&p_new)?;
             p = p_new;
@@ -782,21 +806,6 @@ fn platform_reach(robot: &Robot) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// The shortest cable length min_i |a_i − p − R b_i| [m] at `pose`, of rotation `r` (NaN if
-/// a length is NaN, which makes [`stays_in_domain`] check the cables one by one).
-fn shortest_cable(robot: &Robot, pose: &Vector6<f64>, r: &Matrix3<f64>) -> f64 {
-    let p = pose.fixed_rows::<3>(0);
-    let mut shortest = f64::INFINITY;
-    for (a, b) in robot.world_anchors.iter().zip(&robot.platform_anchors) {
-        let l = (a - p - r * b).norm();
-        if l.is_nan() {
-            return l;
-        }
-        shortest = shortest.min(l);
-    }
-    shortest
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -851,7 +860,9 @@ mod tests {
                 b[j] += rng.random_range(-1.0..1.0) * scale;
             }
             let ra = crate::kinematics::rotation(a[3], a[4], a[5]);
-            let shortest = shortest_cable(&robot, &a, &ra);
+            let tension = vec![1.0; robot.cables()];
+            let shortest = crate::kinematics::cable_wrench_shortest(&robot, &a, &ra, &tension)
+                .map_or(f64::NAN, |(_, s)| s);
             let with = stays_in_domain(&robot, 0.0, &a, &b, Some((shortest, reach)));
             let without = stays_in_domain(&robot, 0.0, &a, &b, None);
             assert_eq!(with.is_ok(), without.is_ok(), "a = {a:?}, b = {b:?}");
