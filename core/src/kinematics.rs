@@ -141,9 +141,10 @@ impl Trig {
         Matrix3::new(ct * cp, -sp, 0.0, ct * sp, cp, 0.0, -st, 0.0, 1.0)
     }
 
-    /// E(ν)⁻¹ in closed form; errors near θ = ±π/2 (as [`euler_rate_map_inv`]).
+    /// E(ν)⁻¹ in closed form; errors near θ = ±π/2 (as [`euler_rate_map_inv`], the band
+    /// tested on `ct`: glibc's `sincos` and `cos` give the same cos θ to the bit).
     pub fn euler_rate_map_inv(&self) -> Result<Matrix3<f64>, KinematicsError> {
-        check_pitch(self.theta)?;
+        check_pitch_cos(self.theta, self.ct)?;
         let Self { st, ct, sp, cp, .. } = *self;
         let k = 1.0 / ct;
         Ok(Matrix3::new(
@@ -178,13 +179,18 @@ impl Trig {
 
 /// Check that θ is outside the gimbal-lock band.
 pub fn check_pitch(theta: f64) -> Result<(), KinematicsError> {
+    check_pitch_cos(theta, theta.cos())
+}
+
+/// [`check_pitch`] of θ with its cosine `cos_theta` already computed.
+fn check_pitch_cos(theta: f64, cos_theta: f64) -> Result<(), KinematicsError> {
     if !theta.is_finite() {
         return Err(KinematicsError::NonFinite {
             what: "pitch angle",
             value: theta,
         });
     }
-    if theta.cos().abs() < GIMBAL_LOCK_COS {
+    if cos_theta.abs() < GIMBAL_LOCK_COS {
         return Err(KinematicsError::GimbalLock { theta });
     }
     Ok(())
@@ -398,8 +404,9 @@ pub(crate) fn cable_wrench_shortest(
         );
         let (lx, ly, lz) = (a.x - px - x, a.y - py - y, a.z - pz - z);
         let len = (lx * lx + ly * ly + lz * lz).sqrt();
-        // a NaN length is degenerate too
-        if len.is_nan() || len < MIN_CABLE_LENGTH {
+        // a NaN length is degenerate too (one comparison: NaN >= x is false)
+        let long_enough = len >= MIN_CABLE_LENGTH;
+        if !long_enough {
             return Err(KinematicsError::DegenerateCable {
                 cable: i + 1,
                 length: len,
