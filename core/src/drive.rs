@@ -636,9 +636,7 @@ impl DrivePlant {
         let (p, v) = Self::split(y);
         self.stretch_and_tension(time, y, c)?;
         let (t, rate) = (&c.t, &c.rate);
-        let a = self
-            .plant
-            .rhs_factored(&fixed.chol, time, &p, &v, t, external)?;
+        let a = self.plant.rhs_factored(fixed, time, &p, &v, t, external)?;
         let d = &self.drive;
         let scale = d.drum_radius / d.gear_ratio;
         let inner = |i: usize| match set_point {

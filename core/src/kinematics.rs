@@ -427,6 +427,127 @@ pub(crate) fn cable_wrench_shortest(
     ))
 }
 
+/// The most cables [`AnchorLanes`] holds (a robot with more takes [`cable_wrench`]'s
+/// one-pass form).
+pub(crate) const LANE_CABLES: usize = 16;
+
+/// Cables per block of [`AnchorLanes::wrench_shortest`].
+const LANES: usize = 8;
+
+/// A robot's anchors coordinate by coordinate (x, y and z arrays, so that the per-cable
+/// numbers of a block of cables vectorize), for at most [`LANE_CABLES`] cables; the
+/// places past the last cable hold a unit cable (a = (1, 0, 0), b = 0) that is never summed.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct AnchorLanes {
+    m: usize,
+    /// World anchors a_i [m]: x, y, z.
+    a: [[f64; LANE_CABLES]; 3],
+    /// Platform anchors b_i [m]: x, y, z.
+    b: [[f64; LANE_CABLES]; 3],
+}
+
+impl AnchorLanes {
+    /// Of `robot`; `None` past [`LANE_CABLES`] cables.
+    pub(crate) fn of(robot: &Robot) -> Option<Self> {
+        let m = robot.cables();
+        if m > LANE_CABLES {
+            return None;
+        }
+        let mut lanes = Self {
+            m,
+            a: [[0.0; LANE_CABLES]; 3],
+            b: [[0.0; LANE_CABLES]; 3],
+        };
+        lanes.a[0] = [1.0; LANE_CABLES];
+        let cables = robot.world_anchors.iter().zip(&robot.platform_anchors);
+        for (i, (a, b)) in cables.enumerate() {
+            for k in 0..3 {
+                lanes.a[k][i] = a[k];
+                lanes.b[k][i] = b[k];
+            }
+        }
+        Some(lanes)
+    }
+
+    /// [`cable_wrench_shortest`] of these anchors, to the bit: the per-cable numbers of a
+    /// block of [`LANES`] cables in a loop without branches (elementwise IEEE operations
+    /// and square roots give the same bits in SIMD), then checked and summed in cable order.
+    pub(crate) fn wrench_shortest(
+        &self,
+        pose: &Vector6<f64>,
+        rot: &Matrix3<f64>,
+        t: &[f64],
+    ) -> Result<(Vector6<f64>, f64), KinematicsError> {
+        let (px, py, pz) = (pose[0], pose[1], pose[2]);
+        let r = |i: usize, j: usize| rot[(i, j)];
+        let (r00, r01, r02) = (r(0, 0), r(0, 1), r(0, 2));
+        let (r10, r11, r12) = (r(1, 0), r(1, 1), r(1, 2));
+        let (r20, r21, r22) = (r(2, 0), r(2, 1), r(2, 2));
+        let (mut f, mut moment) = ([0.0f64; 3], [0.0f64; 3]);
+        let mut shortest = f64::INFINITY;
+        let t = &t[..self.m];
+        let block = |v: &[f64; LANE_CABLES], start: usize| -> [f64; LANES] {
+            let mut out = [0.0; LANES];
+            out.copy_from_slice(&v[start..start + LANES]);
+            out
+        };
+        let mut start = 0;
+        while start < self.m {
+            let n = (self.m - start).min(LANES);
+            let (ax, ay, az) = (
+                block(&self.a[0], start),
+                block(&self.a[1], start),
+                block(&self.a[2], start),
+            );
+            let (bx, by, bz) = (
+                block(&self.b[0], start),
+                block(&self.b[1], start),
+                block(&self.b[2], start),
+            );
+            let mut tt = [0.0f64; LANES];
+            tt[..n].copy_from_slice(&t[start..start + n]);
+            let mut len = [0.0f64; LANES];
+            let (mut fx, mut fy, mut fz) = ([0.0f64; LANES], [0.0f64; LANES], [0.0f64; LANES]);
+            let (mut mx, mut my, mut mz) = ([0.0f64; LANES], [0.0f64; LANES], [0.0f64; LANES]);
+            for j in 0..LANES {
+                let x = r00 * bx[j] + r01 * by[j] + r02 * bz[j];
+                let y = r10 * bx[j] + r11 * by[j] + r12 * bz[j];
+                let z = r20 * bx[j] + r21 * by[j] + r22 * bz[j];
+                let (lx, ly, lz) = (ax[j] - px - x, ay[j] - py - y, az[j] - pz - z);
+                len[j] = (lx * lx + ly * ly + lz * lz).sqrt();
+                let s = tt[j] / len[j];
+                (fx[j], fy[j], fz[j]) = (lx * s, ly * s, lz * s);
+                // (R b) × f, as nalgebra's cross product
+                mx[j] = y * fz[j] - z * fy[j];
+                my[j] = z * fx[j] - x * fz[j];
+                mz[j] = x * fy[j] - y * fx[j];
+            }
+            for j in 0..n {
+                // a NaN length is degenerate too (one comparison: NaN >= x is false)
+                let long_enough = len[j] >= MIN_CABLE_LENGTH;
+                if !long_enough {
+                    return Err(KinematicsError::DegenerateCable {
+                        cable: start + j + 1,
+                        length: len[j],
+                    });
+                }
+                if len[j] < shortest {
+                    shortest = len[j];
+                }
+                f[0] += fx[j];
+                f[1] += fy[j];
+                f[2] += fz[j];
+                moment[0] += mx[j];
+                moment[1] += my[j];
+                moment[2] += mz[j];
+            }
+            start += LANES;
+        }
+        let u = Vector6::new(f[0], f[1], f[2], moment[0], moment[1], moment[2]);
+        Ok((u, shortest))
+    }
+}
+
 /// The first non-finite component of `pose` as an error.
 pub fn check_finite_pose(pose: &Vector6<f64>) -> Result<(), KinematicsError> {
     for (i, v) in pose.iter().enumerate() {
@@ -471,6 +592,45 @@ mod tests {
         assert!((wrap_angle(-PI) - PI).abs() < 1e-15);
         assert!((wrap_angle(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-12);
         assert!((wrap_angle(0.1) - 0.1).abs() < 1e-15);
+    }
+
+    /// [`AnchorLanes::wrench_shortest`] is [`cable_wrench_shortest`] to the bit, for 1 to
+    /// [`LANE_CABLES`] cables (whole and partial blocks), its degenerate cable named alike.
+    #[test]
+    fn the_lanes_give_the_one_pass_wrench_bit_for_bit() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(11);
+        let mut v = |s: f64| Vector3::new(1.0, 1.0, 1.0).map(|_| rng.random_range(-s..s));
+        for m in 1..=LANE_CABLES {
+            let mut robot = Robot::paper(50.0, 40.0);
+            robot.world_anchors = (0..m).map(|_| v(5.0)).collect();
+            robot.platform_anchors = (0..m).map(|_| v(0.5)).collect();
+            for k in 0..50 {
+                let pose = Vector6::new(0.1, -0.2, 0.3, 0.02, -0.03, 0.05) * (k as f64 / 7.0);
+                let rot = rotation(pose[3], pose[4], pose[5]);
+                let t: Vec<f64> = (0..m).map(|i| 10.0 + 97.0 * (i + k) as f64).collect();
+                let lanes = AnchorLanes::of(&robot).unwrap();
+                let (got, got_short) = lanes.wrench_shortest(&pose, &rot, &t).unwrap();
+                let (want, want_short) = cable_wrench_shortest(&robot, &pose, &rot, &t).unwrap();
+                assert_eq!(got_short.to_bits(), want_short.to_bits(), "m = {m}");
+                for j in 0..6 {
+                    assert_eq!(got[j].to_bits(), want[j].to_bits(), "m = {m}, [{j}]");
+                }
+            }
+            // the last cable degenerate
+            let pose = Vector6::zeros();
+            robot.world_anchors[m - 1] = robot.platform_anchors[m - 1];
+            let rot = Matrix3::identity();
+            let t = vec![1.0; m];
+            let lanes = AnchorLanes::of(&robot).unwrap();
+            let got = lanes.wrench_shortest(&pose, &rot, &t).unwrap_err();
+            assert_eq!(Err(got), cable_wrench_shortest(&robot, &pose, &rot, &t));
+            assert!(matches!(got, KinematicsError::DegenerateCable { cable, .. } if cable == m));
+        }
+        let mut robot = Robot::paper(50.0, 40.0);
+        robot.world_anchors = vec![Vector3::x(); LANE_CABLES + 1];
+        robot.platform_anchors = vec![Vector3::zeros(); LANE_CABLES + 1];
+        assert!(AnchorLanes::of(&robot).is_none());
     }
 
     #[test]

@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 use crate::control::Measurement;
 use crate::dynamics::{inertia_factor, pose_ddot_factored, DynamicsError, Inertial};
 use crate::kinematics::{
-    cable_wrench_shortest, check_finite_pose, twist_from_pose_dot, CableState, Trig,
+    cable_wrench_shortest, check_finite_pose, twist_from_pose_dot, AnchorLanes, CableState, Trig,
 };
 use crate::robot::Robot;
 
@@ -260,6 +260,8 @@ pub(crate) struct StepConstants {
     pub(crate) chol: Cholesky<f64, U3>,
     /// max_i |b_i| [m].
     pub(crate) reach: f64,
+    /// The anchors coordinate by coordinate (`None`: too many cables for it).
+    pub(crate) lanes: Option<AnchorLanes>,
 }
 
 impl StepConstants {
@@ -270,6 +272,7 @@ impl StepConstants {
         Ok(Self {
             chol,
             reach: platform_reach(&plant.robot),
+            lanes: AnchorLanes::of(&plant.robot),
         })
     }
 }
@@ -513,16 +516,15 @@ impl Plant {
         tension: &[f64],
         external: &Vector6<f64>,
     ) -> Result<Vector6<f64>, PlantError> {
-        let chol = inertia_factor(&self.inertial)
-            .map_err(|source| PlantError::Dynamics { time, source })?;
-        self.rhs_factored(&chol, time, pose, pose_dot, tension, external)
+        let fixed = StepConstants::of(self, time)?;
+        self.rhs_factored(&fixed, time, pose, pose_dot, tension, external)
     }
 
-    /// [`Plant::rhs`] with the Cholesky factor `chol` of the body inertia already computed
-    /// ([`StepConstants`]).
+    /// [`Plant::rhs`] with the step's constants `fixed` (the factor of the body inertia,
+    /// the anchors) already computed.
     pub(crate) fn rhs_factored(
         &self,
-        chol: &Cholesky<f64, U3>,
+        fixed: &StepConstants,
         time: f64,
         pose: &Vector6<f64>,
         pose_dot: &Vector6<f64>,
@@ -530,28 +532,32 @@ impl Plant {
         external: &Vector6<f64>,
     ) -> Result<Vector6<f64>, PlantError> {
         let trig = Trig::of(pose);
-        let at = (&trig, &trig.rotation(), chol);
+        let at = (&trig, &trig.rotation(), fixed);
         let (a, _) = self.rhs_at(time, pose, at, pose_dot, tension, external)?;
         Ok(a)
     }
 
     /// [`Plant::rhs`] with `at` = (the sines and cosines of `pose`'s angles ([`Trig::of`]),
-    /// its rotation, the factor of the body inertia) already computed; also the shortest
+    /// its rotation, the step's constants) already computed; also the shortest
     /// cable length at `pose` [m] (where the domain bound of the substep starts).
     fn rhs_at(
         &self,
         time: f64,
         pose: &Vector6<f64>,
-        (trig, rot, chol): (&Trig, &Matrix3<f64>, &Cholesky<f64, U3>),
+        (trig, rot, fixed): (&Trig, &Matrix3<f64>, &StepConstants),
         pose_dot: &Vector6<f64>,
         tension: &[f64],
         external: &Vector6<f64>,
     ) -> Result<(Vector6<f64>, f64), PlantError> {
         let err = |e: DynamicsError| PlantError::Dynamics { time, source: e };
         check_finite_pose(pose).map_err(|e| err(e.into()))?;
-        let (u, shortest) =
-            cable_wrench_shortest(&self.robot, pose, rot, tension).map_err(|e| err(e.into()))?;
-        let a = pose_ddot_factored(&self.inertial, chol, trig, rot, pose_dot, &(u + external))
+        let (u, shortest) = match &fixed.lanes {
+            Some(lanes) => lanes.wrench_shortest(pose, rot, tension),
+            None => cable_wrench_shortest(&self.robot, pose, rot, tension),
+        }
+        .map_err(|e| err(e.into()))?;
+        let u = u + external;
+        let a = pose_ddot_factored(&self.inertial, &fixed.chol, trig, rot, pose_dot, &u)
             .map_err(err)?;
         Ok((a, shortest))
     }
@@ -676,7 +682,6 @@ impl Plant {
         let t0 = self.time;
         let (mut p, mut v) = (self.pose, self.pose_dot);
         let fixed = StepConstants::of(self, t0)?;
-        let chol = &fixed.chol;
         // the wrench at the end of the last substep, and its time
         let mut end: Option<(f64, Vector6<f64>)> = None;
         for k in 0..n {
@@ -687,22 +692,22 @@ impl Plant {
             };
             let trig = Trig::of(&p);
             let rot = trig.rotation();
-            let (a1, shortest) = self.rhs_at(t, &p, (&trig, &rot, chol), &v, tension, &z1)?;
+            let (a1, shortest) = self.rhs_at(t, &p, (&trig, &rot, &fixed), &v, tension, &z1)?;
             let (p2, v2) = (p + v * (0.5 * dt), v + a1 * (0.5 * dt));
             let zm = external(t + 0.5 * dt);
             let domain = |b: &Vector6<f64>| {
                 stays_in_domain(&self.robot, t, &p, b, Some((shortest, fixed.reach)))
             };
             domain(&p2)?;
-            let a2 = self.rhs_factored(chol, t + 0.5 * dt, &p2, &v2, tension, &zm)?;
+            let a2 = self.rhs_factored(&fixed, t + 0.5 * dt, &p2, &v2, tension, &zm)?;
             let (p3, v3) = (p + v2 * (0.5 * dt), v + a2 * (0.5 * dt));
             domain(&p3)?;
-            let a3 = self.rhs_factored(chol, t + 0.5 * dt, &p3, &v3, tension, &zm)?;
+            let a3 = self.rhs_factored(&fixed, t + 0.5 * dt, &p3, &v3, tension, &zm)?;
             let (p4, v4) = (p + v3 * dt, v + a3 * dt);
             domain(&p4)?;
             let z4 = external(t + dt);
             end = Some((t + dt, z4));
-            let a4 = self.rhs_factored(chol, t + dt, &p4, &v4, tension, &z4)?;
+            let a4 = self.rhs_factored(&fixed, t + dt, &p4, &v4, tension, &z4)?;
             let p_new = p + (v + (v2 + v3) * 2.0 + v4) * (dt / 6.0);
             domain(&p_new)?;
             p = p_new;
@@ -739,7 +744,48 @@ impl Plant {
 /// segment from l_i(a) to l_i(b) stays at least |l_i(a)| minus that far from zero. When that
 /// bound is not clear by a factor of two the cables are checked one by one, as without it:
 /// the bound only saves work, it never accepts what the cable-by-cable check refuses.
+///
+/// The common case (the pitch clear of the band, the bound clear) is decided inline; the
+/// rest by [`stays_in_domain_checked`], which decides the common case the same way.
+#[inline]
 pub(crate) fn stays_in_domain(
+    robot: &Robot,
+    time: f64,
+    a: &Vector6<f64>,
+    b: &Vector6<f64>,
+    bound: Option<(f64, f64)>,
+) -> Result<(), PlantError> {
+    if let Some((shortest, reach)) = bound {
+        let (lo, hi) = (a[4].min(b[4]), a[4].max(b[4]));
+        if lo > -PITCH_CLEAR
+            && hi < PITCH_CLEAR
+            && shortest - moved(a, b, reach) > 2.0 * crate::kinematics::MIN_CABLE_LENGTH
+        {
+            return Ok(());
+        }
+    }
+    stays_in_domain_checked(robot, time, a, b, bound)
+}
+
+/// Inside |θ| < π/2 − 0.01 rad, |cos θ| > sin 0.01 ≈ 1e-2 and no band centre lies between
+/// two such pitches: nothing to compute there (and NaN fails the test).
+const PITCH_CLEAR: f64 = std::f64::consts::FRAC_PI_2 - 1e-2;
+const _: () = assert!(
+    crate::kinematics::GIMBAL_LOCK_COS < 9e-3,
+    "PITCH_CLEAR assumes a narrower band"
+);
+
+/// How far a cable end can move from pose `a` to pose `b` at most, |p_b − p_a| +
+/// (|Δφ| + |Δθ| + |Δψ|) `reach` [m] ([`stays_in_domain`]).
+#[inline]
+fn moved(a: &Vector6<f64>, b: &Vector6<f64>, reach: f64) -> f64 {
+    let d = b - a;
+    d.fixed_rows::<3>(0).norm() + (d[3].abs() + d[4].abs() + d[5].abs()) * reach
+}
+
+/// [`stays_in_domain`], every case.
+#[inline(never)]
+fn stays_in_domain_checked(
     robot: &Robot,
     time: f64,
     a: &Vector6<f64>,
@@ -753,14 +799,7 @@ pub(crate) fn stays_in_domain(
         source: e.into(),
     };
     let (lo, hi) = (a[4].min(b[4]), a[4].max(b[4]));
-    // Inside |θ| < π/2 − 0.01 rad, |cos θ| > sin 0.01 ≈ 1e-2 and no band centre lies
-    // between lo and hi: nothing to compute there (and NaN fails this test).
-    const CLEAR: f64 = FRAC_PI_2 - 1e-2;
-    const _: () = assert!(
-        crate::kinematics::GIMBAL_LOCK_COS < 9e-3,
-        "CLEAR assumes a narrower band"
-    );
-    if !(lo > -CLEAR && hi < CLEAR) {
+    if !(lo > -PITCH_CLEAR && hi < PITCH_CLEAR) {
         check_pitch(lo).map_err(err)?;
         check_pitch(hi).map_err(err)?;
         // the first θ = π/2 + kπ at or above lo
@@ -770,9 +809,7 @@ pub(crate) fn stays_in_domain(
         }
     }
     if let Some((shortest, reach)) = bound {
-        let d = b - a;
-        let moved = d.fixed_rows::<3>(0).norm() + (d[3].abs() + d[4].abs() + d[5].abs()) * reach;
-        if shortest - moved > 2.0 * MIN_CABLE_LENGTH {
+        if shortest - moved(a, b, reach) > 2.0 * MIN_CABLE_LENGTH {
             return Ok(());
         }
     }
@@ -867,10 +904,9 @@ mod tests {
             let without = stays_in_domain(&robot, 0.0, &a, &b, None);
             assert_eq!(with.is_ok(), without.is_ok(), "a = {a:?}, b = {b:?}");
             refused += usize::from(without.is_err());
-            let d = b - a;
-            let moved =
-                d.fixed_rows::<3>(0).norm() + (d[3].abs() + d[4].abs() + d[5].abs()) * reach;
-            fast += usize::from(shortest - moved > 2.0 * crate::kinematics::MIN_CABLE_LENGTH);
+            fast += usize::from(
+                shortest - moved(&a, &b, reach) > 2.0 * crate::kinematics::MIN_CABLE_LENGTH,
+            );
         }
         // both branches exercised
         assert!(
