@@ -375,56 +375,53 @@ pub fn cable_wrench(
 }
 
 /// [`cable_wrench`] and the shortest cable length min_i |a_i − p − R b_i| [m] it measured
-/// on the way (what the plant's domain bound starts from).
+/// on the way (what the plant's domain bound starts from): the cables in groups of
+/// [`LANE_CABLES`] ([`AnchorLanes`]), summed in cable order.
 pub(crate) fn cable_wrench_shortest(
     robot: &Robot,
     pose: &Vector6<f64>,
     rot: &Matrix3<f64>,
     t: &[f64],
 ) -> Result<(Vector6<f64>, f64), KinematicsError> {
-    // One pass over the cables, in cable order: each number is the same expression, in the
-    // same order, as the vector form (R b, a - p - R b, |l|, l t/|l|, R b × f), so the
-    // result is the same to the bit.
-    let (px, py, pz) = (pose[0], pose[1], pose[2]);
-    let r = |i: usize, j: usize| rot[(i, j)];
-    let (r00, r01, r02) = (r(0, 0), r(0, 1), r(0, 2));
-    let (r10, r11, r12) = (r(1, 0), r(1, 1), r(1, 2));
-    let (r20, r21, r22) = (r(2, 0), r(2, 1), r(2, 2));
-    let m = robot.world_anchors.len();
-    let mut f = Vector3::zeros();
-    let mut moment = Vector3::zeros();
-    let mut shortest = f64::INFINITY;
-    let cables = robot.world_anchors.iter().zip(&robot.platform_anchors);
-    for (i, ((a, b), ti)) in cables.zip(&t[..m]).enumerate() {
-        let (bx, by, bz) = (b.x, b.y, b.z);
-        let (x, y, z) = (
-            r00 * bx + r01 * by + r02 * bz,
-            r10 * bx + r11 * by + r12 * bz,
-            r20 * bx + r21 * by + r22 * bz,
-        );
-        let (lx, ly, lz) = (a.x - px - x, a.y - py - y, a.z - pz - z);
-        let len = (lx * lx + ly * ly + lz * lz).sqrt();
-        // a NaN length is degenerate too (one comparison: NaN >= x is false)
-        let long_enough = len >= MIN_CABLE_LENGTH;
-        if !long_enough {
-            return Err(KinematicsError::DegenerateCable {
-                cable: i + 1,
-                length: len,
-            });
-        }
-        // len is not NaN here
-        if len < shortest {
-            shortest = len;
-        }
-        let s = ti / len;
-        let fv = Vector3::new(lx * s, ly * s, lz * s);
-        f += fv;
-        moment += Vector3::new(x, y, z).cross(&fv);
+    let m = robot.cables();
+    let mut sum = WrenchSum::new();
+    for start in (0..m).step_by(LANE_CABLES) {
+        let lanes = AnchorLanes::of_cables(robot, start..m.min(start + LANE_CABLES));
+        lanes.add_to(&mut sum, (pose, rot), &t[start..], start)?;
     }
-    Ok((
-        Vector6::new(f.x, f.y, f.z, moment.x, moment.y, moment.z),
-        shortest,
-    ))
+    Ok(sum.finish())
+}
+
+/// The running sums of a cable wrench: force, moment, the shortest cable so far.
+struct WrenchSum {
+    f: [f64; 3],
+    moment: [f64; 3],
+    shortest: f64,
+}
+
+impl WrenchSum {
+    fn new() -> Self {
+        Self {
+            f: [0.0; 3],
+            moment: [0.0; 3],
+            shortest: f64::INFINITY,
+        }
+    }
+
+    /// (u = [f; moment], the shortest cable length).
+    fn finish(self) -> (Vector6<f64>, f64) {
+        let (f, m) = (self.f, self.moment);
+        (
+            Vector6::new(f[0], f[1], f[2], m[0], m[1], m[2]),
+            self.shortest,
+        )
+    }
+}
+
+/// The position `pose[0..3]` and the rows of `rot`, as plain numbers.
+fn position_rows(pose: &Vector6<f64>, rot: &Matrix3<f64>) -> ([f64; 3], [[f64; 3]; 3]) {
+    let row = |i: usize| [rot[(i, 0)], rot[(i, 1)], rot[(i, 2)]];
+    ([pose[0], pose[1], pose[2]], [row(0), row(1), row(2)])
 }
 
 /// The most cables [`AnchorLanes`] holds (a robot with more takes [`cable_wrench`]'s
@@ -450,41 +447,57 @@ impl AnchorLanes {
     /// Of `robot`; `None` past [`LANE_CABLES`] cables.
     pub(crate) fn of(robot: &Robot) -> Option<Self> {
         let m = robot.cables();
-        if m > LANE_CABLES {
-            return None;
-        }
+        (m <= LANE_CABLES).then(|| Self::of_cables(robot, 0..m))
+    }
+
+    /// Of the cables `range` of `robot` (at most [`LANE_CABLES`] of them).
+    fn of_cables(robot: &Robot, range: std::ops::Range<usize>) -> Self {
         let mut lanes = Self {
-            m,
+            m: range.len(),
             a: [[0.0; LANE_CABLES]; 3],
             b: [[0.0; LANE_CABLES]; 3],
         };
         lanes.a[0] = [1.0; LANE_CABLES];
-        let cables = robot.world_anchors.iter().zip(&robot.platform_anchors);
+        let a = &robot.world_anchors[range.clone()];
+        let cables = a.iter().zip(&robot.platform_anchors[range]);
         for (i, (a, b)) in cables.enumerate() {
             for k in 0..3 {
                 lanes.a[k][i] = a[k];
                 lanes.b[k][i] = b[k];
             }
         }
-        Some(lanes)
+        lanes
     }
 
-    /// [`cable_wrench_shortest`] of these anchors, to the bit: the per-cable numbers of a
-    /// block of [`LANES`] cables in a loop without branches (elementwise IEEE operations
-    /// and square roots give the same bits in SIMD), then checked and summed in cable order.
+    /// [`cable_wrench_shortest`] of these anchors, to the bit.
     pub(crate) fn wrench_shortest(
         &self,
         pose: &Vector6<f64>,
         rot: &Matrix3<f64>,
         t: &[f64],
     ) -> Result<(Vector6<f64>, f64), KinematicsError> {
-        let (px, py, pz) = (pose[0], pose[1], pose[2]);
-        let r = |i: usize, j: usize| rot[(i, j)];
-        let (r00, r01, r02) = (r(0, 0), r(0, 1), r(0, 2));
-        let (r10, r11, r12) = (r(1, 0), r(1, 1), r(1, 2));
-        let (r20, r21, r22) = (r(2, 0), r(2, 1), r(2, 2));
-        let (mut f, mut moment) = ([0.0f64; 3], [0.0f64; 3]);
-        let mut shortest = f64::INFINITY;
+        let mut sum = WrenchSum::new();
+        self.add_to(&mut sum, (pose, rot), t, 0)?;
+        Ok(sum.finish())
+    }
+
+    /// Add the wrench of these cables, numbered from `first` (0-based), under the tensions
+    /// `t` at (`pose`, `rot`) to `sum`: the per-cable numbers of a block of [`LANES`] cables
+    /// in a loop without branches (elementwise IEEE operations and square roots give the
+    /// same bits in SIMD), then checked and summed in cable order. Each number is the same
+    /// expression, in the same order, as the vector form (R b, a − p − R b, |l|, l t/|l|,
+    /// R b × f). Errors on a degenerate cable (NaN length included).
+    #[inline]
+    fn add_to(
+        &self,
+        sum: &mut WrenchSum,
+        (pose, rot): (&Vector6<f64>, &Matrix3<f64>),
+        t: &[f64],
+        first: usize,
+    ) -> Result<(), KinematicsError> {
+        let ([px, py, pz], [[r00, r01, r02], [r10, r11, r12], [r20, r21, r22]]) =
+            position_rows(pose, rot);
+        let (mut f, mut moment, mut shortest) = (sum.f, sum.moment, sum.shortest);
         let t = &t[..self.m];
         let block = |v: &[f64; LANE_CABLES], start: usize| -> [f64; LANES] {
             let mut out = [0.0; LANES];
@@ -527,7 +540,7 @@ impl AnchorLanes {
                 let long_enough = len[j] >= MIN_CABLE_LENGTH;
                 if !long_enough {
                     return Err(KinematicsError::DegenerateCable {
-                        cable: start + j + 1,
+                        cable: first + start + j + 1,
                         length: len[j],
                     });
                 }
@@ -543,8 +556,12 @@ impl AnchorLanes {
             }
             start += LANES;
         }
-        let u = Vector6::new(f[0], f[1], f[2], moment[0], moment[1], moment[2]);
-        Ok((u, shortest))
+        *sum = WrenchSum {
+            f,
+            moment,
+            shortest,
+        };
+        Ok(())
     }
 }
 
@@ -594,8 +611,10 @@ mod tests {
         assert!((wrap_angle(0.1) - 0.1).abs() < 1e-15);
     }
 
-    /// [`AnchorLanes::wrench_shortest`] is [`cable_wrench_shortest`] to the bit, for 1 to
-    /// [`LANE_CABLES`] cables (whole and partial blocks), its degenerate cable named alike.
+    /// [`AnchorLanes::wrench_shortest`] (the plant's) is [`cable_wrench_shortest`] (pinned
+    /// to the vector form by tests/kinematics.rs) to the bit, for 1 to [`LANE_CABLES`]
+    /// cables (whole and partial blocks), its shortest cable min_i |a_i − p − R b_i|, its
+    /// degenerate cable named alike.
     #[test]
     fn the_lanes_give_the_one_pass_wrench_bit_for_bit() {
         use rand::{Rng, SeedableRng};
@@ -612,6 +631,12 @@ mod tests {
                 let lanes = AnchorLanes::of(&robot).unwrap();
                 let (got, got_short) = lanes.wrench_shortest(&pose, &rot, &t).unwrap();
                 let (want, want_short) = cable_wrench_shortest(&robot, &pose, &rot, &t).unwrap();
+                let p = Vector3::new(pose[0], pose[1], pose[2]);
+                let norms = robot.world_anchors.iter().zip(&robot.platform_anchors);
+                let short = norms
+                    .map(|(a, b)| (a - p - rot * b).norm())
+                    .fold(f64::MAX, f64::min);
+                assert_eq!(want_short.to_bits(), short.to_bits(), "m = {m}");
                 assert_eq!(got_short.to_bits(), want_short.to_bits(), "m = {m}");
                 for j in 0..6 {
                     assert_eq!(got[j].to_bits(), want[j].to_bits(), "m = {m}, [{j}]");
