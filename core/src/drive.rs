@@ -447,12 +447,7 @@ impl DrivePlant {
         }
         let plant = Plant::new(robot, t0, pose, pose_dot, noise)?;
         let (mut l, mut ld) = (vec![0.0; m], vec![0.0; m]);
-        cable_lengths(robot, &pose, &pose_dot, &mut l, &mut ld).map_err(|e| {
-            PlantError::Dynamics {
-                time: t0,
-                source: e.into(),
-            }
-        })?;
+        cable_lengths(robot, &pose, &pose_dot, &mut l, &mut ld).map_err(PlantError::at(t0))?;
         let home: Vec<f64> = (0..m)
             .map(|i| drive.ea * l[i] / (drive.ea + tension[i]))
             .collect();
@@ -592,12 +587,8 @@ impl DrivePlant {
     fn stretch_and_tension(&self, time: f64, y: &[f64], c: &mut Cables) -> Result<(), PlantError> {
         let m = self.theta.len();
         let (p, v) = Self::split(y);
-        cable_lengths(self.plant.robot(), &p, &v, &mut c.l, &mut c.l_dot).map_err(|e| {
-            PlantError::Dynamics {
-                time,
-                source: e.into(),
-            }
-        })?;
+        cable_lengths(self.plant.robot(), &p, &v, &mut c.l, &mut c.l_dot)
+            .map_err(PlantError::at(time))?;
         let r = self.drive.drum_radius;
         for i in 0..m {
             let l0 = self.home[i] - r * y[12 + i];

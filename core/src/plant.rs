@@ -234,6 +234,16 @@ pub enum PlantError {
     Argument(String),
 }
 
+impl PlantError {
+    /// The error of the dynamics at `time` [s], as a function of its cause (for `map_err`).
+    pub(crate) fn at<E: Into<DynamicsError>>(time: f64) -> impl Fn(E) -> Self + Copy {
+        move |e| Self::Dynamics {
+            time,
+            source: e.into(),
+        }
+    }
+}
+
 /// The plant: true robot, state, held inputs, noise and scratch.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Plant {
@@ -267,8 +277,7 @@ pub(crate) struct StepConstants {
 impl StepConstants {
     /// Of `plant`; a mass matrix that is not positive definite is the error, at `time` [s].
     pub(crate) fn of(plant: &Plant, time: f64) -> Result<Self, PlantError> {
-        let chol = inertia_factor(&plant.inertial)
-            .map_err(|source| PlantError::Dynamics { time, source })?;
+        let chol = inertia_factor(&plant.inertial).map_err(PlantError::at(time))?;
         Ok(Self {
             chol,
             reach: platform_reach(&plant.robot),
@@ -371,16 +380,8 @@ impl Plant {
             },
             true_speed: vec![0.0; robot.cables()],
         };
-        p.cables
-            .update(robot, &pose)
-            .map_err(|e| PlantError::Dynamics {
-                time: t0,
-                source: e.into(),
-            })?;
-        crate::kinematics::check_pitch(pose[4]).map_err(|e| PlantError::Dynamics {
-            time: t0,
-            source: e.into(),
-        })?;
+        p.cables.update(robot, &pose).map_err(PlantError::at(t0))?;
+        crate::kinematics::check_pitch(pose[4]).map_err(PlantError::at(t0))?;
         p.sample();
         Ok(p)
     }
@@ -496,10 +497,7 @@ impl Plant {
     ) -> Result<Vector6<f64>, PlantError> {
         self.cables
             .update(&self.robot, pose)
-            .map_err(|e| PlantError::Dynamics {
-                time,
-                source: e.into(),
-            })?;
+            .map_err(PlantError::at(time))?;
         self.rhs(time, pose, pose_dot, tension, external)
     }
 
@@ -656,14 +654,8 @@ impl Plant {
         let mut cables = self.cables.clone();
         cables
             .update(&self.robot, &self.pose)
-            .map_err(|e| PlantError::Dynamics {
-                time: self.time,
-                source: e.into(),
-            })?;
-        crate::kinematics::check_pitch(self.pose[4]).map_err(|e| PlantError::Dynamics {
-            time: self.time,
-            source: e.into(),
-        })?;
+            .map_err(PlantError::at(self.time))?;
+        crate::kinematics::check_pitch(self.pose[4]).map_err(PlantError::at(self.time))?;
         Ok(())
     }
 
@@ -721,10 +713,7 @@ impl Plant {
         }
         self.cables
             .update(&self.robot, &p)
-            .map_err(|e| PlantError::Dynamics {
-                time: t0 + h,
-                source: e.into(),
-            })?;
+            .map_err(PlantError::at(t0 + h))?;
         Ok((p, v))
     }
 }
@@ -794,10 +783,7 @@ fn stays_in_domain_checked(
 ) -> Result<(), PlantError> {
     use crate::kinematics::{check_pitch, rotation, KinematicsError, MIN_CABLE_LENGTH};
     use std::f64::consts::{FRAC_PI_2, PI};
-    let err = |e: KinematicsError| PlantError::Dynamics {
-        time,
-        source: e.into(),
-    };
+    let err = PlantError::at::<KinematicsError>(time);
     let (lo, hi) = (a[4].min(b[4]), a[4].max(b[4]));
     if !(lo > -PITCH_CLEAR && hi < PITCH_CLEAR) {
         check_pitch(lo).map_err(err)?;
