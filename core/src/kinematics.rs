@@ -141,9 +141,10 @@ impl Trig {
         Matrix3::new(ct * cp, -sp, 0.0, ct * sp, cp, 0.0, -st, 0.0, 1.0)
     }
 
-    /// E(ν)⁻¹ in closed form; errors near θ = ±π/2 (as [`euler_rate_map_inv`]).
+    /// E(ν)⁻¹ in closed form; errors near θ = ±π/2 (as [`euler_rate_map_inv`], the band
+    /// tested on `ct`: glibc's `sincos` and `cos` give the same cos θ to the bit).
     pub fn euler_rate_map_inv(&self) -> Result<Matrix3<f64>, KinematicsError> {
-        check_pitch(self.theta)?;
+        check_pitch_cos(self.theta, self.ct)?;
         let Self { st, ct, sp, cp, .. } = *self;
         let k = 1.0 / ct;
         Ok(Matrix3::new(
@@ -178,13 +179,18 @@ impl Trig {
 
 /// Check that θ is outside the gimbal-lock band.
 pub fn check_pitch(theta: f64) -> Result<(), KinematicsError> {
+    check_pitch_cos(theta, theta.cos())
+}
+
+/// [`check_pitch`] of θ with its cosine `cos_theta` already computed.
+fn check_pitch_cos(theta: f64, cos_theta: f64) -> Result<(), KinematicsError> {
     if !theta.is_finite() {
         return Err(KinematicsError::NonFinite {
             what: "pitch angle",
             value: theta,
         });
     }
-    if theta.cos().abs() < GIMBAL_LOCK_COS {
+    if cos_theta.abs() < GIMBAL_LOCK_COS {
         return Err(KinematicsError::GimbalLock { theta });
     }
     Ok(())
@@ -365,40 +371,198 @@ pub fn cable_wrench(
     rot: &Matrix3<f64>,
     t: &[f64],
 ) -> Result<Vector6<f64>, KinematicsError> {
-    // One pass over the cables, in cable order: each number is the same expression, in the
-    // same order, as the vector form (R b, a - p - R b, |l|, l t/|l|, R b × f), so the
-    // result is the same to the bit.
-    let (px, py, pz) = (pose[0], pose[1], pose[2]);
-    let r = |i: usize, j: usize| rot[(i, j)];
-    let (r00, r01, r02) = (r(0, 0), r(0, 1), r(0, 2));
-    let (r10, r11, r12) = (r(1, 0), r(1, 1), r(1, 2));
-    let (r20, r21, r22) = (r(2, 0), r(2, 1), r(2, 2));
-    let m = robot.world_anchors.len();
-    let mut f = Vector3::zeros();
-    let mut moment = Vector3::zeros();
-    let cables = robot.world_anchors.iter().zip(&robot.platform_anchors);
-    for (i, ((a, b), ti)) in cables.zip(&t[..m]).enumerate() {
-        let (bx, by, bz) = (b.x, b.y, b.z);
-        let (x, y, z) = (
-            r00 * bx + r01 * by + r02 * bz,
-            r10 * bx + r11 * by + r12 * bz,
-            r20 * bx + r21 * by + r22 * bz,
-        );
-        let (lx, ly, lz) = (a.x - px - x, a.y - py - y, a.z - pz - z);
-        let len = (lx * lx + ly * ly + lz * lz).sqrt();
-        // a NaN length is degenerate too
-        if len.is_nan() || len < MIN_CABLE_LENGTH {
-            return Err(KinematicsError::DegenerateCable {
-                cable: i + 1,
-                length: len,
-            });
-        }
-        let s = ti / len;
-        let fv = Vector3::new(lx * s, ly * s, lz * s);
-        f += fv;
-        moment += Vector3::new(x, y, z).cross(&fv);
+    cable_wrench_shortest(robot, pose, rot, t).map(|(u, _)| u)
+}
+
+/// [`cable_wrench`] and the shortest cable length min_i |a_i − p − R b_i| [m] it measured
+/// on the way (what the plant's domain bound starts from): the cables in groups of
+/// [`LANE_CABLES`] ([`AnchorLanes`]), summed in cable order.
+pub(crate) fn cable_wrench_shortest(
+    robot: &Robot,
+    pose: &Vector6<f64>,
+    rot: &Matrix3<f64>,
+    t: &[f64],
+) -> Result<(Vector6<f64>, f64), KinematicsError> {
+    let m = robot.cables();
+    let mut sum = WrenchSum::new();
+    for start in (0..m).step_by(LANE_CABLES) {
+        let lanes = AnchorLanes::of_cables(robot, start..m.min(start + LANE_CABLES));
+        lanes.add_to(&mut sum, (pose, rot), &t[start..], start)?;
     }
-    Ok(Vector6::new(f.x, f.y, f.z, moment.x, moment.y, moment.z))
+    Ok(sum.finish())
+}
+
+/// The running sums of a cable wrench: force, moment, the shortest cable so far.
+struct WrenchSum {
+    f: [f64; 3],
+    moment: [f64; 3],
+    shortest: f64,
+}
+
+impl WrenchSum {
+    fn new() -> Self {
+        Self {
+            f: [0.0; 3],
+            moment: [0.0; 3],
+            shortest: f64::INFINITY,
+        }
+    }
+
+    /// (u = [f; moment], the shortest cable length).
+    fn finish(self) -> (Vector6<f64>, f64) {
+        let (f, m) = (self.f, self.moment);
+        (
+            Vector6::new(f[0], f[1], f[2], m[0], m[1], m[2]),
+            self.shortest,
+        )
+    }
+}
+
+/// The position `pose[0..3]` and the rows of `rot`, as plain numbers.
+fn position_rows(pose: &Vector6<f64>, rot: &Matrix3<f64>) -> ([f64; 3], [[f64; 3]; 3]) {
+    let row = |i: usize| [rot[(i, 0)], rot[(i, 1)], rot[(i, 2)]];
+    ([pose[0], pose[1], pose[2]], [row(0), row(1), row(2)])
+}
+
+/// The most cables [`AnchorLanes`] holds (a robot with more takes [`cable_wrench`]'s
+/// one-pass form).
+pub(crate) const LANE_CABLES: usize = 16;
+
+/// Cables per block of [`AnchorLanes::wrench_shortest`].
+const LANES: usize = 8;
+
+/// A robot's anchors coordinate by coordinate (x, y and z arrays, so that the per-cable
+/// numbers of a block of cables vectorize), for at most [`LANE_CABLES`] cables; the
+/// places past the last cable hold a unit cable (a = (1, 0, 0), b = 0) that is never summed.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct AnchorLanes {
+    m: usize,
+    /// World anchors a_i [m]: x, y, z.
+    a: [[f64; LANE_CABLES]; 3],
+    /// Platform anchors b_i [m]: x, y, z.
+    b: [[f64; LANE_CABLES]; 3],
+}
+
+impl AnchorLanes {
+    /// Of `robot`; `None` past [`LANE_CABLES`] cables.
+    pub(crate) fn of(robot: &Robot) -> Option<Self> {
+        let m = robot.cables();
+        (m <= LANE_CABLES).then(|| Self::of_cables(robot, 0..m))
+    }
+
+    /// Of the cables `range` of `robot` (at most [`LANE_CABLES`] of them).
+    fn of_cables(robot: &Robot, range: std::ops::Range<usize>) -> Self {
+        let mut lanes = Self {
+            m: range.len(),
+            a: [[0.0; LANE_CABLES]; 3],
+            b: [[0.0; LANE_CABLES]; 3],
+        };
+        lanes.a[0] = [1.0; LANE_CABLES];
+        let a = &robot.world_anchors[range.clone()];
+        let cables = a.iter().zip(&robot.platform_anchors[range]);
+        for (i, (a, b)) in cables.enumerate() {
+            for k in 0..3 {
+                lanes.a[k][i] = a[k];
+                lanes.b[k][i] = b[k];
+            }
+        }
+        lanes
+    }
+
+    /// [`cable_wrench_shortest`] of these anchors, to the bit.
+    pub(crate) fn wrench_shortest(
+        &self,
+        pose: &Vector6<f64>,
+        rot: &Matrix3<f64>,
+        t: &[f64],
+    ) -> Result<(Vector6<f64>, f64), KinematicsError> {
+        let mut sum = WrenchSum::new();
+        self.add_to(&mut sum, (pose, rot), t, 0)?;
+        Ok(sum.finish())
+    }
+
+    /// Add the wrench of these cables, numbered from `first` (0-based), under the tensions
+    /// `t` at (`pose`, `rot`) to `sum`: the per-cable numbers of a block of [`LANES`] cables
+    /// in a loop without branches (elementwise IEEE operations and square roots give the
+    /// same bits in SIMD), then checked and summed in cable order. Each number is the same
+    /// expression, in the same order, as the vector form (R b, a − p − R b, |l|, l t/|l|,
+    /// R b × f). Errors on a degenerate cable (NaN length included).
+    #[inline]
+    fn add_to(
+        &self,
+        sum: &mut WrenchSum,
+        (pose, rot): (&Vector6<f64>, &Matrix3<f64>),
+        t: &[f64],
+        first: usize,
+    ) -> Result<(), KinematicsError> {
+        let ([px, py, pz], [[r00, r01, r02], [r10, r11, r12], [r20, r21, r22]]) =
+            position_rows(pose, rot);
+        let (mut f, mut moment, mut shortest) = (sum.f, sum.moment, sum.shortest);
+        let t = &t[..self.m];
+        let block = |v: &[f64; LANE_CABLES], start: usize| -> [f64; LANES] {
+            let mut out = [0.0; LANES];
+            out.copy_from_slice(&v[start..start + LANES]);
+            out
+        };
+        let mut start = 0;
+        while start < self.m {
+            let n = (self.m - start).min(LANES);
+            let (ax, ay, az) = (
+                block(&self.a[0], start),
+                block(&self.a[1], start),
+                block(&self.a[2], start),
+            );
+            let (bx, by, bz) = (
+                block(&self.b[0], start),
+                block(&self.b[1], start),
+                block(&self.b[2], start),
+            );
+            let mut tt = [0.0f64; LANES];
+            tt[..n].copy_from_slice(&t[start..start + n]);
+            let mut len = [0.0f64; LANES];
+            let (mut fx, mut fy, mut fz) = ([0.0f64; LANES], [0.0f64; LANES], [0.0f64; LANES]);
+            let (mut mx, mut my, mut mz) = ([0.0f64; LANES], [0.0f64; LANES], [0.0f64; LANES]);
+            for j in 0..LANES {
+                let x = r00 * bx[j] + r01 * by[j] + r02 * bz[j];
+                let y = r10 * bx[j] + r11 * by[j] + r12 * bz[j];
+                let z = r20 * bx[j] + r21 * by[j] + r22 * bz[j];
+                let (lx, ly, lz) = (ax[j] - px - x, ay[j] - py - y, az[j] - pz - z);
+                len[j] = (lx * lx + ly * ly + lz * lz).sqrt();
+                let s = tt[j] / len[j];
+                (fx[j], fy[j], fz[j]) = (lx * s, ly * s, lz * s);
+                // (R b) × f, as nalgebra's cross product
+                mx[j] = y * fz[j] - z * fy[j];
+                my[j] = z * fx[j] - x * fz[j];
+                mz[j] = x * fy[j] - y * fx[j];
+            }
+            for j in 0..n {
+                // a NaN length is degenerate too (one comparison: NaN >= x is false)
+                let long_enough = len[j] >= MIN_CABLE_LENGTH;
+                if !long_enough {
+                    return Err(KinematicsError::DegenerateCable {
+                        cable: first + start + j + 1,
+                        length: len[j],
+                    });
+                }
+                if len[j] < shortest {
+                    shortest = len[j];
+                }
+                f[0] += fx[j];
+                f[1] += fy[j];
+                f[2] += fz[j];
+                moment[0] += mx[j];
+                moment[1] += my[j];
+                moment[2] += mz[j];
+            }
+            start += LANES;
+        }
+        *sum = WrenchSum {
+            f,
+            moment,
+            shortest,
+        };
+        Ok(())
+    }
 }
 
 /// The first non-finite component of `pose` as an error.
@@ -445,6 +609,53 @@ mod tests {
         assert!((wrap_angle(-PI) - PI).abs() < 1e-15);
         assert!((wrap_angle(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-12);
         assert!((wrap_angle(0.1) - 0.1).abs() < 1e-15);
+    }
+
+    /// [`AnchorLanes::wrench_shortest`] (the plant's) is [`cable_wrench_shortest`] (pinned
+    /// to the vector form by tests/kinematics.rs) to the bit, for 1 to [`LANE_CABLES`]
+    /// cables (whole and partial blocks), its shortest cable min_i |a_i − p − R b_i|, its
+    /// degenerate cable named alike.
+    #[test]
+    fn the_lanes_give_the_one_pass_wrench_bit_for_bit() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(11);
+        let mut v = |s: f64| Vector3::new(1.0, 1.0, 1.0).map(|_| rng.random_range(-s..s));
+        for m in 1..=LANE_CABLES {
+            let mut robot = Robot::paper(50.0, 40.0);
+            robot.world_anchors = (0..m).map(|_| v(5.0)).collect();
+            robot.platform_anchors = (0..m).map(|_| v(0.5)).collect();
+            for k in 0..50 {
+                let pose = Vector6::new(0.1, -0.2, 0.3, 0.02, -0.03, 0.05) * (k as f64 / 7.0);
+                let rot = rotation(pose[3], pose[4], pose[5]);
+                let t: Vec<f64> = (0..m).map(|i| 10.0 + 97.0 * (i + k) as f64).collect();
+                let lanes = AnchorLanes::of(&robot).unwrap();
+                let (got, got_short) = lanes.wrench_shortest(&pose, &rot, &t).unwrap();
+                let (want, want_short) = cable_wrench_shortest(&robot, &pose, &rot, &t).unwrap();
+                let p = Vector3::new(pose[0], pose[1], pose[2]);
+                let norms = robot.world_anchors.iter().zip(&robot.platform_anchors);
+                let short = norms
+                    .map(|(a, b)| (a - p - rot * b).norm())
+                    .fold(f64::MAX, f64::min);
+                assert_eq!(want_short.to_bits(), short.to_bits(), "m = {m}");
+                assert_eq!(got_short.to_bits(), want_short.to_bits(), "m = {m}");
+                for j in 0..6 {
+                    assert_eq!(got[j].to_bits(), want[j].to_bits(), "m = {m}, [{j}]");
+                }
+            }
+            // the last cable degenerate
+            let pose = Vector6::zeros();
+            robot.world_anchors[m - 1] = robot.platform_anchors[m - 1];
+            let rot = Matrix3::identity();
+            let t = vec![1.0; m];
+            let lanes = AnchorLanes::of(&robot).unwrap();
+            let got = lanes.wrench_shortest(&pose, &rot, &t).unwrap_err();
+            assert_eq!(Err(got), cable_wrench_shortest(&robot, &pose, &rot, &t));
+            assert!(matches!(got, KinematicsError::DegenerateCable { cable, .. } if cable == m));
+        }
+        let mut robot = Robot::paper(50.0, 40.0);
+        robot.world_anchors = vec![Vector3::x(); LANE_CABLES + 1];
+        robot.platform_anchors = vec![Vector3::zeros(); LANE_CABLES + 1];
+        assert!(AnchorLanes::of(&robot).is_none());
     }
 
     #[test]
