@@ -424,8 +424,8 @@ fn position_rows(pose: &Vector6<f64>, rot: &Matrix3<f64>) -> ([f64; 3], [[f64; 3
     ([pose[0], pose[1], pose[2]], [row(0), row(1), row(2)])
 }
 
-/// The most cables [`AnchorLanes`] holds (a robot with more takes [`cable_wrench`]'s
-/// one-pass form).
+/// The most cables one [`AnchorLanes`] holds (a robot with more is taken in groups of this
+/// many, [`cable_wrench_shortest`]).
 pub(crate) const LANE_CABLES: usize = 16;
 
 /// Cables per block of [`AnchorLanes::wrench_shortest`].

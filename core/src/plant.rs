@@ -547,16 +547,15 @@ impl Plant {
         tension: &[f64],
         external: &Vector6<f64>,
     ) -> Result<(Vector6<f64>, f64), PlantError> {
-        let err = |e: DynamicsError| PlantError::Dynamics { time, source: e };
-        check_finite_pose(pose).map_err(|e| err(e.into()))?;
+        check_finite_pose(pose).map_err(PlantError::at(time))?;
         let (u, shortest) = match &fixed.lanes {
             Some(lanes) => lanes.wrench_shortest(pose, rot, tension),
             None => cable_wrench_shortest(&self.robot, pose, rot, tension),
         }
-        .map_err(|e| err(e.into()))?;
+        .map_err(PlantError::at(time))?;
         let u = u + external;
         let a = pose_ddot_factored(&self.inertial, &fixed.chol, trig, rot, pose_dot, &u)
-            .map_err(err)?;
+            .map_err(PlantError::at(time))?;
         Ok((a, shortest))
     }
 
