@@ -336,7 +336,7 @@ fn plant_steps(plant: &mut Plant, r: &RefPoint) {
         let p = Plant::new(&robot, 0.0, pose, pose_dot, Noise::none()).unwrap();
         let t = vec![2000.0; m];
         time(
-            &format!("plant right-hand side (RK4 stage), m = {m}"),
+            &format!("Plant::rhs, one call (with the factor and lanes a step shares), m = {m}"),
             200_000,
             || {
                 black_box(p.rhs(0.0, black_box(&pose), &pose_dot, &t, &zero).unwrap());

@@ -6,9 +6,11 @@
 //!
 //! Run: `cargo bench --bench montecarlo` (the release libraries of this workspace,
 //! `target/release`). With `MONTECARLO_BEFORE=DIR` (a folder holding the three release
-//! libraries of another build: libcdpr_fmu_plant.so, ...) both are measured, seed by seed in
-//! turn so that both see the same machine, and with `MONTECARLO_FIGURE=PATH` the wall time
-//! of every run is drawn to PATH (docs/figures/montecarlo.png). Needs gcc (Linux).
+//! libraries of another build: libcdpr_fmu_plant.so, ..., and, for a build whose variables
+//! differ from today's, its CdprPlant.xml, ... as `cdpr-pack --xml-dir` writes them) both are
+//! measured, seed by seed in turn so that both see the same machine, and with
+//! `MONTECARLO_FIGURE=PATH` the wall time of every run is drawn to PATH
+//! (docs/figures/montecarlo.png). Needs gcc (Linux).
 // Test code: a failing unwrap is a failing test (the workspace denies it elsewhere).
 #![allow(clippy::unwrap_used)]
 
@@ -46,7 +48,7 @@ fn crate_dir(stem: &str) -> &str {
 }
 
 /// The three FMU folders the master loads (modelDescription.xml, binaries/linux64/<id>.so)
-/// for the libraries in `libs`, under `dir`.
+/// for the libraries in `libs` (and the descriptions there, if any), under `dir`.
 fn fmu_dirs(libs: &Path, dir: &Path) -> Vec<PathBuf> {
     MODELS
         .iter()
@@ -54,14 +56,19 @@ fn fmu_dirs(libs: &Path, dir: &Path) -> Vec<PathBuf> {
             let d = dir.join(id);
             let bin = d.join("binaries/linux64");
             std::fs::create_dir_all(&bin).unwrap();
-            std::fs::copy(
+            // the build's own description when its folder holds one (an older build's
+            // variables and GUIDs), else the committed one
+            let own = libs.join(format!("{id}.xml"));
+            let xml = if own.exists() {
+                own
+            } else {
                 root()
                     .join("fmu")
                     .join(crate_dir(stem))
-                    .join(format!("{id}.xml")),
-                d.join("modelDescription.xml"),
-            )
-            .unwrap();
+                    .join(format!("{id}.xml"))
+            };
+            std::fs::copy(&xml, d.join("modelDescription.xml"))
+                .unwrap_or_else(|e| panic!("{}: {e}", xml.display()));
             let lib = libs.join(format!("lib{stem}.so"));
             std::fs::copy(&lib, bin.join(format!("{id}.so")))
                 .unwrap_or_else(|e| panic!("{}: {e}", lib.display()));
