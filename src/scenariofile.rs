@@ -180,7 +180,10 @@ mod tests {
     fn every_shipped_scenario_reads_back_the_same() {
         for entry in std::fs::read_dir(root().join("scenarios")).unwrap() {
             let path = entry.unwrap().path();
-            if path.extension().is_none_or(|e| e != "toml") {
+            let hidden = path
+                .file_name()
+                .is_some_and(|n| n.to_string_lossy().starts_with('.'));
+            if hidden || path.extension().is_none_or(|e| e != "toml") {
                 continue;
             }
             let s = Scenario::load(&path).unwrap();

@@ -7,8 +7,6 @@
 
 mod common;
 
-use std::path::PathBuf;
-
 use cdpr::forward::{FkError, FkOptions, ForwardKinematics};
 use cdpr::kinematics::{pose_error, rates_from_twist, CableState};
 use cdpr::nalgebra::{Vector3, Vector6};
@@ -19,14 +17,13 @@ use common::Rng;
 /// Every robot in robots/ with its scenario (a plant or a nominal model of
 /// scenarios/*.toml: the nominal model shares its plant's geometry).
 fn robots() -> Vec<(Robot, Scenario)> {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let mut out = Vec::new();
     for path in common::toml_files("scenarios") {
         let s = Scenario::load(&path).unwrap();
         out.push((s.plant.clone(), s.clone()));
         out.push((s.nominal.clone(), s));
     }
-    let files = std::fs::read_dir(root.join("robots")).unwrap().count();
+    let files = common::toml_files("robots").len();
     assert_eq!(out.len(), files, "a robot file without its scenario here");
     out
 }

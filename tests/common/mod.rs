@@ -76,16 +76,26 @@ impl Worst {
     }
 }
 
-/// The `.toml` files of the folder `dir` of the repository (`robots`, `scenarios`), sorted.
+/// The `.toml` files of the folder `dir` of the repository (`robots`, `scenarios`), sorted;
+/// hidden ones (`.name.toml`: an editor's or a script's scratch file) left out, as the shell
+/// glob `scenarios/*.toml` of scripts/run and scripts/pack leaves them.
 pub fn toml_files(dir: &str) -> Vec<std::path::PathBuf> {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
     let mut files: Vec<_> = std::fs::read_dir(&dir)
         .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
         .map(|e| e.expect("a readable folder entry").path())
-        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .filter(|p| is_visible_toml(p))
         .collect();
     files.sort();
     files
+}
+
+/// A `.toml` file whose name does not start with a dot.
+pub fn is_visible_toml(p: &std::path::Path) -> bool {
+    let hidden = p
+        .file_name()
+        .is_some_and(|n| n.to_string_lossy().starts_with('.'));
+    !hidden && p.extension().is_some_and(|x| x == "toml")
 }
 
 /// A synthetic robot with `m` cables (m ≥ 6) around a 14 m × 10 m frame: world anchors on

@@ -332,7 +332,8 @@ macro_rules! model_description_tests {
 }
 
 /// The problems of the declarations `M` makes for every scenario in the folder
-/// `scenarios` (the repository's scenarios/), one line each (empty = consistent): each
+/// `scenarios` (the repository's scenarios/; its `*.toml` files, hidden ones left out as the
+/// shell glob leaves them), one line each (empty = consistent): each
 /// passes the layer's checks, a new instance holds its start values, it is named
 /// `<kind>_<scenario>`, `cables(info)` (the number of cables the declaration shows, `None`
 /// for a model without cables) equals the robot's, and a declaration of as many variables
@@ -347,7 +348,14 @@ pub fn check_every_robot<M: fmi2_export::Model>(
     let mut files: Vec<_> = std::fs::read_dir(scenarios)
         .map(|d| d.filter_map(|e| e.ok()).map(|e| e.path()).collect())
         .unwrap_or_default();
-    files.retain(|p| p.extension().is_some_and(|e| e == "toml"));
+    // the shell glob scenarios/*.toml of scripts/pack: hidden files (a script's or an
+    // editor's scratch copy) are none of the repository's scenarios
+    files.retain(|p| {
+        let hidden = p
+            .file_name()
+            .is_some_and(|n| n.to_string_lossy().starts_with('.'));
+        !hidden && p.extension().is_some_and(|e| e == "toml")
+    });
     files.sort();
     if files.is_empty() {
         out.push(format!("no scenario in {}", scenarios.display()));
