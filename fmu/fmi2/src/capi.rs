@@ -44,6 +44,7 @@ use crate::logging::{Logger, ModelLog, RawCallbacks, Sink};
 use crate::model::{InstanceContext, Interface, Model, ModelInfo};
 use crate::scalar::FmiScalar;
 use crate::state::{Function, State};
+use crate::transition::Transition;
 use crate::unload::UnloadCell;
 use crate::uri::{resource_dir_from_uri, UriError};
 use crate::TypeClass;
@@ -824,7 +825,7 @@ pub unsafe fn setup_experiment<M: Model>(
 }
 
 /// The C functions of the fmi2 functions without arguments, one row each (`name =>
-/// Function`): the state check and the rest of [`call`], then `Instance::transition`.
+/// Transition`): the state check and the rest of [`call`], then `Instance::transition`.
 macro_rules! without_arguments {
     ($($(#[$doc:meta])* $name:ident => $f:ident;)*) => {$(
         $(#[$doc])*
@@ -833,7 +834,7 @@ macro_rules! without_arguments {
         /// See the module documentation.
         pub unsafe fn $name<M: Model>(c: fmi2Component) -> fmi2Status {
             // SAFETY: `c` is NULL or a live component of this model (contract of this function).
-            unsafe { call::<M>(c, Function::$f, |s| s.transition(Function::$f)) }
+            unsafe { call::<M>(c, Transition::$f.function(), |s| s.transition(Transition::$f)) }
         }
     )*};
 }

@@ -10,13 +10,49 @@ use crate::model::{Interface, Model};
 use crate::state::{Function, State};
 use crate::types::fmi2Status;
 
+/// Declares [`Transition`], one variant per fmi2 function without arguments, each named
+/// as its [`Function`].
+macro_rules! transitions {
+    ($($(#[$doc:meta])* $f:ident,)*) => {
+        /// The fmi2 functions without arguments: what each does is a transition of the
+        /// instance ([`Instance::transition`]).
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub(crate) enum Transition {
+            $($(#[$doc])* $f,)*
+        }
+
+        impl Transition {
+            /// The fmi2 function (for the state check and the log).
+            pub(crate) fn function(self) -> Function {
+                match self {
+                    $(Self::$f => Function::$f,)*
+                }
+            }
+        }
+    };
+}
+
+transitions! {
+    /// fmi2EnterInitializationMode.
+    EnterInitializationMode,
+    /// fmi2ExitInitializationMode.
+    ExitInitializationMode,
+    /// fmi2Terminate.
+    Terminate,
+    /// fmi2Reset.
+    Reset,
+    /// fmi2EnterEventMode.
+    EnterEventMode,
+    /// fmi2EnterContinuousTimeMode.
+    EnterContinuousTimeMode,
+}
+
 impl<M: Model> Instance<M> {
-    /// The fmi2 function `f` (one without arguments): its trace line, then what it does;
-    /// a function that has no transition here does nothing.
-    pub(crate) fn transition(&mut self, f: Function) -> Step<fmi2Status> {
-        self.trace(|| format!("{}()", f.name()));
-        match f {
-            Function::EnterInitializationMode => {
+    /// The fmi2 function without arguments `t`: its trace line, then what it does.
+    pub(crate) fn transition(&mut self, t: Transition) -> Step<fmi2Status> {
+        self.trace(|| format!("{}()", t.function().name()));
+        match t {
+            Transition::EnterInitializationMode => {
                 let start = self.layer.start_time;
                 let r = self.model.enter_initialization(
                     start,
@@ -29,7 +65,7 @@ impl<M: Model> Instance<M> {
                 self.layer.time = start;
                 self.event(|| format!("entered initialization mode at t = {start}"));
             }
-            Function::ExitInitializationMode => {
+            Transition::ExitInitializationMode => {
                 let r = self.model.exit_initialization(&mut ModelLog {
                     logger: &self.logger,
                 });
@@ -41,17 +77,16 @@ impl<M: Model> Instance<M> {
                 self.layer.last_successful_time = self.layer.time;
                 self.event(|| format!("initialization done, now in state {}", self.layer.state));
             }
-            Function::Terminate => self.enter(State::Terminated, "terminated"),
-            Function::EnterEventMode => self.enter(State::EventMode, "event mode"),
-            Function::EnterContinuousTimeMode => self.layer.state = State::ContinuousTimeMode,
-            Function::Reset => {
+            Transition::Terminate => self.enter(State::Terminated, "terminated"),
+            Transition::EnterEventMode => self.enter(State::EventMode, "event mode"),
+            Transition::EnterContinuousTimeMode => self.layer.state = State::ContinuousTimeMode,
+            Transition::Reset => {
                 let r = M::instantiate(&self.ctx);
                 self.model = self.model_result(r)?;
                 self.layer = LayerState::initial(self.layer.co_simulation);
                 self.strings.clear();
                 self.event(|| "reset to the start values, state Instantiated".into());
             }
-            _ => {}
         }
         Ok(fmi2Status::Ok)
     }
