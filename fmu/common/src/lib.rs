@@ -331,25 +331,13 @@ macro_rules! model_description_tests {
     };
 }
 
-/// The problems of the declarations `M` makes for every scenario in the folder
-/// `scenarios` (the repository's scenarios/; its `*.toml` files, hidden ones left out as the
-/// shell glob leaves them), one line each (empty = consistent): each
-/// passes the layer's checks, a new instance holds its start values, it is named
-/// `<kind>_<scenario>`, `cables(info)` (the number of cables the declaration shows, `None`
-/// for a model without cables) equals the robot's, and a declaration of as many variables
-/// as the paper's (m = 8, four pulses) has the paper's names and value references, in its
-/// order, and another GUID. Scratch files go to `scratch`.
-pub fn check_every_robot<M: fmi2_export::Model>(
-    scenarios: &Path,
-    scratch: &Path,
-    cables: impl Fn(&ModelInfo) -> Option<usize>,
-) -> Vec<String> {
-    let mut out = Vec::new();
-    let mut files: Vec<_> = std::fs::read_dir(scenarios)
+/// The scenario files of the folder `dir`, sorted: what the shell glob `dir/*.toml` of
+/// scripts/pack takes, so hidden files (a script's or an editor's scratch copy,
+/// `.name.toml`) are left out. Empty when the folder cannot be read.
+pub fn scenario_files(dir: &Path) -> Vec<std::path::PathBuf> {
+    let mut files: Vec<_> = std::fs::read_dir(dir)
         .map(|d| d.filter_map(|e| e.ok()).map(|e| e.path()).collect())
         .unwrap_or_default();
-    // the shell glob scenarios/*.toml of scripts/pack: hidden files (a script's or an
-    // editor's scratch copy) are none of the repository's scenarios
     files.retain(|p| {
         let hidden = p
             .file_name()
@@ -357,6 +345,23 @@ pub fn check_every_robot<M: fmi2_export::Model>(
         !hidden && p.extension().is_some_and(|e| e == "toml")
     });
     files.sort();
+    files
+}
+
+/// The problems of the declarations `M` makes for every scenario in the folder
+/// `scenarios` (the repository's scenarios/, its [`scenario_files`]), one line each (empty =
+/// consistent): each passes the layer's checks, a new instance holds its start values, it
+/// is named `<kind>_<scenario>`, `cables(info)` (the number of cables the declaration
+/// shows, `None` for a model without cables) equals the robot's, and a declaration of as
+/// many variables as the paper's (m = 8, four pulses) has the paper's names and value
+/// references, in its order, and another GUID. Scratch files go to `scratch`.
+pub fn check_every_robot<M: fmi2_export::Model>(
+    scenarios: &Path,
+    scratch: &Path,
+    cables: impl Fn(&ModelInfo) -> Option<usize>,
+) -> Vec<String> {
+    let mut out = Vec::new();
+    let files = scenario_files(scenarios);
     if files.is_empty() {
         out.push(format!("no scenario in {}", scenarios.display()));
     }
@@ -705,6 +710,31 @@ pub fn cdpr_vars<M: 'static>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// [`scenario_files`] takes the `.toml` files the shell glob takes, sorted, and leaves
+    /// out hidden ones and other files.
+    #[test]
+    fn scenario_files_are_the_visible_toml_files() {
+        let dir = std::env::temp_dir().join(format!("cdpr-fmu-common-list-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        for name in [
+            "b.toml",
+            "a.toml",
+            ".chk-a.toml",
+            ".#b.toml",
+            "notes.txt",
+            "c.toml.bak",
+        ] {
+            std::fs::write(dir.join(name), "").unwrap();
+        }
+        let names: Vec<String> = scenario_files(&dir)
+            .iter()
+            .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+            .collect();
+        assert_eq!(names, ["a.toml", "b.toml"]);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 
     /// A scratch resources folder `name` holding the paper scenario's four files.
     fn paper_resources(name: &str) -> std::path::PathBuf {
