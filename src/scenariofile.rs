@@ -178,14 +178,9 @@ mod tests {
 
     #[test]
     fn every_shipped_scenario_reads_back_the_same() {
-        for entry in std::fs::read_dir(root().join("scenarios")).unwrap() {
-            let path = entry.unwrap().path();
-            let hidden = path
-                .file_name()
-                .is_some_and(|n| n.to_string_lossy().starts_with('.'));
-            if hidden || path.extension().is_none_or(|e| e != "toml") {
-                continue;
-            }
+        let files = cdpr_fmu_common::toml_files(&root().join("scenarios"));
+        assert!(!files.is_empty());
+        for path in files {
             let s = Scenario::load(&path).unwrap();
             let table: toml::Table =
                 toml::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();

@@ -154,23 +154,6 @@ fn robots() -> Vec<String> {
         .collect()
 }
 
-/// The folder listings of these tests take what the shell glob `*.toml` of scripts/run and
-/// scripts/pack takes: a hidden scratch copy (`.chk-paper.toml`, an editor's `.#paper.toml`)
-/// is none of the repository's files.
-#[test]
-fn folder_listings_leave_hidden_files_out() {
-    for (name, taken) in [
-        ("paper.toml", true),
-        ("robots/paper-nominal.toml", true),
-        (".chk-paper.toml", false),
-        ("scenarios/.#paper.toml", false),
-        ("paper.toml.bak", false),
-        ("README.md", false),
-    ] {
-        assert_eq!(common::is_visible_toml(Path::new(name)), taken, "{name}");
-    }
-}
-
 /// Every robot shipped has a scenario of the same name, whose plant and nominal model are
 /// that robot and its `-nominal` file, and whose reference stays in the wrench-feasible
 /// workspace with the disturbance included.

@@ -76,26 +76,13 @@ impl Worst {
     }
 }
 
-/// The `.toml` files of the folder `dir` of the repository (`robots`, `scenarios`), sorted;
-/// hidden ones (`.name.toml`: an editor's or a script's scratch file) left out, as the shell
-/// glob `scenarios/*.toml` of scripts/run and scripts/pack leaves them.
+/// The `.toml` files of the folder `dir` of the repository (`robots`, `scenarios`), sorted,
+/// hidden ones left out ([`cdpr_fmu_common::toml_files`]); fails on a folder without any.
 pub fn toml_files(dir: &str) -> Vec<std::path::PathBuf> {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
-    let mut files: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
-        .map(|e| e.expect("a readable folder entry").path())
-        .filter(|p| is_visible_toml(p))
-        .collect();
-    files.sort();
+    let files = cdpr_fmu_common::toml_files(&dir);
+    assert!(!files.is_empty(), "no .toml file in {}", dir.display());
     files
-}
-
-/// A `.toml` file whose name does not start with a dot.
-pub fn is_visible_toml(p: &std::path::Path) -> bool {
-    let hidden = p
-        .file_name()
-        .is_some_and(|n| n.to_string_lossy().starts_with('.'));
-    !hidden && p.extension().is_some_and(|x| x == "toml")
 }
 
 /// A synthetic robot with `m` cables (m ≥ 6) around a 14 m × 10 m frame: world anchors on

@@ -331,10 +331,10 @@ macro_rules! model_description_tests {
     };
 }
 
-/// The scenario files of the folder `dir`, sorted: what the shell glob `dir/*.toml` of
-/// scripts/pack takes, so hidden files (a script's or an editor's scratch copy,
-/// `.name.toml`) are left out. Empty when the folder cannot be read.
-pub fn scenario_files(dir: &Path) -> Vec<std::path::PathBuf> {
+/// The `.toml` files of the folder `dir` (scenarios/, robots/), sorted: what the shell glob
+/// `dir/*.toml` of scripts/run and scripts/pack takes, so hidden files (a script's or an
+/// editor's scratch copy, `.name.toml`) are left out. Empty when the folder cannot be read.
+pub fn toml_files(dir: &Path) -> Vec<std::path::PathBuf> {
     let mut files: Vec<_> = std::fs::read_dir(dir)
         .map(|d| d.filter_map(|e| e.ok()).map(|e| e.path()).collect())
         .unwrap_or_default();
@@ -349,7 +349,7 @@ pub fn scenario_files(dir: &Path) -> Vec<std::path::PathBuf> {
 }
 
 /// The problems of the declarations `M` makes for every scenario in the folder
-/// `scenarios` (the repository's scenarios/, its [`scenario_files`]), one line each (empty =
+/// `scenarios` (the repository's scenarios/, its [`toml_files`]), one line each (empty =
 /// consistent): each passes the layer's checks, a new instance holds its start values, it
 /// is named `<kind>_<scenario>`, `cables(info)` (the number of cables the declaration
 /// shows, `None` for a model without cables) equals the robot's, and a declaration of as
@@ -361,7 +361,7 @@ pub fn check_every_robot<M: fmi2_export::Model>(
     cables: impl Fn(&ModelInfo) -> Option<usize>,
 ) -> Vec<String> {
     let mut out = Vec::new();
-    let files = scenario_files(scenarios);
+    let files = toml_files(scenarios);
     if files.is_empty() {
         out.push(format!("no scenario in {}", scenarios.display()));
     }
@@ -711,10 +711,10 @@ pub fn cdpr_vars<M: 'static>(
 mod tests {
     use super::*;
 
-    /// [`scenario_files`] takes the `.toml` files the shell glob takes, sorted, and leaves
-    /// out hidden ones and other files.
+    /// [`toml_files`] takes the `.toml` files the shell glob takes, sorted, and leaves out
+    /// hidden ones and other files.
     #[test]
-    fn scenario_files_are_the_visible_toml_files() {
+    fn toml_files_are_the_visible_toml_files() {
         let dir = std::env::temp_dir().join(format!("cdpr-fmu-common-list-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).unwrap();
@@ -728,7 +728,7 @@ mod tests {
         ] {
             std::fs::write(dir.join(name), "").unwrap();
         }
-        let names: Vec<String> = scenario_files(&dir)
+        let names: Vec<String> = toml_files(&dir)
             .iter()
             .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
             .collect();
